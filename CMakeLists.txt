@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(ecosim VERSION 0.1.0 LANGUAGES CXX
+  DESCRIPTION "Co-simulation for energy-efficient autonomous driving (SUMO + BEV powertrain + level-k RL)")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ECOSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ECOSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(EcosimWarnings)
+include(EcosimVersion)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Where the shipped vehicles and drive cycles live; the binary falls back to it when
+# ECOSIM_DATA_DIR is not set in the environment.
+set(ECOSIM_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+add_subdirectory(src)
+
+if(ECOSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ECOSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

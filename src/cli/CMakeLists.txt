@@ -1,0 +1,9 @@
+add_library(ecosim_cli STATIC cli_app.cpp cycle_command.cpp)
+target_link_libraries(ecosim_cli PUBLIC ecosim_results CLI11::CLI11)
+ecosim_warnings(ecosim_cli)
+
+add_executable(ecosim main.cpp)
+target_link_libraries(ecosim PRIVATE ecosim_cli)
+ecosim_warnings(ecosim)
+# The executable sits at the top of the build tree: build/<preset>/ecosim.
+set_target_properties(ecosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

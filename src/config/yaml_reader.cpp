@@ -1,0 +1,169 @@
+#include "config/yaml_reader.hpp"
+
+#include <cmath>
+
+#include "util/errors.hpp"
+#include "util/text_file.hpp"
+
+namespace ecosim {
+namespace {
+
+std::string mark_text(const std::filesystem::path& file, const YAML::Mark& m) {
+  if (m.is_null()) return file.string();
+  return file.string() + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+std::string number_text(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string describe_yaml_node(const YAML::Node& node) {
+  if (!node.IsDefined()) return "nothing";
+  switch (node.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a sequence";
+    case YAML::NodeType::Null: return "null";
+    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
+    default: return "nothing";
+  }
+}
+
+YamlReader::YamlReader(YAML::Node node, std::shared_ptr<const std::filesystem::path> file,
+                       std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+YamlReader YamlReader::load_text(const std::string& text, const std::string& source) {
+  auto file = std::make_shared<const std::filesystem::path>(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(mark_text(*file, e.mark) + ": expected valid YAML, found a syntax error: " +
+                     e.msg);
+  }
+  YamlReader r(root, file, "");
+  if (!root.IsMap()) {
+    throw InputError(mark_text(*file, root.Mark()) + ": expected a map of settings at the top level, found " +
+                     describe_yaml_node(root));
+  }
+  return r;
+}
+
+YamlReader YamlReader::load_file(const std::filesystem::path& path) {
+  return load_text(read_text_file(path), path.string());
+}
+
+std::string YamlReader::dotted(std::string_view key) const {
+  if (key.empty()) return path_.empty() ? "(top level)" : path_;
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+std::string YamlReader::where(std::string_view key) const {
+  YAML::Mark m = node_.Mark();
+  if (!key.empty() && node_.IsMap()) {
+    const YAML::Node v = node_[std::string(key)];
+    if (v.IsDefined()) m = v.Mark();
+  }
+  return mark_text(*file_, m) + ": " + dotted(key);
+}
+
+void YamlReader::fail(std::string_view key, const std::string& expected,
+                      const std::string& found) const {
+  throw InputError(where(key) + ": expected " + expected + ", found " + found);
+}
+
+void YamlReader::expect_keys(std::initializer_list<std::string_view> allowed) const {
+  if (!node_.IsMap()) fail({}, "a map", describe_yaml_node(node_));
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    bool known = false;
+    for (auto a : allowed) known = known || a == k;
+    if (!known) {
+      std::string list;
+      for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      throw InputError(mark_text(*file_, it->first.Mark()) + ": " + dotted(k) +
+                       ": expected one of the keys " + list + ", found unknown key '" + k + "'");
+    }
+  }
+}
+
+bool YamlReader::has(std::string_view key) const {
+  return node_.IsMap() && node_[std::string(key)].IsDefined();
+}
+
+YAML::Node YamlReader::value(std::string_view key, const char* expected) const {
+  const YAML::Node v = node_[std::string(key)];
+  if (!v.IsDefined()) {
+    throw InputError(mark_text(*file_, node_.Mark()) + ": " + dotted(key) + ": expected " +
+                     expected + ", found no such key");
+  }
+  return v;
+}
+
+double YamlReader::number(std::string_view key) const {
+  const YAML::Node v = value(key, "a number");
+  double d = 0;
+  if (!v.IsScalar() || !YAML::convert<double>::decode(v, d) || !std::isfinite(d)) {
+    fail(key, "a finite number", describe_yaml_node(v));
+  }
+  return d;
+}
+
+double YamlReader::number_or(std::string_view key, double fallback) const {
+  return has(key) ? number(key) : fallback;
+}
+
+double YamlReader::positive_number(std::string_view key) const {
+  const double d = number(key);
+  if (!(d > 0)) fail(key, "a number > 0", number_text(d));
+  return d;
+}
+
+double YamlReader::number_in(std::string_view key, double lo, double hi) const {
+  const double d = number(key);
+  if (d < lo || d > hi) {
+    fail(key, "a number in [" + number_text(lo) + ", " + number_text(hi) + "]", number_text(d));
+  }
+  return d;
+}
+
+double YamlReader::number_in_or(std::string_view key, double lo, double hi,
+                                double fallback) const {
+  return has(key) ? number_in(key, lo, hi) : fallback;
+}
+
+std::int64_t YamlReader::positive_integer(std::string_view key) const {
+  const YAML::Node v = value(key, "a positive integer");
+  std::int64_t i = 0;
+  if (!v.IsScalar() || !YAML::convert<std::int64_t>::decode(v, i) || i <= 0) {
+    fail(key, "a positive integer", describe_yaml_node(v));
+  }
+  return i;
+}
+
+std::string YamlReader::string(std::string_view key) const {
+  const YAML::Node v = value(key, "a string");
+  if (!v.IsScalar() || v.Scalar().empty()) fail(key, "a non-empty string", describe_yaml_node(v));
+  return v.Scalar();
+}
+
+std::string YamlReader::string_or(std::string_view key, const std::string& fallback) const {
+  return has(key) ? string(key) : fallback;
+}
+
+std::filesystem::path YamlReader::file_path(std::string_view key) const {
+  const std::filesystem::path p = string(key);
+  return p.is_absolute() ? p : file_->parent_path() / p;
+}
+
+YamlReader YamlReader::child(std::string_view key) const {
+  const YAML::Node v = value(key, "a map");
+  if (!v.IsMap()) fail(key, "a map", describe_yaml_node(v));
+  return YamlReader(v, file_, dotted(key));
+}
+
+}  // namespace ecosim

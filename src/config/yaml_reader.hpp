@@ -1,0 +1,61 @@
+#pragma once
+// Typed, schema-checked reading of YAML configuration. Every error is an InputError of the form
+//   file:line:col: dotted.key: expected X, found Y
+// with the line and column (1-based) from yaml-cpp's marks. Unknown keys are rejected.
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <initializer_list>
+#include <memory>
+#include <string>
+#include <string_view>
+
+namespace ecosim {
+
+class YamlReader {
+ public:
+  // Parses a file; syntax errors become InputErrors with the file, line and column.
+  static YamlReader load_file(const std::filesystem::path& path);
+  // Parses text; `source` names it in errors.
+  static YamlReader load_text(const std::string& text, const std::string& source);
+
+  // Fails unless this node is a map and each of its keys is in `allowed`.
+  void expect_keys(std::initializer_list<std::string_view> allowed) const;
+
+  bool has(std::string_view key) const;
+  double number(std::string_view key) const;  // required, finite
+  double number_or(std::string_view key, double fallback) const;
+  double positive_number(std::string_view key) const;                      // > 0
+  double number_in(std::string_view key, double lo, double hi) const;      // lo <= x <= hi
+  double number_in_or(std::string_view key, double lo, double hi, double fallback) const;
+  std::int64_t positive_integer(std::string_view key) const;
+  std::string string(std::string_view key) const;
+  std::string string_or(std::string_view key, const std::string& fallback) const;
+  // A string naming a file; relative paths are taken relative to the YAML file's directory.
+  std::filesystem::path file_path(std::string_view key) const;
+  YamlReader child(std::string_view key) const;  // a required nested map
+
+  // "file:line:col: dotted.key" for this node (or one of its keys), for messages of the caller.
+  std::string where(std::string_view key = {}) const;
+  [[noreturn]] void fail(std::string_view key, const std::string& expected,
+                         const std::string& found) const;
+
+  // Dotted path of a key of this node, e.g. "motor.efficiency_map".
+  std::string dotted(std::string_view key) const;
+  const std::filesystem::path& file() const { return *file_; }
+  const YAML::Node& node() const { return node_; }
+
+ private:
+  YamlReader(YAML::Node node, std::shared_ptr<const std::filesystem::path> file, std::string path);
+  YAML::Node value(std::string_view key, const char* expected) const;  // fails if missing
+
+  YAML::Node node_;
+  std::shared_ptr<const std::filesystem::path> file_;
+  std::string path_;  // dotted path of this node, empty at the root
+};
+
+// How a node reads in an error message: "a map", "a sequence", "null" or the quoted scalar.
+std::string describe_yaml_node(const YAML::Node& node);
+
+}  // namespace ecosim

@@ -1,0 +1,53 @@
+#include "powertrain/drive_cycle.hpp"
+
+#include <cmath>
+
+#include "util/errors.hpp"
+
+namespace ecosim {
+
+DriveCycle drive_cycle_from_csv(const CsvTable& csv, const std::string& name) {
+  const auto ct = csv.column("time_s");
+  const auto cv = csv.column("speed_mps");
+  if (csv.rows() < 2) {
+    throw InputError(csv.source() + ": expected at least 2 samples, found " +
+                     std::to_string(csv.rows()));
+  }
+  DriveCycle c;
+  c.name = name;
+  c.dt_s = csv.at(1, ct) - csv.at(0, ct);
+  for (std::size_t r = 0; r < csv.rows(); ++r) {
+    const double t = csv.at(r, ct);
+    const double v = csv.at(r, cv);
+    if (v < 0) {
+      throw InputError(csv.where(r) + ": speed_mps: expected a speed >= 0, found " +
+                       std::to_string(v));
+    }
+    if (r > 0) {
+      const double step = t - c.time_s.back();
+      if (step == 0) {
+        throw InputError(csv.where(r) + ": time_s: duplicate time " + std::to_string(t));
+      }
+      if (step < 0) {
+        throw InputError(csv.where(r) + ": time_s: expected increasing times, found " +
+                         std::to_string(t) + " after " + std::to_string(c.time_s.back()));
+      }
+      // Times are written to a few decimals at most, so a tolerance of 1e-6 s separates a real gap
+      // from rounding.
+      if (std::abs(step - c.dt_s) > 1e-6) {
+        throw InputError(csv.where(r) + ": time_s: gap in the cycle: expected " +
+                         std::to_string(c.time_s.back() + c.dt_s) + " (step " +
+                         std::to_string(c.dt_s) + " s), found " + std::to_string(t));
+      }
+    }
+    c.time_s.push_back(t);
+    c.speed_mps.push_back(v);
+  }
+  return c;
+}
+
+DriveCycle read_drive_cycle(const std::filesystem::path& path) {
+  return drive_cycle_from_csv(CsvTable::read(path), path.stem().string());
+}
+
+}  // namespace ecosim

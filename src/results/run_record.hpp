@@ -1,0 +1,27 @@
+#pragma once
+// The run row every ecosim command that writes results starts with.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/vehicle_file.hpp"
+#include "results/sqlite_db.hpp"
+
+namespace ecosim {
+
+struct RunRecord {
+  std::string kind;
+  std::string command_line;
+  std::string config_text;
+  std::optional<std::string> sumo_version;
+  std::optional<std::int64_t> seed;
+  std::string started_at;
+  std::string finished_at;
+  std::vector<InputFile> files;
+};
+
+// Inserts the run and its files; returns the run_id. Call inside a transaction.
+std::int64_t insert_run(SqliteDb& db, const RunRecord& run);
+
+}  // namespace ecosim

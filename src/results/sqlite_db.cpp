@@ -1,0 +1,116 @@
+#include "results/sqlite_db.hpp"
+
+#include "util/errors.hpp"
+
+namespace ecosim {
+
+SqliteDb SqliteDb::open_for_writing(const std::filesystem::path& path) {
+  sqlite3* raw = nullptr;
+  const int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
+                                 nullptr);
+  SqliteDb db(raw, path);
+  if (rc != SQLITE_OK) db.fail("cannot open the results database for writing");
+  // SQLite silently falls back to read-only on a write-protected file; refuse before any work.
+  if (sqlite3_db_readonly(raw, "main") == 1) {
+    throw Error(path.string() + ": the results database is read-only; nothing was written");
+  }
+  sqlite3_busy_timeout(raw, 30000);
+  db.exec("PRAGMA journal_mode=WAL");
+  db.exec("PRAGMA foreign_keys=ON");
+  return db;
+}
+
+SqliteDb SqliteDb::open_read_only(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) {
+    throw InputError(path.string() + ": no such results database");
+  }
+  sqlite3* raw = nullptr;
+  const int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);
+  SqliteDb db(raw, path);
+  if (rc != SQLITE_OK) db.fail("cannot open the results database");
+  return db;
+}
+
+SqliteDb::~SqliteDb() {
+  if (db_ != nullptr) sqlite3_close_v2(db_);
+}
+
+void SqliteDb::fail(const std::string& what) const {
+  const char* msg = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
+  throw Error(path_.string() + ": " + what + ": " + msg);
+}
+
+void SqliteDb::exec(const std::string& sql) {
+  char* err = nullptr;
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+    const std::string msg = err != nullptr ? err : "unknown error";
+    sqlite3_free(err);
+    throw Error(path_.string() + ": " + msg + " (in: " + sql.substr(0, 80) + ")");
+  }
+}
+
+SqliteStatement::SqliteStatement(const SqliteDb& db, const std::string& sql) : db_(db) {
+  if (sqlite3_prepare_v2(db.handle(), sql.c_str(), -1, &stmt_, nullptr) != SQLITE_OK) {
+    db.fail("cannot prepare '" + sql.substr(0, 80) + "'");
+  }
+}
+
+SqliteStatement::~SqliteStatement() { sqlite3_finalize(stmt_); }
+
+SqliteStatement& SqliteStatement::bind(int i, double v) {
+  if (sqlite3_bind_double(stmt_, i, v) != SQLITE_OK) db_.fail("bind failed");
+  return *this;
+}
+SqliteStatement& SqliteStatement::bind(int i, std::int64_t v) {
+  if (sqlite3_bind_int64(stmt_, i, v) != SQLITE_OK) db_.fail("bind failed");
+  return *this;
+}
+SqliteStatement& SqliteStatement::bind(int i, std::string_view v) {
+  if (sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT) !=
+      SQLITE_OK) {
+    db_.fail("bind failed");
+  }
+  return *this;
+}
+SqliteStatement& SqliteStatement::bind(int i, std::optional<double> v) {
+  return v ? bind(i, *v) : bind_null(i);
+}
+SqliteStatement& SqliteStatement::bind_null(int i) {
+  if (sqlite3_bind_null(stmt_, i) != SQLITE_OK) db_.fail("bind failed");
+  return *this;
+}
+
+bool SqliteStatement::step() {
+  const int rc = sqlite3_step(stmt_);
+  if (rc == SQLITE_ROW) return true;
+  if (rc == SQLITE_DONE) return false;
+  db_.fail("write failed");
+}
+
+void SqliteStatement::reset() {
+  sqlite3_reset(stmt_);
+  sqlite3_clear_bindings(stmt_);
+}
+
+std::string SqliteStatement::column_text(int i) const {
+  const auto* t = sqlite3_column_text(stmt_, i);
+  return t != nullptr ? reinterpret_cast<const char*>(t) : std::string();
+}
+
+SqliteTransaction::SqliteTransaction(SqliteDb& db) : db_(db) { db_.exec("BEGIN IMMEDIATE"); }
+
+SqliteTransaction::~SqliteTransaction() {
+  if (!done_) {
+    try {
+      db_.exec("ROLLBACK");
+    } catch (...) {  // nothing more can be done while unwinding
+    }
+  }
+}
+
+void SqliteTransaction::commit() {
+  db_.exec("COMMIT");
+  done_ = true;
+}
+
+}  // namespace ecosim

@@ -1,0 +1,79 @@
+#pragma once
+// A thin RAII layer over the SQLite C API: a connection and prepared statements. Every failure
+// throws ecosim::Error naming the database file and SQLite's message.
+#include <sqlite3.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace ecosim {
+
+class SqliteDb {
+ public:
+  // Opens (creating if needed) a database for writing: WAL journal, foreign keys on, a busy
+  // timeout for concurrent writers. Throws if the file or its directory is not writable.
+  static SqliteDb open_for_writing(const std::filesystem::path& path);
+  static SqliteDb open_read_only(const std::filesystem::path& path);
+
+  SqliteDb(SqliteDb&& o) noexcept : db_(o.db_), path_(std::move(o.path_)) { o.db_ = nullptr; }
+  SqliteDb& operator=(SqliteDb&&) = delete;
+  SqliteDb(const SqliteDb&) = delete;
+  ~SqliteDb();
+
+  void exec(const std::string& sql);
+  std::int64_t last_insert_rowid() const { return sqlite3_last_insert_rowid(db_); }
+  const std::filesystem::path& path() const { return path_; }
+  sqlite3* handle() const { return db_; }
+  [[noreturn]] void fail(const std::string& what) const;
+
+ private:
+  SqliteDb(sqlite3* db, std::filesystem::path path) : db_(db), path_(std::move(path)) {}
+  sqlite3* db_;
+  std::filesystem::path path_;
+};
+
+class SqliteStatement {
+ public:
+  SqliteStatement(const SqliteDb& db, const std::string& sql);
+  SqliteStatement(const SqliteStatement&) = delete;
+  ~SqliteStatement();
+
+  // Binds by 1-based position.
+  SqliteStatement& bind(int i, double v);
+  SqliteStatement& bind(int i, std::int64_t v);
+  SqliteStatement& bind(int i, int v) { return bind(i, static_cast<std::int64_t>(v)); }
+  SqliteStatement& bind(int i, std::string_view v);
+  SqliteStatement& bind(int i, std::optional<double> v);
+  SqliteStatement& bind_null(int i);
+
+  bool step();                 // true while a row is available
+  void run() { step(); reset(); }  // for statements without results, ready to bind again
+  void reset();
+
+  double column_double(int i) const { return sqlite3_column_double(stmt_, i); }
+  std::int64_t column_int(int i) const { return sqlite3_column_int64(stmt_, i); }
+  std::string column_text(int i) const;
+  bool column_is_null(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
+
+ private:
+  const SqliteDb& db_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+// BEGIN IMMEDIATE ... COMMIT; rolls back unless commit() was called.
+class SqliteTransaction {
+ public:
+  explicit SqliteTransaction(SqliteDb& db);
+  SqliteTransaction(const SqliteTransaction&) = delete;
+  ~SqliteTransaction();
+  void commit();
+
+ private:
+  SqliteDb& db_;
+  bool done_ = false;
+};
+
+}  // namespace ecosim
