@@ -1,1 +1,6 @@
+find_package(benchmark REQUIRED)
 
+add_executable(powertrain_bench powertrain_step_bench.cpp)
+target_link_libraries(powertrain_bench PRIVATE ecosim_config benchmark::benchmark_main)
+target_compile_definitions(powertrain_bench PRIVATE ECOSIM_SOURCE_DATA_DIR="${ECOSIM_SOURCE_DATA_DIR}")
+ecosim_warnings(powertrain_bench)

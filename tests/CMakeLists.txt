@@ -1,1 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One test file per source file, in folders that mirror src/.
+add_executable(ecosim_tests
+  support/temp_dir.cpp
+  support/unprivileged.cpp
+  util/csv_table_test.cpp
+  powertrain/lookup_table_test.cpp
+  powertrain/map_loading_test.cpp
+  powertrain/bev_powertrain_test.cpp
+  powertrain/bev_properties_test.cpp
+  powertrain/drive_cycle_test.cpp
+  powertrain/cycle_validation_test.cpp
+  config/yaml_reader_test.cpp
+  config/vehicle_file_test.cpp
+  results/cycle_results_test.cpp
+  cli/cycle_command_test.cpp)
+target_include_directories(ecosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ecosim_tests PRIVATE ecosim_cli GTest::gtest_main GTest::gmock)
+ecosim_warnings(ecosim_tests)
+# Tests read the shipped data from the source tree.
+gtest_discover_tests(ecosim_tests
+  PROPERTIES ENVIRONMENT "ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data"
+  DISCOVERY_TIMEOUT 60)

@@ -15,13 +15,16 @@ int run_cli(int argc, char** argv) {
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
 
-  CLI::App app{"ecosim: co-simulation of an energy-efficient autonomous BEV among level-k human "
-               "drivers (SUMO + backward powertrain + Jaakkola RL)",
-               "ecosim"};
-  app.set_version_flag("--version", std::string(version()) + " (" + std::string(git_revision()) + ")");
+  CLI::App app{
+      "ecosim: co-simulation of an energy-efficient autonomous BEV among level-k human "
+      "drivers (SUMO + backward powertrain + Jaakkola RL)",
+      "ecosim"};
+  app.set_version_flag("--version",
+                       std::string(version()) + " (" + std::string(git_revision()) + ")");
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 success, 1 run-time failure, 2 bad input or usage.\n"
-             "Run 'ecosim COMMAND --help' for the options of a command.");
+  app.footer(
+      "Exit codes: 0 success, 1 run-time failure, 2 bad input or usage.\n"
+      "Run 'ecosim COMMAND --help' for the options of a command.");
   const auto run_cycle = add_cycle_command(app, command_line);
 
   try {

@@ -5,6 +5,7 @@
 #include "util/csv_table.hpp"
 #include "util/data_dir.hpp"
 #include "util/errors.hpp"
+#include "util/number_text.hpp"
 #include "util/text_file.hpp"
 
 namespace ecosim {
@@ -27,9 +28,9 @@ void check_values(const Eigen::VectorXd& v, double lo, double hi, const std::str
                   const CsvTable& csv) {
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (!(v[i] >= lo && v[i] <= hi)) {
-      throw InputError(csv.where(static_cast<std::size_t>(i)) + ": " + what + ": expected a value in [" +
-                       std::to_string(lo) + ", " + std::to_string(hi) + "], found " +
-                       std::to_string(v[i]));
+      throw InputError(csv.where(static_cast<std::size_t>(i)) + ": " + what +
+                       ": expected a value in [" + number_text(lo) + ", " + number_text(hi) +
+                       "], found " + number_text(v[i]));
     }
   }
 }
@@ -61,8 +62,8 @@ VehicleFile load_vehicle_file(const std::filesystem::path& path) {
   p.road_load_c_n_per_mps2 = road.number_in("c_n_per_mps2", 0, 1e6);
 
   const YamlReader motor = y.child("motor");
-  motor.expect_keys({"max_torque_map", "efficiency_map", "regen_torque_max_nm",
-                     "regen_power_max_w"});
+  motor.expect_keys(
+      {"max_torque_map", "efficiency_map", "regen_torque_max_nm", "regen_power_max_w"});
   {
     const CsvTable csv = read_map(motor, "max_torque_map", out);
     p.motor_max_torque_nm = table1d_from_csv(csv, "speed_rpm", "max_torque_nm");
@@ -81,7 +82,7 @@ VehicleFile load_vehicle_file(const std::filesystem::path& path) {
         const double v = csv.at(r, col);
         if (!(v > 0 && v <= 1)) {
           throw InputError(csv.where(r) + ": efficiency: expected a value in (0, 1], found " +
-                           std::to_string(v));
+                           number_text(v));
         }
       }
     }
@@ -103,9 +104,10 @@ VehicleFile load_vehicle_file(const std::filesystem::path& path) {
   p.regen_soc_derate_start_pct = regen.number_in_or("soc_derate_start_pct", 0, 100, 90);
   p.regen_soc_derate_end_pct = regen.number_in_or("soc_derate_end_pct", 0, 100, 98);
   if (!(p.regen_soc_derate_end_pct > p.regen_soc_derate_start_pct)) {
-    regen.fail("soc_derate_end_pct", "a value above soc_derate_start_pct (" +
-                                         std::to_string(p.regen_soc_derate_start_pct) + ")",
-               std::to_string(p.regen_soc_derate_end_pct));
+    regen.fail(
+        "soc_derate_end_pct",
+        "a value above soc_derate_start_pct (" + number_text(p.regen_soc_derate_start_pct) + ")",
+        number_text(p.regen_soc_derate_end_pct));
   }
 
   const YamlReader batt = y.child("battery");

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "util/errors.hpp"
+#include "util/number_text.hpp"
 #include "util/text_file.hpp"
 
 namespace ecosim {
@@ -13,22 +14,21 @@ std::string mark_text(const std::filesystem::path& file, const YAML::Mark& m) {
   return file.string() + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
 }
 
-std::string number_text(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return buf;
-}
-
 }  // namespace
 
 std::string describe_yaml_node(const YAML::Node& node) {
   if (!node.IsDefined()) return "nothing";
   switch (node.Type()) {
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Sequence: return "a sequence";
-    case YAML::NodeType::Null: return "null";
-    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
-    default: return "nothing";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Sequence:
+      return "a sequence";
+    case YAML::NodeType::Null:
+      return "null";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    default:
+      return "nothing";
   }
 }
 
@@ -42,12 +42,13 @@ YamlReader YamlReader::load_text(const std::string& text, const std::string& sou
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(mark_text(*file, e.mark) + ": expected valid YAML, found a syntax error: " +
-                     e.msg);
+    throw InputError(mark_text(*file, e.mark) +
+                     ": expected valid YAML, found a syntax error: " + e.msg);
   }
   YamlReader r(root, file, "");
   if (!root.IsMap()) {
-    throw InputError(mark_text(*file, root.Mark()) + ": expected a map of settings at the top level, found " +
+    throw InputError(mark_text(*file, root.Mark()) +
+                     ": expected a map of settings at the top level, found " +
                      describe_yaml_node(root));
   }
   return r;
@@ -131,8 +132,7 @@ double YamlReader::number_in(std::string_view key, double lo, double hi) const {
   return d;
 }
 
-double YamlReader::number_in_or(std::string_view key, double lo, double hi,
-                                double fallback) const {
+double YamlReader::number_in_or(std::string_view key, double lo, double hi, double fallback) const {
   return has(key) ? number_in(key, lo, hi) : fallback;
 }
 

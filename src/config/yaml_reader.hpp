@@ -26,8 +26,8 @@ class YamlReader {
   bool has(std::string_view key) const;
   double number(std::string_view key) const;  // required, finite
   double number_or(std::string_view key, double fallback) const;
-  double positive_number(std::string_view key) const;                      // > 0
-  double number_in(std::string_view key, double lo, double hi) const;      // lo <= x <= hi
+  double positive_number(std::string_view key) const;                  // > 0
+  double number_in(std::string_view key, double lo, double hi) const;  // lo <= x <= hi
   double number_in_or(std::string_view key, double lo, double hi, double fallback) const;
   std::int64_t positive_integer(std::string_view key) const;
   std::string string(std::string_view key) const;

@@ -19,8 +19,8 @@ struct BevParams {
   // [chosen] extension: divides motoring torque, multiplies regenerated torque; 1 = the paper.
   double driveline_efficiency = 1.0;
   // Motor / generator.
-  Table1D motor_max_torque_nm;  // T_mgMax over MG speed in rpm
-  Table2D motor_efficiency;     // eta over (MG speed rpm, MG torque N m), both directions
+  Table1D motor_max_torque_nm;     // T_mgMax over MG speed in rpm
+  Table2D motor_efficiency;        // eta over (MG speed rpm, MG torque N m), both directions
   double regen_torque_max_nm = 0;  // T_mgRegLim(w) = min(regen_torque_max, regen_power_max / w)
   double regen_power_max_w = 0;
   // Friction brakes: T_brkMax at the wheels.

@@ -23,8 +23,7 @@ constexpr double kRadPerSecToRpm = 30.0 / std::numbers::pi;
 
 // Regeneration share of the braking demand: FASTSim's speed fade times a linear SOC derate
 // [chosen] that removes regeneration as the battery approaches full.
-double regen_factor(const BevParams& p, double speed, double soc_pct,
-                    PowertrainDiagnostics& diag) {
+double regen_factor(const BevParams& p, double speed, double soc_pct, PowertrainDiagnostics& diag) {
   const Lookup fade = p.regen_fraction(speed);
   diag.off_map_regen_fraction += fade.off_map;
   double derate = 1.0;
@@ -119,8 +118,8 @@ BevStepSignals bev_step(const BevParams& p, BevState& s, double v0, double v1, d
   const double B = Ns * ocv.value;
   const double D = B * B - 4.0 * A * P_mg;
   if (D < 0) {
-    fail(s, "negative discriminant in eq 1.13: the pack cannot deliver this power", P_mg,
-         ocv.value, p.cell_resistance_ohm, "P_mg W, V_oc V, R ohm");
+    fail(s, "negative discriminant in eq 1.13: the pack cannot deliver this power", P_mg, ocv.value,
+         p.cell_resistance_ohm, "P_mg W, V_oc V, R ohm");
   }
   const double I = 2.0 * P_mg / (B + std::sqrt(D));
   const double P_batt = Ns * I * ocv.value;  // (1.15)
@@ -130,8 +129,7 @@ BevStepSignals bev_step(const BevParams& p, BevState& s, double v0, double v1, d
   s.distance_m += V * dt;
   ++s.step;
 
-  return {V,        accel,  w,         T_whl,    T_mg,       friction,
-          P_mg,     I,      P_batt,    s.soc_pct, s.energy_j, s.distance_m};
+  return {V, accel, w, T_whl, T_mg, friction, P_mg, I, P_batt, s.soc_pct, s.energy_j, s.distance_m};
 }
 
 std::optional<double> mpge(double distance_m, double energy_j) {

@@ -10,26 +10,27 @@
 namespace ecosim {
 
 struct BevState {
-  double soc_pct = 90;   // state of charge, %
-  double energy_j = 0;   // E_batt since the start, J (discharge positive), eq 1.15
-  double distance_m = 0; // x since the start, m
-  std::int64_t step = 0; // steps taken; names the step in error messages
+  double soc_pct = 90;    // state of charge, %
+  double energy_j = 0;    // E_batt since the start, J (discharge positive), eq 1.15
+  double distance_m = 0;  // x since the start, m
+  std::int64_t step = 0;  // steps taken; names the step in error messages
 };
 
 // Signals of one step. Torques are at the MG shaft unless named "wheel".
 struct BevStepSignals {
-  double mean_speed_mps;        // V = (v0 + v1) / 2
-  double accel_mps2;            // dV/dt = (v1 - v0) / dt
-  double mg_speed_radps;        // eq 1.1
-  double wheel_torque_nm;       // T_whl, eq 1.4
-  double mg_torque_nm;          // T_mg, eq 1.8 (negative when regenerating)
-  double friction_brake_torque_nm;  // friction brake torque at the wheels, >= 0 (eq 1.9's magnitude)
-  double mg_power_w;            // P_mg, eq 1.10 (electric, negative when regenerating)
-  double battery_current_a;     // I, eq 1.13
-  double battery_power_w;       // P_batt = Ns I Voc, eq 1.15
-  double soc_pct;               // SOC after the step, eq 1.14
-  double energy_j;              // E_batt after the step
-  double distance_m;            // x after the step
+  double mean_speed_mps;   // V = (v0 + v1) / 2
+  double accel_mps2;       // dV/dt = (v1 - v0) / dt
+  double mg_speed_radps;   // eq 1.1
+  double wheel_torque_nm;  // T_whl, eq 1.4
+  double mg_torque_nm;     // T_mg, eq 1.8 (negative when regenerating)
+  double
+      friction_brake_torque_nm;  // friction brake torque at the wheels, >= 0 (eq 1.9's magnitude)
+  double mg_power_w;             // P_mg, eq 1.10 (electric, negative when regenerating)
+  double battery_current_a;      // I, eq 1.13
+  double battery_power_w;        // P_batt = Ns I Voc, eq 1.15
+  double soc_pct;                // SOC after the step, eq 1.14
+  double energy_j;               // E_batt after the step
+  double distance_m;             // x after the step
 };
 
 // Advances `state` from speed v0 to v1 (m/s, >= 0) over dt seconds (> 0). Saturations and off-map

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "util/errors.hpp"
+#include "util/number_text.hpp"
 
 namespace ecosim {
 
@@ -21,23 +22,23 @@ DriveCycle drive_cycle_from_csv(const CsvTable& csv, const std::string& name) {
     const double v = csv.at(r, cv);
     if (v < 0) {
       throw InputError(csv.where(r) + ": speed_mps: expected a speed >= 0, found " +
-                       std::to_string(v));
+                       number_text(v));
     }
     if (r > 0) {
       const double step = t - c.time_s.back();
       if (step == 0) {
-        throw InputError(csv.where(r) + ": time_s: duplicate time " + std::to_string(t));
+        throw InputError(csv.where(r) + ": time_s: duplicate time " + number_text(t));
       }
       if (step < 0) {
         throw InputError(csv.where(r) + ": time_s: expected increasing times, found " +
-                         std::to_string(t) + " after " + std::to_string(c.time_s.back()));
+                         number_text(t) + " after " + number_text(c.time_s.back()));
       }
       // Times are written to a few decimals at most, so a tolerance of 1e-6 s separates a real gap
       // from rounding.
       if (std::abs(step - c.dt_s) > 1e-6) {
         throw InputError(csv.where(r) + ": time_s: gap in the cycle: expected " +
-                         std::to_string(c.time_s.back() + c.dt_s) + " (step " +
-                         std::to_string(c.dt_s) + " s), found " + std::to_string(t));
+                         number_text(c.time_s.back() + c.dt_s) + " (step " + number_text(c.dt_s) +
+                         " s), found " + number_text(t));
       }
     }
     c.time_s.push_back(t);

@@ -3,19 +3,9 @@
 #include <vector>
 
 #include "util/errors.hpp"
+#include "util/number_text.hpp"
 
 namespace ecosim {
-namespace {
-
-std::string fmt(double v) {
-  std::string s = std::to_string(v);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
-
-}  // namespace
-
 Table1D table1d_from_csv(const CsvTable& csv, const std::string& x_column,
                          const std::string& y_column) {
   const auto cx = csv.column(x_column);
@@ -28,8 +18,8 @@ Table1D table1d_from_csv(const CsvTable& csv, const std::string& x_column,
     y[i] = csv.at(r, cy);
     if (i > 0 && !(x[i] > x[i - 1])) {
       throw InputError(csv.where(r) + ": column '" + x_column +
-                       "': expected strictly increasing values, found " + fmt(x[i - 1]) +
-                       " then " + fmt(x[i]));
+                       "': expected strictly increasing values, found " + number_text(x[i - 1]) +
+                       " then " + number_text(x[i]));
     }
   }
   if (n < 2) throw InputError(csv.source() + ": expected at least 2 data rows, found 1");
@@ -47,17 +37,17 @@ Table2D table2d_from_csv(const CsvTable& csv, const std::string& x_column,
   for (std::size_t r = 0; r < csv.rows() && csv.at(r, cx) == x0; ++r) {
     if (!ys.empty() && !(csv.at(r, cy) > ys.back())) {
       throw InputError(csv.where(r) + ": column '" + y_column +
-                       "': expected strictly increasing values within x = " + fmt(x0) +
-                       ", found " + fmt(ys.back()) + " then " + fmt(csv.at(r, cy)));
+                       "': expected strictly increasing values within x = " + number_text(x0) +
+                       ", found " + number_text(ys.back()) + " then " + number_text(csv.at(r, cy)));
     }
     ys.push_back(csv.at(r, cy));
   }
   const std::size_t ny = ys.size();
   if (csv.rows() % ny != 0) {
-    throw InputError(csv.source() + ": expected a full grid of " + std::to_string(ny) +
-                     " " + y_column + " values per " + x_column + ", found " +
-                     std::to_string(csv.rows()) + " rows (not a multiple of " +
-                     std::to_string(ny) + ")");
+    throw InputError(csv.source() + ": expected a full grid of " + std::to_string(ny) + " " +
+                     y_column + " values per " + x_column + ", found " +
+                     std::to_string(csv.rows()) + " rows (not a multiple of " + std::to_string(ny) +
+                     ")");
   }
   const std::size_t nx = csv.rows() / ny;
   Eigen::VectorXd xa(static_cast<Eigen::Index>(nx)), ya(static_cast<Eigen::Index>(ny));
@@ -68,15 +58,16 @@ Table2D table2d_from_csv(const CsvTable& csv, const std::string& x_column,
     xa[ii] = csv.at(i * ny, cx);
     if (i > 0 && !(xa[ii] > xa[ii - 1])) {
       throw InputError(csv.where(i * ny) + ": column '" + x_column +
-                       "': expected strictly increasing values, found " + fmt(xa[ii - 1]) +
-                       " then " + fmt(xa[ii]));
+                       "': expected strictly increasing values, found " + number_text(xa[ii - 1]) +
+                       " then " + number_text(xa[ii]));
     }
     for (std::size_t j = 0; j < ny; ++j) {
       const std::size_t r = i * ny + j;
       if (csv.at(r, cx) != xa[ii] || csv.at(r, cy) != ys[j]) {
         throw InputError(csv.where(r) + ": expected the grid point (" + x_column + " " +
-                         fmt(xa[ii]) + ", " + y_column + " " + fmt(ys[j]) + "), found (" +
-                         fmt(csv.at(r, cx)) + ", " + fmt(csv.at(r, cy)) + ")");
+                         number_text(xa[ii]) + ", " + y_column + " " + number_text(ys[j]) +
+                         "), found (" + number_text(csv.at(r, cx)) + ", " +
+                         number_text(csv.at(r, cy)) + ")");
       }
       v(ii, static_cast<Eigen::Index>(j)) = csv.at(r, cv);
     }

@@ -78,8 +78,8 @@ void ensure_results_schema(SqliteDb& db) {
   const int v = user_version(db);
   if (v > kResultsSchemaVersion) {
     throw Error(db.path().string() + ": results schema version " + std::to_string(v) +
-                " is newer than this ecosim understands (" +
-                std::to_string(kResultsSchemaVersion) + "); use a newer ecosim");
+                " is newer than this ecosim understands (" + std::to_string(kResultsSchemaVersion) +
+                "); use a newer ecosim");
   }
   if (v < 1) db.exec(kSchemaV1);
   db.exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));

@@ -11,12 +11,19 @@ std::int64_t insert_run(SqliteDb& db, const RunRecord& run) {
                       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
   ins.bind(1, run.kind).bind(2, run.command_line).bind(3, run.config_text);
   ins.bind(4, version()).bind(5, git_revision());
-  if (run.sumo_version) ins.bind(6, std::string_view(*run.sumo_version)); else ins.bind_null(6);
-  if (run.seed) ins.bind(7, *run.seed); else ins.bind_null(7);
+  if (run.sumo_version)
+    ins.bind(6, std::string_view(*run.sumo_version));
+  else
+    ins.bind_null(6);
+  if (run.seed)
+    ins.bind(7, *run.seed);
+  else
+    ins.bind_null(7);
   ins.bind(8, run.started_at).bind(9, run.finished_at);
   ins.run();
   const std::int64_t id = db.last_insert_rowid();
-  SqliteStatement file(db, "INSERT INTO run_files (run_id, role, path, content) VALUES (?1, ?2, ?3, ?4)");
+  SqliteStatement file(
+      db, "INSERT INTO run_files (run_id, role, path, content) VALUES (?1, ?2, ?3, ?4)");
   for (const auto& f : run.files) {
     file.bind(1, id).bind(2, f.role).bind(3, f.path.string()).bind(4, f.content);
     file.run();

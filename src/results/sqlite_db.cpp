@@ -5,9 +5,17 @@
 namespace ecosim {
 
 SqliteDb SqliteDb::open_for_writing(const std::filesystem::path& path) {
+  if (path.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+    if (ec) {
+      throw Error(path.string() +
+                  ": cannot create the directory for the results database: " + ec.message());
+    }
+  }
   sqlite3* raw = nullptr;
-  const int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
-                                 nullptr);
+  const int rc =
+      sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
   SqliteDb db(raw, path);
   if (rc != SQLITE_OK) db.fail("cannot open the results database for writing");
   // SQLite silently falls back to read-only on a write-protected file; refuse before any work.

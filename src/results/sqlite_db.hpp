@@ -49,8 +49,11 @@ class SqliteStatement {
   SqliteStatement& bind(int i, std::optional<double> v);
   SqliteStatement& bind_null(int i);
 
-  bool step();                 // true while a row is available
-  void run() { step(); reset(); }  // for statements without results, ready to bind again
+  bool step();  // true while a row is available
+  void run() {
+    step();
+    reset();
+  }  // for statements without results, ready to bind again
   void reset();
 
   double column_double(int i) const { return sqlite3_column_double(stmt_, i); }

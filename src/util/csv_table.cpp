@@ -44,7 +44,9 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
     auto fields = split(content);
     if (t.header_.empty()) {
       for (const auto& f : fields) {
-        if (f.empty()) throw InputError(source + ":" + std::to_string(line_no) + ": empty column name in header");
+        if (f.empty())
+          throw InputError(source + ":" + std::to_string(line_no) +
+                           ": empty column name in header");
       }
       t.header_ = std::move(fields);
       t.header_line_ = line_no;
@@ -62,8 +64,8 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
       const auto& f = fields[i];
       const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
       if (f.empty() || ec != std::errc() || ptr != f.data() + f.size() || !std::isfinite(v)) {
-        throw InputError(where + ": column '" + t.header_[i] + "': expected a finite number, found '" +
-                         f + "'");
+        throw InputError(where + ": column '" + t.header_[i] +
+                         "': expected a finite number, found '" + f + "'");
       }
       row.push_back(v);
     }
@@ -85,7 +87,8 @@ std::size_t CsvTable::column(const std::string& name) const {
   }
   std::string found;
   for (const auto& h : header_) found += (found.empty() ? "" : ", ") + h;
-  throw InputError(source_ + ":" + std::to_string(header_line_) + ": missing column '" + name + "' (found " + found + ")");
+  throw InputError(source_ + ":" + std::to_string(header_line_) + ": missing column '" + name +
+                   "' (found " + found + ")");
 }
 
 std::vector<double> CsvTable::column_values(const std::string& name) const {

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs every Debian package ecosim needs (idempotent: only missing packages are installed, with
+# no prompts), then configures and builds one CMake preset (default: release).
+#   tools/setup.sh [release|debug|asan]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake git pkg-config        # tool chain
+  sumo sumo-tools                              # SUMO 1.15: libsumo/libtraci, netconvert
+  libeigen3-dev libyaml-cpp-dev libcli11-dev   # maps, configuration, command line
+  libsqlite3-dev sqlite3                       # results
+  libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
+  clang-format                                 # style check in tools/test.sh
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -q
+  $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all ${#packages[@]} Debian packages already installed"
+fi
+
+preset="${1:-release}"
+cmake --preset "$preset"
+cmake --build --preset "$preset" -j "$(nproc)"
