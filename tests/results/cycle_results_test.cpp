@@ -1,0 +1,108 @@
+#include "results/cycle_results.hpp"
+
+#include <sys/stat.h>
+
+#include "results/results_schema.hpp"
+#include "support/error_matchers.hpp"
+#include "support/simple_vehicle.hpp"
+#include "support/temp_dir.hpp"
+#include "support/unprivileged.hpp"
+#include "util/errors.hpp"
+
+namespace ecosim {
+namespace {
+using ::testing::HasSubstr;
+
+DriveCycle tiny_cycle() {
+  DriveCycle c;
+  c.name = "tiny";
+  c.time_s = {0, 1, 2, 3};
+  c.speed_mps = {0, 2, 4, 0};
+  return c;
+}
+
+RunRecord record() {
+  RunRecord r;
+  r.kind = "cycle";
+  r.command_line = "ecosim cycle tiny";
+  r.config_text = "name: simple\n";
+  r.started_at = "2026-01-01T00:00:00.000Z";
+  r.finished_at = "2026-01-01T00:00:01.000Z";
+  r.files = {{"vehicle", "v.yaml", "name: simple\n"}};
+  return r;
+}
+
+std::int64_t count(SqliteDb& db, const std::string& table) {
+  SqliteStatement s(db, "SELECT count(*) FROM " + table);
+  s.step();
+  return s.column_int(0);
+}
+
+TEST(CycleResults, WritesRunSummaryAndTrace) {
+  test::TempDir dir;
+  const auto c = tiny_cycle();
+  const auto r = simulate_cycle(test::simple_vehicle(), c, 50.0);
+  auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
+  const auto id1 = write_cycle_results(db, record(), "simple", c, r);
+  const auto id2 = write_cycle_results(db, record(), "simple", c, r);
+  EXPECT_NE(id1, id2);
+  EXPECT_EQ(count(db, "runs"), 2);
+  EXPECT_EQ(count(db, "run_files"), 2);
+  EXPECT_EQ(count(db, "cycle_results"), 2);
+  EXPECT_EQ(count(db, "powertrain_steps"), 6);
+  SqliteStatement q(
+      db, "SELECT soc_end_pct, energy_j, diag_steps FROM cycle_results WHERE run_id = ?1");
+  q.bind(1, id1);
+  ASSERT_TRUE(q.step());
+  EXPECT_DOUBLE_EQ(q.column_double(0), r.final_state.soc_pct);
+  EXPECT_DOUBLE_EQ(q.column_double(1), r.final_state.energy_j);
+  EXPECT_EQ(q.column_int(2), 3);
+  SqliteStatement mode(db, "PRAGMA journal_mode");
+  ASSERT_TRUE(mode.step());
+  EXPECT_EQ(mode.column_text(0), "wal");
+}
+
+TEST(CycleResults, ReadOnlyDatabaseIsRefusedAndKeepsItsContents) {
+  test::TempDir dir;
+  const auto path = dir.path() / "r.db";
+  {
+    auto db = SqliteDb::open_for_writing(path);
+    write_cycle_results(db, record(), "simple", tiny_cycle(),
+                        simulate_cycle(test::simple_vehicle(), tiny_cycle(), 50.0));
+  }
+  chmod(path.c_str(), 0444);
+  const int code = test::run_unprivileged([&] {
+    try {
+      SqliteDb::open_for_writing(path);
+      return 1;
+    } catch (const Error& e) {
+      return std::string(e.what()).find("read-only") != std::string::npos ? 0 : 2;
+    }
+  });
+  EXPECT_EQ(code, 0) << "1: opened for writing; 2: wrong message";
+  auto ro = SqliteDb::open_read_only(path);
+  EXPECT_EQ(count(ro, "runs"), 1);
+}
+
+TEST(CycleResults, NewerSchemaIsRefused) {
+  test::TempDir dir;
+  auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
+  db.exec("PRAGMA user_version = 99");
+  EXPECT_THROW_MSG(ensure_results_schema(db), Error, HasSubstr("schema version 99 is newer"));
+}
+
+TEST(CycleResults, FailedWriteLeavesNothingHalfWritten) {
+  test::TempDir dir;
+  auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
+  ensure_results_schema(db);
+  auto run = record();
+  run.files.push_back(run.files.front());  // duplicate (run_id, role): the insert fails
+  EXPECT_THROW(write_cycle_results(db, run, "simple", tiny_cycle(),
+                                   simulate_cycle(test::simple_vehicle(), tiny_cycle(), 50.0)),
+               Error);
+  EXPECT_EQ(count(db, "runs"), 0);
+  EXPECT_EQ(count(db, "powertrain_steps"), 0);
+}
+
+}  // namespace
+}  // namespace ecosim
