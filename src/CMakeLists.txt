@@ -1,7 +1,15 @@
-# Libraries in dependency order: util -> powertrain -> config -> results -> cli.
-# The powertrain knows nothing of files or SQLite; config turns files into model structs.
+# Libraries in dependency order:
+#   util -> powertrain -> config
+#   util -> traffic -> sumo;  traffic -> driving -> policy
+#   config, sumo, policy -> experiment -> results -> cli
+# The powertrain knows nothing of files, SUMO or SQLite; only src/sumo includes libsumo.
 add_subdirectory(util)
 add_subdirectory(powertrain)
 add_subdirectory(config)
+add_subdirectory(traffic)
+add_subdirectory(sumo)
+add_subdirectory(driving)
+add_subdirectory(policy)
+add_subdirectory(experiment)
 add_subdirectory(results)
 add_subdirectory(cli)

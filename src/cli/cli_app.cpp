@@ -4,8 +4,11 @@
 #include <cstdio>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cli/cycle_command.hpp"
+#include "cli/run_command.hpp"
 #include "util/errors.hpp"
 #include "util/version.hpp"
 
@@ -25,7 +28,10 @@ int run_cli(int argc, char** argv) {
   app.footer(
       "Exit codes: 0 success, 1 run-time failure, 2 bad input or usage.\n"
       "Run 'ecosim COMMAND --help' for the options of a command.");
-  const auto run_cycle = add_cycle_command(app, command_line);
+  const std::vector<std::pair<std::string, std::function<int()>>> commands = {
+      {"cycle", add_cycle_command(app, command_line)},
+      {"run", add_run_command(app, command_line)},
+  };
 
   try {
     app.parse(argc, argv);
@@ -40,7 +46,9 @@ int run_cli(int argc, char** argv) {
     return 2;
   }
   try {
-    if (app.got_subcommand("cycle")) return run_cycle();
+    for (const auto& [name, run] : commands) {
+      if (app.got_subcommand(name)) return run();
+    }
     return 2;
   } catch (const InputError& e) {
     std::fprintf(stderr, "ecosim: error: %s\n", e.what());

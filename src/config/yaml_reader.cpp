@@ -166,4 +166,30 @@ YamlReader YamlReader::child(std::string_view key) const {
   return YamlReader(v, file_, dotted(key));
 }
 
+YamlReader YamlReader::child_or_empty(std::string_view key) const {
+  if (!has(key)) return YamlReader(YAML::Node(YAML::NodeType::Map), file_, dotted(key));
+  return child(key);
+}
+
+std::pair<double, double> YamlReader::range_or(std::string_view key, double min, double max,
+                                               std::pair<double, double> fallback) const {
+  if (!has(key)) return fallback;
+  const YAML::Node v = node_[std::string(key)];
+  const std::string expected =
+      "a number or a range [lo, hi] within [" + number_text(min) + ", " + number_text(max) + "]";
+  double lo = 0, hi = 0;
+  if (v.IsScalar() && YAML::convert<double>::decode(v, lo) && std::isfinite(lo)) {
+    hi = lo;
+  } else if (v.IsSequence() && v.size() == 2 && v[0].IsScalar() && v[1].IsScalar() &&
+             YAML::convert<double>::decode(v[0], lo) && YAML::convert<double>::decode(v[1], hi) &&
+             std::isfinite(lo) && std::isfinite(hi)) {
+  } else {
+    fail(key, expected, describe_yaml_node(v));
+  }
+  if (lo < min || hi > max || lo > hi) {
+    fail(key, expected, "[" + number_text(lo) + ", " + number_text(hi) + "]");
+  }
+  return {lo, hi};
+}
+
 }  // namespace ecosim

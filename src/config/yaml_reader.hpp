@@ -35,6 +35,12 @@ class YamlReader {
   // A string naming a file; relative paths are taken relative to the YAML file's directory.
   std::filesystem::path file_path(std::string_view key) const;
   YamlReader child(std::string_view key) const;  // a required nested map
+  // A nested map if present, else an empty map (so that a whole section may be left out).
+  YamlReader child_or_empty(std::string_view key) const;
+  // A range [lo, hi] written as a sequence of two numbers, or one number meaning [x, x]; each end
+  // within [min, max] and lo <= hi.
+  std::pair<double, double> range_or(std::string_view key, double min, double max,
+                                     std::pair<double, double> fallback) const;
 
   // "file:line:col: dotted.key" for this node (or one of its keys), for messages of the caller.
   std::string where(std::string_view key = {}) const;

@@ -5,11 +5,14 @@
 namespace ecosim {
 namespace {
 
-// Version 1: runs, the files they read, drive-cycle results and powertrain traces.
+// Version 1: runs and the files they read; drive-cycle results and traces; co-simulation
+// episodes, their per-step vehicle and ego traces, and collisions.
 constexpr const char* kSchemaV1 = R"sql(
 CREATE TABLE runs (
   run_id         INTEGER PRIMARY KEY,
-  kind           TEXT NOT NULL,   -- 'cycle'
+  kind           TEXT NOT NULL,   -- 'cycle' or 'run'
+  run_key        TEXT,            -- 'run': the resolved configuration without episodes and out;
+                                  -- a rerun with the same key continues this run
   command_line   TEXT NOT NULL,
   config_text    TEXT NOT NULL,   -- the resolved configuration (for 'cycle': the vehicle YAML)
   ecosim_version TEXT NOT NULL,
@@ -17,8 +20,9 @@ CREATE TABLE runs (
   sumo_version   TEXT,            -- NULL for runs without SUMO
   seed           INTEGER,         -- NULL for runs without randomness
   started_at     TEXT NOT NULL,   -- ISO 8601 UTC
-  finished_at    TEXT NOT NULL
+  finished_at    TEXT             -- NULL while the run is in progress or was interrupted
 );
+CREATE INDEX runs_by_key ON runs (kind, run_key);
 CREATE TABLE run_files (
   run_id  INTEGER NOT NULL REFERENCES runs(run_id) ON DELETE CASCADE,
   role    TEXT NOT NULL,          -- 'vehicle', 'map:motor.efficiency_map', 'cycle', ...
@@ -63,6 +67,66 @@ CREATE TABLE powertrain_steps (
   energy_j        REAL NOT NULL,
   distance_m      REAL NOT NULL,
   PRIMARY KEY (run_id, step)
+) WITHOUT ROWID;
+CREATE TABLE episodes (
+  run_id     INTEGER NOT NULL REFERENCES runs(run_id) ON DELETE CASCADE,
+  episode    INTEGER NOT NULL,    -- k: all its randomness comes from (run seed, k)
+  run_seed   INTEGER NOT NULL,
+  policy     TEXT NOT NULL,       -- the ego's policy
+  traffic    TEXT NOT NULL,       -- mix and level policies, e.g. 'mix 0.15/0.55/0.3; level0/level0/level0'
+  cars       INTEGER NOT NULL,    -- n_c
+  cars_level0 INTEGER NOT NULL, cars_level1 INTEGER NOT NULL, cars_level2 INTEGER NOT NULL,
+  steps      INTEGER NOT NULL,    -- decisions taken (fewer after an ego collision)
+  soc_start_pct REAL NOT NULL, soc_end_pct REAL NOT NULL,
+  distance_m REAL NOT NULL, energy_j REAL NOT NULL,
+  mpge       REAL,                -- NULL when E_batt <= 0
+  mean_speed_mps REAL NOT NULL,
+  ego_lane_changes INTEGER NOT NULL, lane_changes_total INTEGER NOT NULL,
+  collision_step INTEGER, collision_time_s REAL, collision_kind TEXT,  -- the ego's, NULL if none
+  collisions INTEGER NOT NULL,           -- all vehicles, by ecosim's geometric rule
+  sumo_only_collisions INTEGER NOT NULL, -- reported by SUMO but not by the geometric rule
+  diag_steps INTEGER NOT NULL, diag_motor_torque_saturated INTEGER NOT NULL,
+  diag_brake_torque_saturated INTEGER NOT NULL, diag_regen_torque_limited INTEGER NOT NULL,
+  diag_off_map_motor_envelope INTEGER NOT NULL, diag_off_map_efficiency INTEGER NOT NULL,
+  diag_off_map_regen_fraction INTEGER NOT NULL, diag_off_map_ocv INTEGER NOT NULL,
+  reward_c REAL NOT NULL, reward_v REAL NOT NULL, reward_h REAL NOT NULL, reward_u REAL NOT NULL,
+  reward_e REAL NOT NULL, reward_r1 REAL NOT NULL, reward_r2 REAL NOT NULL, reward_r REAL NOT NULL,
+  steps_recorded INTEGER NOT NULL,       -- 1 if vehicle_steps and ego_steps hold this episode
+  PRIMARY KEY (run_id, episode)
+) WITHOUT ROWID;
+CREATE TABLE vehicle_steps (
+  run_id  INTEGER NOT NULL, episode INTEGER NOT NULL,
+  step    INTEGER NOT NULL,       -- 0 = start, k = after the k-th decision (time k s)
+  vehicle INTEGER NOT NULL,       -- 0 = ego ('ego' in SUMO), i = car i - 1 ('car<i-1>')
+  level   INTEGER NOT NULL,       -- -1 ego, else 0, 1, 2
+  x REAL NOT NULL, y REAL NOT NULL, angle REAL NOT NULL,  -- SUMO position (m) and angle (deg)
+  edge TEXT NOT NULL, lane INTEGER NOT NULL,
+  ring_pos_m REAL NOT NULL, speed_mps REAL NOT NULL,
+  action  INTEGER,                -- 0..6 (maintain .. move right) that led here; NULL at step 0
+  PRIMARY KEY (run_id, episode, step, vehicle),
+  FOREIGN KEY (run_id, episode) REFERENCES episodes(run_id, episode) ON DELETE CASCADE
+) WITHOUT ROWID;
+CREATE TABLE ego_steps (
+  run_id INTEGER NOT NULL, episode INTEGER NOT NULL, step INTEGER NOT NULL,  -- 1..steps
+  action INTEGER NOT NULL, speed_mps REAL NOT NULL,
+  mg_speed_radps REAL NOT NULL, wheel_torque_nm REAL NOT NULL, mg_torque_nm REAL NOT NULL,
+  friction_brake_torque_nm REAL NOT NULL, mg_power_w REAL NOT NULL,
+  battery_current_a REAL NOT NULL, battery_power_w REAL NOT NULL,
+  soc_pct REAL NOT NULL, energy_j REAL NOT NULL, distance_m REAL NOT NULL,
+  reward_c REAL NOT NULL, reward_v REAL NOT NULL, reward_h REAL NOT NULL, reward_u REAL NOT NULL,
+  reward_e REAL NOT NULL, reward_r1 REAL NOT NULL, reward_r2 REAL NOT NULL, reward_r REAL NOT NULL,
+  PRIMARY KEY (run_id, episode, step),
+  FOREIGN KEY (run_id, episode) REFERENCES episodes(run_id, episode) ON DELETE CASCADE
+) WITHOUT ROWID;
+CREATE TABLE collisions (
+  run_id INTEGER NOT NULL, episode INTEGER NOT NULL, step INTEGER NOT NULL,
+  time_s REAL NOT NULL,
+  vehicle_a INTEGER NOT NULL, vehicle_b INTEGER NOT NULL,  -- a < b; 0 is the ego
+  kind TEXT NOT NULL,             -- rear_end, merge, lane_swap, pass_through
+  lane INTEGER NOT NULL,
+  sumo_reported INTEGER NOT NULL, -- 1 if SUMO reported the pair in the same step
+  PRIMARY KEY (run_id, episode, step, vehicle_a, vehicle_b),
+  FOREIGN KEY (run_id, episode) REFERENCES episodes(run_id, episode) ON DELETE CASCADE
 ) WITHOUT ROWID;
 )sql";
 

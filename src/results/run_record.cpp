@@ -7,8 +7,8 @@ namespace ecosim {
 std::int64_t insert_run(SqliteDb& db, const RunRecord& run) {
   SqliteStatement ins(db,
                       "INSERT INTO runs (kind, command_line, config_text, ecosim_version, "
-                      "git_revision, sumo_version, seed, started_at, finished_at) "
-                      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
+                      "git_revision, sumo_version, seed, started_at, finished_at, run_key) "
+                      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)");
   ins.bind(1, run.kind).bind(2, run.command_line).bind(3, run.config_text);
   ins.bind(4, version()).bind(5, git_revision());
   if (run.sumo_version)
@@ -19,7 +19,15 @@ std::int64_t insert_run(SqliteDb& db, const RunRecord& run) {
     ins.bind(7, *run.seed);
   else
     ins.bind_null(7);
-  ins.bind(8, run.started_at).bind(9, run.finished_at);
+  ins.bind(8, run.started_at);
+  if (run.finished_at)
+    ins.bind(9, std::string_view(*run.finished_at));
+  else
+    ins.bind_null(9);
+  if (run.run_key)
+    ins.bind(10, std::string_view(*run.run_key));
+  else
+    ins.bind_null(10);
   ins.run();
   const std::int64_t id = db.last_insert_rowid();
   SqliteStatement file(

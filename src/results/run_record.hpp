@@ -12,12 +12,13 @@ namespace ecosim {
 
 struct RunRecord {
   std::string kind;
+  std::optional<std::string> run_key;
   std::string command_line;
   std::string config_text;
   std::optional<std::string> sumo_version;
   std::optional<std::int64_t> seed;
   std::string started_at;
-  std::string finished_at;
+  std::optional<std::string> finished_at;
   std::vector<InputFile> files;
 };
 

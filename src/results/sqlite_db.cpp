@@ -83,6 +83,12 @@ SqliteStatement& SqliteStatement::bind(int i, std::string_view v) {
 SqliteStatement& SqliteStatement::bind(int i, std::optional<double> v) {
   return v ? bind(i, *v) : bind_null(i);
 }
+SqliteStatement& SqliteStatement::bind(int i, const std::optional<std::int64_t>& v) {
+  return v ? bind(i, *v) : bind_null(i);
+}
+SqliteStatement& SqliteStatement::bind(int i, const std::optional<std::string>& v) {
+  return v ? bind(i, std::string_view(*v)) : bind_null(i);
+}
 SqliteStatement& SqliteStatement::bind_null(int i) {
   if (sqlite3_bind_null(stmt_, i) != SQLITE_OK) db_.fail("bind failed");
   return *this;

@@ -46,8 +46,32 @@ class SqliteStatement {
   SqliteStatement& bind(int i, std::int64_t v);
   SqliteStatement& bind(int i, int v) { return bind(i, static_cast<std::int64_t>(v)); }
   SqliteStatement& bind(int i, std::string_view v);
+  SqliteStatement& bind(int i, const std::string& v) { return bind(i, std::string_view(v)); }
+  SqliteStatement& bind(int i, const char* v) { return bind(i, std::string_view(v)); }
   SqliteStatement& bind(int i, std::optional<double> v);
+  SqliteStatement& bind(int i, const std::optional<std::int64_t>& v);
+  SqliteStatement& bind(int i, const std::optional<std::string>& v);
   SqliteStatement& bind_null(int i);
+
+  // Binds parameters 1, 2, 3, ... in order: `auto b = stmt.binder(); b << x << y;`.
+  class Binder {
+   public:
+    explicit Binder(SqliteStatement& s) : s_(s) {}
+    template <typename T>
+    Binder& operator<<(const T& v) {
+      s_.bind(next_++, v);
+      return *this;
+    }
+    Binder& null() {
+      s_.bind_null(next_++);
+      return *this;
+    }
+
+   private:
+    SqliteStatement& s_;
+    int next_ = 1;
+  };
+  Binder binder() { return Binder(*this); }
 
   bool step();  // true while a row is available
   void run() {

@@ -1,0 +1,34 @@
+#pragma once
+// The five neighbours a driver observes (spec section 3): the nearest vehicle in front in its own
+// lane, and the nearest in front of / behind it in each adjacent lane. "In front" in an adjacent
+// lane means a centre ahead of or level with the driver's centre; "behind" strictly behind.
+#include <array>
+#include <vector>
+
+#include "traffic/traffic.hpp"
+
+namespace ecosim {
+
+enum class Neighbour { Front = 0, FrontLeft, FrontRight, RearLeft, RearRight };
+inline constexpr int kNeighbourCount = 5;
+
+struct NeighbourInfo {
+  bool present = false;  // a vehicle within the horizon in an existing lane
+  double gap_m = 0;      // bumper to bumper along the ring; negative when the two overlap
+  double rate_mps = 0;   // d gap / dt from the two speeds
+};
+
+struct NeighbourScan {
+  std::array<NeighbourInfo, kNeighbourCount> n;
+  bool left_overlap = false;  // a car in the left lane overlaps longitudinally (parallel)
+  bool right_overlap = false;
+  const NeighbourInfo& operator[](Neighbour k) const { return n[static_cast<std::size_t>(k)]; }
+};
+
+// Neighbours of vehicle `self` among `states`, considering only those with active[j] true.
+// Vehicles farther than horizon_m (bumper to bumper) are not present. O(number of vehicles).
+NeighbourScan scan_neighbours(const std::vector<VehicleState>& states,
+                              const std::vector<char>& active, int self, const RingRoad& road,
+                              double vehicle_length_m, double horizon_m);
+
+}  // namespace ecosim

@@ -1,0 +1,29 @@
+#include "experiment/policy_factory.hpp"
+
+#include "policy/level0_policy.hpp"
+#include "util/errors.hpp"
+
+namespace ecosim {
+
+std::shared_ptr<const Policy> make_policy(const std::string& spec, int observations,
+                                          const std::string& where) {
+  if (spec == "level0") return std::make_shared<Level0Policy>(observations);
+  if (spec == "random") return std::make_shared<UniformRandomPolicy>();
+  if (spec.rfind("constant:", 0) == 0) {
+    const std::string name = spec.substr(9);
+    for (int a = 0; a < kActionCount; ++a) {
+      if (action_name(static_cast<Action>(a)) == name) {
+        return std::make_shared<ConstantPolicy>(static_cast<Action>(a));
+      }
+    }
+    throw InputError(where +
+                     ": expected constant:<action> with an action among maintain, "
+                     "accelerate, decelerate, hard_accelerate, hard_decelerate, move_left, "
+                     "move_right, found '" +
+                     spec + "'");
+  }
+  throw InputError(where + ": expected a policy: level0, random or constant:<action>, found '" +
+                   spec + "'");
+}
+
+}  // namespace ecosim

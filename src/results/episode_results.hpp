@@ -1,0 +1,25 @@
+#pragma once
+// Writing co-simulation runs: a run row that a rerun of the same configuration finds again, and
+// each episode (summary, step traces, collisions) in a transaction of its own, so that an
+// interrupted run leaves whole episodes only and a rerun adds just the missing ones.
+#include <cstdint>
+#include <set>
+
+#include "experiment/episode_runner.hpp"
+#include "results/run_record.hpp"
+
+namespace ecosim {
+
+struct RunHandle {
+  std::int64_t run_id = 0;
+  bool resumed = false;         // the run existed already
+  std::set<int> episodes_done;  // episodes already stored
+};
+
+// Finds the run of this kind with this run_key, or inserts it (with its files); one transaction.
+RunHandle open_run(SqliteDb& db, const RunRecord& run);
+void write_episode(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& config,
+                   const EpisodeResult& e, bool steps_recorded);
+void finish_run(SqliteDb& db, std::int64_t run_id, const std::string& finished_at);
+
+}  // namespace ecosim

@@ -1,0 +1,243 @@
+#include "sumo/sumo_traffic.hpp"
+
+#include <libsumo/libsumo.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "traffic/ring_check.hpp"
+#include "util/errors.hpp"
+#include "util/number_text.hpp"
+
+namespace ecosim {
+namespace {
+
+bool g_running = false;  // libsumo: one simulation per process
+
+// Laps a route covers: 200 s at 27.22 m/s is 5.4 km; far more than any episode drives.
+constexpr int kRouteLaps = 40;
+
+[[noreturn]] void sumo_failed(const std::string& what, const std::exception& e) {
+  throw Error("SUMO: " + what + ": " + e.what());
+}
+
+}  // namespace
+
+std::vector<std::string> sumo_command_line(const std::string& binary, const SumoOptions& o) {
+  return {binary,
+          "-c",
+          o.sumocfg.string(),
+          "--step-length",
+          "1",
+          "--step-method.ballistic",
+          "true",
+          "--collision.action",
+          "warn",
+          "--collision.mingap-factor",
+          "0",
+          "--collision.check-junctions",
+          "true",
+          "--time-to-teleport",
+          "-1",
+          "--lanechange.duration",
+          "0",
+          "--emergencydecel.warning-threshold",
+          "1000",
+          "--no-step-log",
+          "true",
+          "--no-warnings",
+          "true",
+          "--duration-log.disable",
+          "true",
+          "--seed",
+          std::to_string(o.seed % 2147483647u)};
+}
+
+std::string SumoTraffic::version() {
+  // The Debian 1.15 build reports its version without a running simulation.
+  return "SUMO " + std::string(libsumo::Simulation::getVersion().second).substr(0, 64);
+}
+
+SumoTraffic::SumoTraffic(const SumoOptions& options) : options_(options) {
+  if (g_running) throw Error("SUMO: libsumo runs one simulation per process, and one is running");
+  if (!std::filesystem::exists(options.sumocfg)) {
+    throw InputError(options.sumocfg.string() + ": no such SUMO configuration file");
+  }
+  try {
+    libsumo::Simulation::start(sumo_command_line("sumo", options));
+  } catch (const std::exception& e) {
+    throw InputError(options.sumocfg.string() + ": SUMO could not load the scenario: " + e.what());
+  }
+  g_running = true;
+  try {
+    std::vector<EdgeDescription> edges;
+    for (const auto& id : libsumo::Edge::getIDList()) {
+      if (!id.empty() && id[0] == ':') continue;  // junction-internal
+      EdgeDescription e{id, {}, {}};
+      const int n = libsumo::Edge::getLaneNumber(id);
+      for (int l = 0; l < n; ++l) {
+        const std::string lane = id + "_" + std::to_string(l);
+        e.lane_lengths_m.push_back(libsumo::Lane::getLength(lane));
+        std::vector<std::string> to;
+        for (const auto& link : libsumo::Lane::getLinks(lane)) to.push_back(link.approachedLane);
+        e.lane_links.push_back(std::move(to));
+      }
+      edges.push_back(std::move(e));
+    }
+    road_ = check_ring(edges, options.lanes, options.sumocfg.string());
+    const auto types = libsumo::VehicleType::getIDList();
+    for (const auto& t : {options.car_type, options.ego_type}) {
+      if (std::find(types.begin(), types.end(), t) == types.end()) {
+        throw InputError(options.sumocfg.string() + ": expected a vehicle type '" + t +
+                         "' in the route files, found none");
+      }
+    }
+    length_ = libsumo::VehicleType::getLength(options.car_type);
+    const double ego_length = libsumo::VehicleType::getLength(options.ego_type);
+    if (std::abs(ego_length - length_) > 1e-9) {
+      throw InputError(options.sumocfg.string() + ": expected vehicle types '" + options.car_type +
+                       "' and '" + options.ego_type + "' of equal length, found " +
+                       number_text(length_) + " m and " + number_text(ego_length) + " m");
+    }
+    // Routes that start on each edge and go round the ring.
+    const std::size_t m = road_.edges.size();
+    for (std::size_t e = 0; e < m; ++e) {
+      std::vector<std::string> edges_in_order;
+      for (std::size_t k = 0; k < m * kRouteLaps; ++k)
+        edges_in_order.push_back(road_.edges[(e + k) % m]);
+      routes_.push_back("ecosim_from_" + road_.edges[e]);
+      libsumo::Route::add(routes_.back(), edges_in_order);
+    }
+  } catch (...) {
+    libsumo::Simulation::close();
+    g_running = false;
+    throw;
+  }
+}
+
+SumoTraffic::~SumoTraffic() {
+  try {
+    libsumo::Simulation::close();
+  } catch (...) {  // nothing to do while shutting down
+  }
+  g_running = false;
+}
+
+void SumoTraffic::reset(const std::vector<Placement>& vehicles) {
+  try {
+    for (const auto& id : libsumo::Vehicle::getIDList()) libsumo::Vehicle::remove(id);
+    for (const auto& id : libsumo::Simulation::getPendingVehicles()) libsumo::Vehicle::remove(id);
+    ids_.clear();
+    last_lane_.clear();
+    int car = 0;
+    for (const auto& p : vehicles) {
+      ids_.push_back(p.ego ? std::string("ego") : "car" + std::to_string(car++));
+      const auto [edge, pos] = road_.locate(p.s);
+      // Inserted at rest (insertion checks would delay a fast car; SUMO probe), then given its
+      // speed at once with setPreviousSpeed.
+      libsumo::Vehicle::add(ids_.back(), routes_[edge],
+                            p.ego ? options_.ego_type : options_.car_type, "now",
+                            std::to_string(p.lane), number_text(pos), "0");
+      last_lane_.push_back(p.lane);
+    }
+    libsumo::Simulation::step();
+    const auto pending = libsumo::Simulation::getPendingVehicles();
+    if (!pending.empty()) {
+      throw Error("SUMO: " + std::to_string(pending.size()) +
+                  " vehicles could not be inserted (first: '" + pending.front() +
+                  "'); are they closer than length + minGap?");
+    }
+    for (std::size_t i = 0; i < vehicles.size(); ++i) {
+      const std::string& id = ids_[i];
+      libsumo::Vehicle::setSpeedMode(id, 0);
+      libsumo::Vehicle::setLaneChangeMode(id, 0);
+      libsumo::Vehicle::setPreviousSpeed(id, vehicles[i].speed);
+      libsumo::Vehicle::setSpeed(id, vehicles[i].speed);
+    }
+  } catch (const libsumo::TraCIException& e) {
+    sumo_failed("episode reset", e);
+  }
+}
+
+double SumoTraffic::edge_offset(const std::string& edge) const {
+  for (std::size_t e = 0; e < road_.edges.size(); ++e) {
+    if (road_.edges[e] == edge) return road_.edge_offset_m[e];
+  }
+  throw Error("SUMO: a vehicle is on edge '" + edge + "', which is not part of the ring");
+}
+
+VehicleState SumoTraffic::state(int vehicle) {
+  const std::string& id = vehicle_id(vehicle);
+  try {
+    VehicleState s;
+    s.s = wrap_ring(
+        edge_offset(libsumo::Vehicle::getRoadID(id)) + libsumo::Vehicle::getLanePosition(id),
+        road_.circumference_m);
+    s.lane = libsumo::Vehicle::getLaneIndex(id);
+    s.speed = libsumo::Vehicle::getSpeed(id);
+    last_lane_[static_cast<std::size_t>(vehicle)] = s.lane;
+    return s;
+  } catch (const libsumo::TraCIException& e) {
+    sumo_failed("reading vehicle '" + id + "'", e);
+  }
+}
+
+VehiclePose SumoTraffic::pose(int vehicle) {
+  const std::string& id = vehicle_id(vehicle);
+  try {
+    const auto p = libsumo::Vehicle::getPosition(id);
+    return {p.x, p.y, libsumo::Vehicle::getAngle(id), libsumo::Vehicle::getRoadID(id)};
+  } catch (const libsumo::TraCIException& e) {
+    sumo_failed("reading vehicle '" + id + "'", e);
+  }
+}
+
+void SumoTraffic::command(int vehicle, double speed, int lane) {
+  const std::string& id = vehicle_id(vehicle);
+  // SUMO silently ignores or misreads an out-of-range lane index (probe): never send one.
+  if (lane < 0 || lane >= road_.lanes) {
+    throw Error("SUMO: lane " + std::to_string(lane) + " does not exist for vehicle '" + id + "'");
+  }
+  try {
+    libsumo::Vehicle::setSpeed(id, speed);
+    if (lane != last_lane_[static_cast<std::size_t>(vehicle)]) {
+      libsumo::Vehicle::changeLane(id, lane, 1.0);  // lands within the step (probe)
+    }
+  } catch (const libsumo::TraCIException& e) {
+    sumo_failed("commanding vehicle '" + id + "'", e);
+  }
+}
+
+void SumoTraffic::step() {
+  try {
+    libsumo::Simulation::step();
+  } catch (const libsumo::TraCIException& e) {
+    sumo_failed("step", e);
+  }
+}
+
+void SumoTraffic::remove(int vehicle) {
+  try {
+    libsumo::Vehicle::remove(vehicle_id(vehicle));
+  } catch (const libsumo::TraCIException& e) {
+    sumo_failed("removing vehicle '" + vehicle_id(vehicle) + "'", e);
+  }
+}
+
+int SumoTraffic::index_of(const std::string& id) const {
+  for (std::size_t i = 0; i < ids_.size(); ++i) {
+    if (ids_[i] == id) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::vector<std::pair<int, int>> SumoTraffic::reported_collisions() {
+  std::vector<std::pair<int, int>> out;
+  for (const auto& c : libsumo::Simulation::getCollisions()) {
+    const int a = index_of(c.collider), b = index_of(c.victim);
+    if (a >= 0 && b >= 0) out.emplace_back(a, b);
+  }
+  return out;
+}
+
+}  // namespace ecosim

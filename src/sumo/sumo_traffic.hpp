@@ -1,0 +1,61 @@
+#pragma once
+// The Traffic interface over SUMO, in-process through libsumo. libsumo holds one simulation per
+// process, so at most one SumoTraffic exists at a time.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "traffic/traffic.hpp"
+
+namespace ecosim {
+
+struct SumoOptions {
+  std::filesystem::path sumocfg;
+  std::uint64_t seed = 0;  // SUMO's --seed; fully commanded runs do not depend on it
+  std::string car_type = "car";
+  std::string ego_type = "ego";
+  int lanes = 3;
+};
+
+// The options ecosim always passes, after the user's .sumocfg (spec section 1, SUMO probe):
+// 1 s ballistic steps, physical-overlap collisions reported but not acted on, no teleports.
+std::vector<std::string> sumo_command_line(const std::string& binary, const SumoOptions& o);
+
+class SumoTraffic final : public Traffic {
+ public:
+  // Starts SUMO and checks the scenario: one closed ring of `lanes` lanes, the two vehicle types.
+  // Throws InputError for a bad scenario, Error if SUMO cannot start.
+  explicit SumoTraffic(const SumoOptions& options);
+  ~SumoTraffic() override;
+  SumoTraffic(const SumoTraffic&) = delete;
+
+  static std::string version();  // e.g. "SUMO 1.15.0"
+
+  const RingRoad& road() const override { return road_; }
+  double vehicle_length_m() const override { return length_; }
+  void reset(const std::vector<Placement>& vehicles) override;
+  VehicleState state(int vehicle) override;
+  VehiclePose pose(int vehicle) override;
+  void command(int vehicle, double speed, int lane) override;
+  void step() override;
+  void remove(int vehicle) override;
+  std::vector<std::pair<int, int>> reported_collisions() override;
+
+  const std::string& vehicle_id(int vehicle) const {
+    return ids_[static_cast<std::size_t>(vehicle)];
+  }
+
+ private:
+  double edge_offset(const std::string& edge) const;
+  int index_of(const std::string& id) const;
+
+  SumoOptions options_;
+  RingRoad road_;
+  double length_ = 0;
+  std::vector<std::string> routes_;  // per edge: a route starting there and going round
+  std::vector<std::string> ids_;
+  std::vector<int> last_lane_;
+};
+
+}  // namespace ecosim

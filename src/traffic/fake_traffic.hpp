@@ -1,0 +1,47 @@
+#pragma once
+// In-memory traffic for unit tests: exact ballistic kinematics (s += (v_old + v_new) / 2 dt),
+// lane changes that land within the step, no collision reports. Tests set states directly.
+#include "traffic/traffic.hpp"
+
+namespace ecosim {
+
+class FakeTraffic final : public Traffic {
+ public:
+  FakeTraffic(RingRoad road, double vehicle_length_m, double dt_s = 1.0);
+
+  const RingRoad& road() const override { return road_; }
+  double vehicle_length_m() const override { return length_; }
+  void reset(const std::vector<Placement>& vehicles) override;
+  VehicleState state(int vehicle) override;
+  VehiclePose pose(int vehicle) override;
+  void command(int vehicle, double speed, int lane) override;
+  void step() override;
+  void remove(int vehicle) override;
+  std::vector<std::pair<int, int>> reported_collisions() override { return reported_; }
+
+  // Test hooks.
+  void set_state(int vehicle, VehicleState s);
+  void set_reported_collisions(std::vector<std::pair<int, int>> r) { reported_ = std::move(r); }
+  bool present(int vehicle) const;
+  int steps_taken() const { return steps_; }
+
+ private:
+  struct Car {
+    VehicleState now;
+    double cmd_speed;
+    int cmd_lane;
+    bool present;
+  };
+  Car& car(int vehicle);
+  RingRoad road_;
+  double length_;
+  double dt_;
+  std::vector<Car> cars_;
+  std::vector<std::pair<int, int>> reported_;
+  int steps_ = 0;
+};
+
+// A ring of `lanes` lanes and the given circumference made of one edge, for tests.
+RingRoad make_test_ring(double circumference_m, int lanes);
+
+}  // namespace ecosim
