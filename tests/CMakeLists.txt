@@ -4,6 +4,9 @@ include(GoogleTest)
 # One test file per source file, in folders that mirror src/.
 add_executable(ecosim_tests
   support/temp_dir.cpp
+  support/cli_runner.cpp
+  support/db_dump.cpp
+  support/scenario_builder.cpp
   support/unprivileged.cpp
   util/csv_table_test.cpp
   powertrain/lookup_table_test.cpp
@@ -15,11 +18,26 @@ add_executable(ecosim_tests
   config/yaml_reader_test.cpp
   config/vehicle_file_test.cpp
   results/cycle_results_test.cpp
-  cli/cycle_command_test.cpp)
+  cli/cycle_command_test.cpp
+  traffic/ring_check_test.cpp
+  driving/neighbours_test.cpp
+  driving/observation_test.cpp
+  driving/actions_test.cpp
+  driving/collisions_test.cpp
+  driving/reward_test.cpp
+  policy/policy_test.cpp
+  experiment/episode_setup_test.cpp
+  experiment/episode_runner_test.cpp
+  experiment/experiment_config_test.cpp
+  sumo/sumo_traffic_test.cpp
+  cli/run_command_test.cpp)
 target_include_directories(ecosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ecosim_tests PRIVATE ecosim_cli GTest::gtest_main GTest::gmock)
 ecosim_warnings(ecosim_tests)
 # Tests read the shipped data from the source tree.
 gtest_discover_tests(ecosim_tests
-  PROPERTIES ENVIRONMENT "ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data"
+  PROPERTIES ENVIRONMENT "ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data;SUMO_HOME=/usr/share/sumo"
   DISCOVERY_TIMEOUT 60)
+
+# The committed SUMO network must be what its plain-XML sources generate.
+add_test(NAME network_matches_sources COMMAND ${PROJECT_SOURCE_DIR}/tools/check-network.sh)

@@ -148,7 +148,7 @@ std::string resolved_config_yaml(const ExperimentConfig& c) {
     e << YAML::Flow << YAML::BeginSeq << lo << hi << YAML::EndSeq;
   };
   e << YAML::BeginMap;
-  e << YAML::Key << "scenario" << YAML::Value << c.sumocfg.string();
+  if (!c.sumocfg.empty()) e << YAML::Key << "scenario" << YAML::Value << c.sumocfg.string();
   e << YAML::Key << "seed" << YAML::Value << c.seed;
   e << YAML::Key << "episodes" << YAML::Value << c.episodes;
   e << YAML::Key << "episode_steps" << YAML::Value << c.episode_steps;
@@ -169,7 +169,7 @@ std::string resolved_config_yaml(const ExperimentConfig& c) {
   e << YAML::Key << "policy" << YAML::Value << c.ego_policy;
   e << YAML::Key << "soc_start_pct" << YAML::Value;
   range(c.soc_start_min_pct, c.soc_start_max_pct);
-  e << YAML::Key << "vehicle" << YAML::Value << c.vehicle.string();
+  if (!c.vehicle.empty()) e << YAML::Key << "vehicle" << YAML::Value << c.vehicle.string();
   e << YAML::EndMap;
   e << YAML::Key << "initial_state" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "min_gap_m" << YAML::Value << c.initial_min_gap_m;
@@ -206,7 +206,7 @@ std::string resolved_config_yaml(const ExperimentConfig& c) {
   e << YAML::EndMap;
   e << YAML::Key << "record" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "steps" << YAML::Value << (c.record_steps == RecordSteps::All ? "all" : "none");
-  e << YAML::Key << "out" << YAML::Value << c.out.string();
+  if (!c.out.empty()) e << YAML::Key << "out" << YAML::Value << c.out.string();
   e << YAML::EndMap << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }

@@ -36,6 +36,7 @@ SqliteDb SqliteDb::open_read_only(const std::filesystem::path& path) {
   const int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);
   SqliteDb db(raw, path);
   if (rc != SQLITE_OK) db.fail("cannot open the results database");
+  sqlite3_busy_timeout(raw, 30000);  // a writer may hold the lock
   return db;
 }
 

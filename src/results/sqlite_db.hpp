@@ -84,6 +84,7 @@ class SqliteStatement {
   std::int64_t column_int(int i) const { return sqlite3_column_int64(stmt_, i); }
   std::string column_text(int i) const;
   bool column_is_null(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
+  sqlite3_stmt* handle() const { return stmt_; }
 
  private:
   const SqliteDb& db_;

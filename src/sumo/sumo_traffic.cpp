@@ -55,7 +55,7 @@ std::vector<std::string> sumo_command_line(const std::string& binary, const Sumo
 
 std::string SumoTraffic::version() {
   // The Debian 1.15 build reports its version without a running simulation.
-  return "SUMO " + std::string(libsumo::Simulation::getVersion().second).substr(0, 64);
+  return libsumo::Simulation::getVersion().second;  // "SUMO 1.15.0"
 }
 
 SumoTraffic::SumoTraffic(const SumoOptions& options) : options_(options) {

@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "cli/cli_app.hpp"
 #include "results/sqlite_db.hpp"
+#include "support/cli_runner.hpp"
 #include "support/error_matchers.hpp"
 #include "support/temp_dir.hpp"
 #include "support/unprivileged.hpp"
@@ -13,21 +13,8 @@ namespace ecosim {
 namespace {
 using ::testing::HasSubstr;
 
-struct CliResult {
-  int code;
-  std::string out, err;
-};
-
-CliResult run(std::vector<std::string> args) {
-  args.insert(args.begin(), "ecosim");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  testing::internal::CaptureStdout();
-  testing::internal::CaptureStderr();
-  const int code = run_cli(static_cast<int>(argv.size()), argv.data());
-  const std::string out = testing::internal::GetCapturedStdout();
-  return {code, out, testing::internal::GetCapturedStderr()};
-}
+using test::CliResult;
+CliResult run(std::vector<std::string> args) { return test::run_ecosim(std::move(args)); }
 
 TEST(CycleCommand, PrintsResultsForEachShippedCycle) {
   for (const char* name : {"udds", "hwfet", "us06"}) {
@@ -108,10 +95,7 @@ TEST(CycleCommand, ReadOnlyDatabaseFailsBeforeWorkAndKeepsData) {
   ASSERT_EQ(run({"cycle", "hwfet", "--out", db_path}).code, 0);
   chmod(db_path.c_str(), 0444);
   const int code = test::run_unprivileged([&] {
-    std::vector<std::string> args{"ecosim", "cycle", "udds", "--out", db_path};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    return run_cli(static_cast<int>(argv.size()), argv.data());
+    return test::run_ecosim_plain({"cycle", "udds", "--out", db_path});
   });
   EXPECT_EQ(code, 1);
   // The earlier run is still there, and nothing of the refused one.

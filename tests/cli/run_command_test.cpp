@@ -1,0 +1,197 @@
+// `ecosim run` end to end on the shipped scenario with real SUMO, then checks on the database.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "support/cli_runner.hpp"
+#include "support/db_dump.hpp"
+#include "support/error_matchers.hpp"
+#include "support/scenario_builder.hpp"
+#include "support/temp_dir.hpp"
+
+namespace ecosim {
+namespace {
+using test::count_rows;
+using test::dump_table;
+using ::testing::HasSubstr;
+
+std::vector<std::string> run_args(const std::filesystem::path& db, int episodes, int seed = 1) {
+  return {"run",
+          test::shipped_scenario().string(),
+          "--episodes",
+          std::to_string(episodes),
+          "--episode-steps",
+          "40",
+          "--seed",
+          std::to_string(seed),
+          "--out",
+          db.string(),
+          "--quiet"};
+}
+
+std::string all_tables(const std::filesystem::path& db) {
+  return dump_table(db, "episodes", "episode") +
+         dump_table(db, "vehicle_steps", "episode, step, vehicle") +
+         dump_table(db, "ego_steps", "episode, step") +
+         dump_table(db, "collisions", "episode, step, vehicle_a, vehicle_b");
+}
+
+TEST(RunCommand, EndToEndOnTheShippedScenario) {
+  test::TempDir dir;
+  const auto db = dir.path() / "r.db";
+  auto args = run_args(db, 3);
+  args.pop_back();  // with progress and summary
+  const auto r = test::run_ecosim(args);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("collision rate"));
+  EXPECT_THAT(r.out, HasSubstr("results: " + db.string() + " (run 1)"));
+  EXPECT_THAT(r.err, HasSubstr("episodes: 3/3"));
+
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM runs WHERE kind = 'run' AND sumo_version LIKE "
+                       "'SUMO 1.15%' AND seed = 1 AND finished_at IS NOT NULL AND "
+                       "config_text LIKE '%episodes: 3%' AND git_revision <> ''"),
+            1);
+  // The experiment file, the scenario (sumocfg, net, routes), the vehicle and its four maps.
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM run_files"), 1 + 3 + 5);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM episodes"), 3);
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM episodes WHERE cars = 25 AND steps_recorded = 1 "
+                       "AND soc_start_pct BETWEEN 15 AND 90 AND distance_m > 0 AND mpge > 0"),
+            3);
+  // Each episode: every vehicle at the start, the ego at every step it took.
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM vehicle_steps WHERE step = 0"), 3 * 26);
+  EXPECT_EQ(count_rows(db, "SELECT sum(steps) FROM episodes"),
+            count_rows(db, "SELECT count(*) FROM ego_steps"));
+  // Level-0 traffic and ego: nobody changes lane, no speed ever rises.
+  EXPECT_EQ(count_rows(db, "SELECT sum(lane_changes_total) FROM episodes"), 0);
+  EXPECT_EQ(
+      count_rows(db,
+                 "SELECT count(*) FROM vehicle_steps a JOIN vehicle_steps b ON "
+                 "a.run_id = b.run_id AND a.episode = b.episode AND a.vehicle = b.vehicle "
+                 "AND b.step = a.step + 1 WHERE b.speed_mps > a.speed_mps OR b.lane <> a.lane"),
+      0);
+  // The ego's stored trace adds up to the episode summary.
+  EXPECT_EQ(
+      count_rows(db,
+                 "SELECT count(*) FROM episodes e WHERE abs(e.reward_r - (SELECT sum(reward_r) "
+                 "FROM ego_steps s WHERE s.episode = e.episode)) > 1e-6"),
+      0);
+}
+
+TEST(RunCommand, RerunAddsNothingAndMoreEpisodesContinueTheRun) {
+  test::TempDir dir;
+  const auto db = dir.path() / "r.db";
+  ASSERT_EQ(test::run_ecosim(run_args(db, 2)).code, 0);
+  const std::string first = all_tables(db);
+  ASSERT_EQ(test::run_ecosim(run_args(db, 2)).code, 0);
+  EXPECT_EQ(all_tables(db), first);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM runs"), 1);
+  ASSERT_EQ(test::run_ecosim(run_args(db, 3)).code, 0);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM runs"), 1);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM episodes"), 3);
+  // The first two episodes are untouched, and the third equals a fresh three-episode run's.
+  const auto fresh = dir.path() / "fresh.db";
+  ASSERT_EQ(test::run_ecosim(run_args(fresh, 3)).code, 0);
+  EXPECT_EQ(all_tables(db), all_tables(fresh));
+}
+
+TEST(RunCommand, SameSeedGivesIdenticalTablesAndAnotherSeedDiffers) {
+  test::TempDir dir;
+  ASSERT_EQ(test::run_ecosim(run_args(dir.path() / "a.db", 3, 5)).code, 0);
+  ASSERT_EQ(test::run_ecosim(run_args(dir.path() / "b.db", 3, 5)).code, 0);
+  ASSERT_EQ(test::run_ecosim(run_args(dir.path() / "c.db", 3, 6)).code, 0);
+  const auto a = all_tables(dir.path() / "a.db");
+  EXPECT_EQ(a, all_tables(dir.path() / "b.db"));
+  EXPECT_NE(dump_table(dir.path() / "a.db", "vehicle_steps", "episode, step, vehicle"),
+            dump_table(dir.path() / "c.db", "vehicle_steps", "episode, step, vehicle"));
+}
+
+TEST(RunCommand, WorkersAndShardsGiveTheSameTables) {
+  test::TempDir dir;
+  ASSERT_EQ(test::run_ecosim(run_args(dir.path() / "one.db", 5)).code, 0);
+  auto two = run_args(dir.path() / "two.db", 5);
+  two.insert(two.end(), {"--workers", "2"});
+  ASSERT_EQ(test::run_ecosim(two).code, 0);
+  EXPECT_EQ(all_tables(dir.path() / "one.db"), all_tables(dir.path() / "two.db"));
+  // Two "machines" writing shards into one database.
+  for (const char* shard : {"1/2", "0/2"}) {
+    auto a = run_args(dir.path() / "shards.db", 5);
+    a.insert(a.end(), {"--shard", shard});
+    ASSERT_EQ(test::run_ecosim(a).code, 0);
+  }
+  EXPECT_EQ(all_tables(dir.path() / "one.db"), all_tables(dir.path() / "shards.db"));
+}
+
+TEST(RunCommand, AKilledRunLeavesWholeEpisodesAndResumesToTheSameResult) {
+  test::TempDir dir;
+  const auto db = dir.path() / "killed.db";
+  auto args = run_args(db, 40);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) _exit(test::run_ecosim_plain(args));
+  // Kill it without warning once a few episodes are stored.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (std::filesystem::exists(db.string() + "-wal") &&
+        count_rows(db, "SELECT count(*) FROM sqlite_master WHERE name = 'episodes'") == 1 &&
+        count_rows(db, "SELECT count(*) FROM episodes") >= 3) {
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const long long stored = count_rows(db, "SELECT count(*) FROM episodes");
+  ASSERT_GE(stored, 3);
+  // Every stored episode is complete.
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM episodes e WHERE steps <> (SELECT count(*) FROM "
+                       "ego_steps s WHERE s.episode = e.episode) OR cars + 1 <> (SELECT count(*) "
+                       "FROM vehicle_steps v WHERE v.episode = e.episode AND v.step = 0)"),
+            0);
+  ASSERT_EQ(test::run_ecosim(args).code, 0);
+  const auto fresh = dir.path() / "fresh.db";
+  ASSERT_EQ(test::run_ecosim(run_args(fresh, 40)).code, 0);
+  EXPECT_EQ(all_tables(db), all_tables(fresh));
+}
+
+TEST(RunCommand, ANetworkThatIsNotAThreeLaneRingExitsWithTwo) {
+  test::TempDir dir;
+  const auto cfg = test::build_straight_scenario(dir);
+  dir.write("experiment.yaml", "episodes: 1\nrecord: {out: r.db}\n");
+  const auto r = test::run_ecosim({"run", cfg.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("expected one closed ring of 3-lane edges, found lane 'hw_0'"));
+}
+
+TEST(RunCommand, MissingOrBadExperimentConfigurationExitsWithTwo) {
+  test::TempDir dir;
+  const auto cfg = test::build_ring_scenario(dir, 3);
+  auto r = test::run_ecosim({"run", cfg.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("experiment.yaml: no experiment configuration beside"));
+  const auto bad = dir.write("bad.yaml", "episodes: 2\ntraffic:\n  cars: many\n");
+  r = test::run_ecosim({"run", cfg.string(), "--config", bad.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("bad.yaml:3:9: traffic.cars: expected a number or a range"));
+  r = test::run_ecosim({"run", cfg.string(), "--config", bad.string(), "--cars", "x"});
+  EXPECT_EQ(r.code, 2);
+}
+
+TEST(RunCommand, HelpDocumentsEveryOption) {
+  const auto r = test::run_ecosim({"run", "--help"});
+  EXPECT_EQ(r.code, 0);
+  for (const char* o :
+       {"SCENARIO", "--config", "--episodes", "--seed", "--out", "--cars", "--episode-steps",
+        "--record", "--ego-policy", "--workers", "--shard", "--quiet"}) {
+    EXPECT_THAT(r.out, HasSubstr(o));
+  }
+}
+
+}  // namespace
+}  // namespace ecosim

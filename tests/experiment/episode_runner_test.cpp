@@ -1,0 +1,151 @@
+// The controller loop on the in-memory fake traffic.
+#include "experiment/episode_runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "config/vehicle_file.hpp"
+#include "experiment/policy_factory.hpp"
+#include "support/ring_states.hpp"
+
+namespace ecosim {
+namespace {
+
+const BevParams& leaf() {
+  static const VehicleFile v = load_vehicle_file(default_vehicle_path());
+  return v.params;
+}
+
+struct Rig {
+  ExperimentConfig config;
+  FakeTraffic traffic{test::ring3(), test::kCar};
+  EpisodePolicies policies;
+  Rig(const std::string& ego = "level0", const std::string& l1 = "level0") {
+    policies.ego = make_policy(ego, kAvObservations, "ego");
+    policies.level = {make_policy("level0", 11, "l0"), make_policy(l1, 11, "l1"),
+                      make_policy("level0", 11, "l2")};
+  }
+  EpisodeResult run(const EpisodeSpec& spec, bool record = true) {
+    EpisodeRunner runner(traffic, config, leaf(), policies);
+    Rng rng(11);
+    return runner.run(spec, rng, record);
+  }
+  EpisodeResult run_drawn(int k) {
+    Rng rng = Rng::for_stream(config.seed, static_cast<std::uint64_t>(k));
+    const auto spec = draw_episode(config, traffic.road(), test::kCar, k, rng);
+    EpisodeRunner runner(traffic, config, leaf(), policies);
+    return runner.run(spec, rng, true);
+  }
+};
+
+EpisodeSpec hand_spec(std::vector<Placement> p, std::vector<int> levels) {
+  EpisodeSpec e;
+  e.cars = static_cast<int>(p.size()) - 1;
+  e.soc_start_pct = 60;
+  e.placements = std::move(p);
+  e.levels = std::move(levels);
+  return e;
+}
+
+TEST(EpisodeRunner, LevelZeroTrafficNeverChangesLaneOrSpeedsUp) {
+  Rig rig;
+  rig.config.cars_min = rig.config.cars_max = 30;
+  for (int k = 0; k < 5; ++k) {
+    const auto r = rig.run_drawn(k);
+    EXPECT_EQ(r.lane_changes_total, 0);
+    std::map<int, std::pair<double, int>> last;  // vehicle -> (speed, lane)
+    for (const auto& row : r.vehicle_steps) {
+      const auto it = last.find(row.vehicle);
+      if (it != last.end()) {
+        EXPECT_LE(row.speed, it->second.first + 1e-12)
+            << "vehicle " << row.vehicle << " step " << row.step;
+        EXPECT_EQ(row.lane, it->second.second);
+      }
+      last[row.vehicle] = {row.speed, row.lane};
+    }
+  }
+}
+
+TEST(EpisodeRunner, RecordsEveryVehicleAtEveryStepAndTheEgoPowertrain) {
+  Rig rig;
+  rig.config.cars_min = rig.config.cars_max = 10;
+  rig.config.episode_steps = 50;
+  const auto r = rig.run_drawn(0);
+  ASSERT_EQ(r.steps, 50);
+  EXPECT_EQ(r.vehicle_steps.size(), 11u * 51u);
+  ASSERT_EQ(r.ego_steps.size(), 50u);
+  double distance = 0, reward = 0;
+  for (const auto& e : r.ego_steps) {
+    distance = e.powertrain.distance_m;
+    reward += e.reward.total;
+  }
+  EXPECT_DOUBLE_EQ(distance, r.distance_m);
+  EXPECT_NEAR(reward, r.reward_sum.total, 1e-9);
+  EXPECT_GT(r.energy_j, 0);
+  EXPECT_LT(r.soc_end_pct, 60.0 + 40.0);
+  EXPECT_NEAR(r.mean_speed_mps, r.distance_m / 50.0, 1e-12);
+  EXPECT_EQ(r.diagnostics.steps, 50);
+}
+
+TEST(EpisodeRunner, EgoSpeedFollowsTheCommandAndStopsAtTheBound) {
+  Rig rig("constant:hard_accelerate");
+  rig.config.episode_steps = 5;
+  const auto r = rig.run(hand_spec({{true, 1, 0, 20.0}}, {kEgoLevel}));
+  std::vector<double> speeds;
+  for (const auto& e : r.ego_steps) speeds.push_back(e.speed_mps);
+  EXPECT_EQ(speeds, (std::vector<double>{25.0, 27.22, 27.22, 27.22, 27.22}));
+  // At the bound hard acceleration is masked: the ego maintains (action 0).
+  EXPECT_EQ(r.ego_steps[1].action, static_cast<int>(Action::HardAccelerate));
+  EXPECT_EQ(r.ego_steps[2].action, static_cast<int>(Action::Maintain));
+  // Ballistic distance: (20 + 25) / 2 + (25 + 27.22) / 2 + 3 * 27.22.
+  EXPECT_NEAR(r.distance_m, 22.5 + 26.11 + 3 * 27.22, 1e-9);
+}
+
+TEST(EpisodeRunner, EgoCollisionEndsTheEpisode) {
+  Rig rig("constant:hard_accelerate");
+  // The ego at 25 m/s, 20 m behind a level-0 car at the lower bound that cannot slow further.
+  const auto r = rig.run(hand_spec({{true, 1, 100, 25.0}, {false, 1, 126, 17.22}}, {kEgoLevel, 0}));
+  ASSERT_TRUE(r.ego_collision_step.has_value());
+  EXPECT_EQ(r.steps, *r.ego_collision_step);
+  EXPECT_LT(r.steps, 200);
+  EXPECT_EQ(*r.ego_collision_kind, CollisionKind::RearEnd);
+  EXPECT_EQ(r.reward_sum.c, -1.0);
+  ASSERT_EQ(r.collision_rows.size(), 1u);
+  EXPECT_EQ(r.collision_rows[0].a, 0);
+}
+
+TEST(EpisodeRunner, OtherCollidingCarsAreRemovedAndTheEpisodeGoesOn) {
+  Rig rig("level0", "constant:hard_accelerate");
+  rig.config.episode_steps = 30;
+  const auto r = rig.run(hand_spec({{true, 0, 400, 20.0},
+                                    {false, 1, 100, 25.0},    // level 1: hard accelerates
+                                    {false, 1, 126, 17.22}},  // level 0 at the lower bound
+                                   {kEgoLevel, 1, 0}));
+  EXPECT_FALSE(r.ego_collision_step.has_value());
+  EXPECT_EQ(r.steps, 30);
+  ASSERT_EQ(r.collision_rows.size(), 1u);
+  EXPECT_EQ(r.collision_rows[0].kind, CollisionKind::RearEnd);
+  EXPECT_FALSE(rig.traffic.present(1));
+  EXPECT_FALSE(rig.traffic.present(2));
+  EXPECT_TRUE(rig.traffic.present(0));
+  // Only the ego is recorded after the collision step.
+  const int after = r.collision_rows[0].step + 1;
+  for (const auto& row : r.vehicle_steps) {
+    if (row.step >= after) {
+      EXPECT_EQ(row.vehicle, 0);
+    }
+  }
+}
+
+TEST(EpisodeRunner, LaneChangesAreCountedForTheEgo) {
+  Rig rig("constant:move_left");
+  rig.config.episode_steps = 4;
+  const auto r = rig.run(hand_spec({{true, 0, 0, 20.0}}, {kEgoLevel}));
+  EXPECT_EQ(r.ego_lane_changes, 2);  // 0 -> 1 -> 2, then the left lane masks the move
+  EXPECT_EQ(r.ego_steps[1].reward.u, -3);
+  EXPECT_EQ(r.ego_steps[2].reward.u, 0);
+}
+
+}  // namespace
+}  // namespace ecosim

@@ -1,0 +1,158 @@
+// Integration tests on real SUMO (libsumo in-process): kinematics under our commands, lane
+// changes, the four collision kinds against SUMO's own report, and scenario checks.
+#include "sumo/sumo_traffic.hpp"
+
+#include "driving/collisions.hpp"
+#include "support/error_matchers.hpp"
+#include "support/scenario_builder.hpp"
+#include "util/errors.hpp"
+
+namespace ecosim {
+namespace {
+using ::testing::HasSubstr;
+
+SumoOptions shipped() { return {test::shipped_scenario(), 1}; }
+
+TEST(SumoTraffic, OpensTheShippedRing) {
+  SumoTraffic t(shipped());
+  EXPECT_DOUBLE_EQ(t.road().circumference_m, 500.0);
+  EXPECT_EQ(t.road().lanes, 3);
+  EXPECT_EQ(t.road().edges.size(), 4u);
+  EXPECT_DOUBLE_EQ(t.vehicle_length_m(), 6.0);
+  EXPECT_THAT(SumoTraffic::version(), HasSubstr("1.15"));
+}
+
+TEST(SumoTraffic, InsertsWhereAndAsFastAsAsked) {
+  SumoTraffic t(shipped());
+  t.reset({{true, 2, 10.0, 22.0}, {false, 0, 130.0, 18.5}, {false, 1, 499.0, 25.0}});
+  const auto a = t.state(0), b = t.state(1), c = t.state(2);
+  EXPECT_NEAR(a.s, 10.0, 1e-9);
+  EXPECT_EQ(a.lane, 2);
+  EXPECT_DOUBLE_EQ(a.speed, 22.0);
+  EXPECT_NEAR(b.s, 130.0, 1e-9);
+  EXPECT_NEAR(c.s, 499.0, 1e-9);
+  EXPECT_EQ(t.pose(1).edge, "e1");
+}
+
+TEST(SumoTraffic, SetSpeedReachesTheCommandedSpeedWithBallisticMotion) {
+  SumoTraffic t(shipped());
+  t.reset({{true, 1, 100.0, 20.0}});
+  double s = 100.0, v = 20.0;
+  for (double cmd : {22.5, 27.22, 17.22, 17.22, 19.72, 24.72}) {
+    t.command(0, cmd, 1);
+    t.step();
+    const auto st = t.state(0);
+    s = wrap_ring(s + 0.5 * (v + cmd), 500.0);
+    v = cmd;
+    EXPECT_DOUBLE_EQ(st.speed, cmd);
+    EXPECT_NEAR(st.s, s, 1e-6);
+  }
+}
+
+TEST(SumoTraffic, LaneChangeLandsWithinTheStepAcrossEdges) {
+  SumoTraffic t(shipped());
+  t.reset({{true, 0, 120.0, 20.0}});  // crosses from e0 to e1 during the next step
+  t.command(0, 20.0, 1);
+  t.step();
+  EXPECT_EQ(t.state(0).lane, 1);
+  t.command(0, 20.0, 2);
+  t.step();
+  EXPECT_EQ(t.state(0).lane, 2);
+  t.command(0, 20.0, 2);
+  t.step();
+  EXPECT_EQ(t.state(0).lane, 2);               // stays
+  EXPECT_THROW(t.command(0, 20.0, 3), Error);  // never sent to SUMO
+}
+
+// Runs one step of commands and returns our detection and SUMO's report.
+struct StepOutcome {
+  std::vector<Collision> ours;
+  std::vector<std::pair<int, int>> sumo;
+};
+StepOutcome one_step(SumoTraffic& t, const std::vector<Placement>& p,
+                     const std::vector<std::pair<double, int>>& commands) {
+  t.reset(p);
+  std::vector<VehicleState> before, after;
+  for (std::size_t i = 0; i < p.size(); ++i) before.push_back(t.state(static_cast<int>(i)));
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    t.command(static_cast<int>(i), commands[i].first, commands[i].second);
+  }
+  t.step();
+  for (std::size_t i = 0; i < p.size(); ++i) after.push_back(t.state(static_cast<int>(i)));
+  return {detect_collisions(before, after, std::vector<char>(p.size(), 1), t.road(),
+                            t.vehicle_length_m()),
+          t.reported_collisions()};
+}
+
+TEST(SumoTraffic, RearEndIsDetectedByBothUsAndSumo) {
+  SumoTraffic t(shipped());
+  const auto o = one_step(t, {{true, 1, 100, 30}, {false, 1, 115, 10}}, {{30, 1}, {10, 1}});
+  ASSERT_EQ(o.ours.size(), 1u);
+  EXPECT_EQ(o.ours[0].kind, CollisionKind::RearEnd);
+  EXPECT_FALSE(o.sumo.empty());
+}
+
+TEST(SumoTraffic, TwoCarsMergingIntoTheMiddleLaneAreDetectedByBoth) {
+  SumoTraffic t(shipped());
+  const auto o = one_step(t, {{true, 0, 100, 20}, {false, 2, 103, 20}}, {{20, 1}, {20, 1}});
+  ASSERT_EQ(o.ours.size(), 1u);
+  EXPECT_EQ(o.ours[0].kind, CollisionKind::Merge);
+  EXPECT_FALSE(o.sumo.empty());
+}
+
+TEST(SumoTraffic, LaneSwapIsDetectedByUsAndMissedBySumo) {
+  SumoTraffic t(shipped());
+  const auto o = one_step(t, {{true, 0, 100, 20}, {false, 1, 100, 20}}, {{20, 1}, {20, 0}});
+  ASSERT_EQ(o.ours.size(), 1u);
+  EXPECT_EQ(o.ours[0].kind, CollisionKind::LaneSwap);
+  EXPECT_TRUE(o.sumo.empty());  // the SUMO probe's finding; if SUMO learns it, update this
+}
+
+TEST(SumoTraffic, PassThroughIsDetectedByUsAndMissedBySumoWithBallisticSteps) {
+  SumoTraffic t(shipped());
+  // F closes 30 m in one step and ends 10 m ahead of L without overlapping at either instant.
+  const auto o = one_step(t, {{true, 2, 100, 30}, {false, 2, 120, 10}}, {{50, 2}, {10, 2}});
+  ASSERT_EQ(o.ours.size(), 1u);
+  EXPECT_EQ(o.ours[0].kind, CollisionKind::PassThrough);
+  // Measured here: with --step-method.ballistic SUMO 1.15 reports no collision for this jump
+  // (the probe saw one with Euler steps). Our geometric rule is the source of truth.
+  EXPECT_TRUE(o.sumo.empty());
+}
+
+TEST(SumoTraffic, ATwoLaneRingIsRefusedWithWhatWasFound) {
+  test::TempDir dir;
+  const auto cfg = test::build_ring_scenario(dir, 2);
+  EXPECT_THROW_MSG(
+      SumoTraffic({cfg, 1}), InputError,
+      HasSubstr("expected one closed ring of 3-lane edges, found edge 'e0' with 2 lanes"));
+}
+
+TEST(SumoTraffic, AStraightRoadIsRefused) {
+  test::TempDir dir;
+  const auto cfg = test::build_straight_scenario(dir);
+  EXPECT_THROW_MSG(
+      SumoTraffic({cfg, 1}), InputError,
+      HasSubstr("expected one closed ring of 3-lane edges, found lane 'hw_0' leading to 0 lanes"));
+}
+
+TEST(SumoTraffic, AnotherThreeLaneRingWorks) {
+  test::TempDir dir;
+  const auto cfg = test::build_ring_scenario(dir, 3, 800);
+  SumoTraffic t({cfg, 1});
+  EXPECT_NEAR(t.road().circumference_m, 800.0, 1e-6);
+}
+
+TEST(SumoTraffic, MissingVehicleTypeIsRefused) {
+  test::TempDir dir;
+  const auto cfg = test::build_ring_scenario(dir, 3);
+  dir.write("vehicles.rou.xml", "<routes><vType id=\"car\" length=\"6\"/></routes>\n");
+  EXPECT_THROW_MSG(SumoTraffic({cfg, 1}), InputError, HasSubstr("expected a vehicle type 'ego'"));
+}
+
+TEST(SumoTraffic, MissingConfigurationIsAnInputError) {
+  EXPECT_THROW_MSG(SumoTraffic({"/nonexistent/x.sumocfg", 1}), InputError,
+                   HasSubstr("/nonexistent/x.sumocfg: no such SUMO configuration file"));
+}
+
+}  // namespace
+}  // namespace ecosim

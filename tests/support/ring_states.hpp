@@ -1,0 +1,24 @@
+#pragma once
+// Small builders for hand-made traffic snapshots on a test ring (500 m, 3 lanes, 6 m cars).
+#include <vector>
+
+#include "traffic/fake_traffic.hpp"
+
+namespace ecosim::test {
+
+inline constexpr double kRing = 500.0;
+inline constexpr double kCar = 6.0;
+
+inline RingRoad ring3() { return make_test_ring(kRing, 3); }
+
+struct Snapshot {
+  std::vector<VehicleState> states;
+  std::vector<char> active;
+  int add(double s, int lane, double speed) {
+    states.push_back({s, lane, speed});
+    active.push_back(1);
+    return static_cast<int>(states.size()) - 1;
+  }
+};
+
+}  // namespace ecosim::test
