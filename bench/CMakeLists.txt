@@ -4,3 +4,10 @@ add_executable(powertrain_bench powertrain_step_bench.cpp)
 target_link_libraries(powertrain_bench PRIVATE ecosim_config benchmark::benchmark_main)
 target_compile_definitions(powertrain_bench PRIVATE ECOSIM_SOURCE_DATA_DIR="${ECOSIM_SOURCE_DATA_DIR}")
 ecosim_warnings(powertrain_bench)
+
+# Co-simulation step against bare libsumo; direct libsumo calls need SUMO's imported target here
+# too (imported targets are local to the directory that finds them).
+find_package(SUMO REQUIRED CONFIG HINTS /usr/share/sumo/cmake)
+add_executable(cosim_step_bench cosim_step_bench.cpp)
+target_link_libraries(cosim_step_bench PRIVATE ecosim_experiment ecosim_sumo SUMO::libsumocpp)
+ecosim_warnings(cosim_step_bench)

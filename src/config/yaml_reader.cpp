@@ -157,7 +157,7 @@ std::string YamlReader::string_or(std::string_view key, const std::string& fallb
 
 std::filesystem::path YamlReader::file_path(std::string_view key) const {
   const std::filesystem::path p = string(key);
-  return p.is_absolute() ? p : file_->parent_path() / p;
+  return (p.is_absolute() ? p : file_->parent_path() / p).lexically_normal();
 }
 
 YamlReader YamlReader::child(std::string_view key) const {

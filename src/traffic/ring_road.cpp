@@ -5,6 +5,13 @@
 namespace ecosim {
 
 double wrap_ring(double s, double c) {
+  // Nearly every call is within one lap of [0, c): avoid fmod there (it is on the per-pair path).
+  if (s >= 0 && s < c) return s;
+  if (s < 0 && s >= -c) {
+    s += c;
+    return s >= c ? 0.0 : s;
+  }
+  if (s >= c && s < 2 * c) return s - c;
   double r = std::fmod(s, c);
   if (r < 0) r += c;
   return r >= c ? 0.0 : r;  // fmod of a value just below 0 can round to c

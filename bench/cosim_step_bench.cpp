@@ -1,0 +1,297 @@
+// Cost of one co-simulation step (target: ecosim / bare libsumo <= 1.25) on the shipped highway3
+// scenario with its experiment.yaml, 31 vehicles (the ego and 30 cars), in one process and one
+// SUMO. Four arms, each over the same pre-drawn episodes (placements from draw_episode):
+//   (a) bare libsumo: SumoTraffic::reset, setSpeed once on every vehicle, then only
+//       libsumo::Simulation::step() for the episode's steps;
+//   (b) bare libsumo, commanded: the same with setSpeed on every vehicle before every step;
+//   (c) ecosim: EpisodeRunner::run (record_steps = none);
+//   (d) ecosim: EpisodeRunner::run (record_steps = all, rows kept in memory, nothing written).
+// Every arm's time includes the episode reset (SumoTraffic::reset: remove + add 31 vehicles + one
+// insertion step) once per episode; cost per step = arm time / decision steps actually run. Arms
+// alternate, each is repeated, and the median repetition is reported.
+// Run (from the repository top): build/release/bench/cosim_step_bench
+//   options: --episodes N (default 50), --reps N (default 3), --arms abcd (subset, for profiling),
+//            --scenario FILE.sumocfg (default sumo_scenarios/highway3/scenario.sumocfg)
+#include <libsumo/libsumo.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "config/vehicle_file.hpp"
+#include "experiment/episode_runner.hpp"
+#include "experiment/episode_setup.hpp"
+#include "experiment/experiment_config.hpp"
+#include "experiment/policy_factory.hpp"
+#include "sumo/sumo_traffic.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kCars = 30;
+constexpr int kVehicles = kCars + 1;
+constexpr double kTargetRatio = 1.25;
+
+struct Options {
+  std::filesystem::path scenario = "sumo_scenarios/highway3/scenario.sumocfg";
+  int episodes = 50;
+  int reps = 3;
+  std::string arms = "abcd";
+};
+
+struct Episode {
+  ecosim::EpisodeSpec spec;
+  ecosim::Rng rng;  // the stream that drew `spec`, continued by EpisodeRunner::run
+};
+
+struct Timing {
+  double seconds = 0;
+  long long steps = 0;
+  double reset_seconds = 0;  // bare arms only: the part of `seconds` spent in reset
+  double us_per_step() const { return 1e6 * seconds / static_cast<double>(steps); }
+};
+
+struct EcosimTally {
+  long long lane_changes = 0, collisions = 0, ego_collisions = 0;
+  long long vehicle_rows = 0;
+};
+
+[[noreturn]] void usage(const char* what) {
+  std::fprintf(stderr,
+               "cosim_step_bench: %s\nusage: cosim_step_bench [--episodes N] [--reps N] "
+               "[--arms abcd] [--scenario FILE.sumocfg]\n",
+               what);
+  std::exit(2);
+}
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) usage(("missing value after " + a).c_str());
+    const std::string v = argv[++i];
+    if (a == "--episodes" || a == "--reps") {
+      const int n = std::atoi(v.c_str());
+      if (n < 1) usage((a + ": expected a number >= 1").c_str());
+      (a == "--episodes" ? o.episodes : o.reps) = n;
+    } else if (a == "--arms") {
+      if (v.empty() || v.find_first_not_of("abcd") != std::string::npos) {
+        usage("--arms: expected letters among a, b, c, d");
+      }
+      o.arms = v;
+    } else if (a == "--scenario") {
+      o.scenario = v;
+    } else {
+      usage(("unknown option " + a).c_str());
+    }
+  }
+  return o;
+}
+
+// The shipped configuration as `ecosim run` resolves it, with n_c fixed to 30.
+ecosim::ExperimentConfig load_config(const std::filesystem::path& sumocfg) {
+  ecosim::ExperimentConfig c =
+      ecosim::load_experiment_config(sumocfg.parent_path() / "experiment.yaml");
+  c.sumocfg = std::filesystem::absolute(sumocfg).lexically_normal();
+  c.cars_min = c.cars_max = kCars;
+  if (c.vehicle.empty()) c.vehicle = ecosim::default_vehicle_path();
+  c.vehicle = std::filesystem::absolute(c.vehicle).lexically_normal();
+  ecosim::validate_experiment_config(c);
+  return c;
+}
+
+ecosim::EpisodePolicies make_policies(const ecosim::ExperimentConfig& c) {
+  ecosim::EpisodePolicies p;
+  const std::string f = c.file.string() + ": ";
+  p.ego = ecosim::make_policy(c.ego_policy, ecosim::kAvObservations, f + "ego.policy");
+  for (std::size_t k = 0; k < 3; ++k) {
+    p.level[k] = ecosim::make_policy(c.level_policy[k], ecosim::kLevelKObservations,
+                                     f + "traffic.policies.level" + std::to_string(k));
+  }
+  return p;
+}
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// (a) and (b): every vehicle at one fixed speed (so same-lane gaps stay as drawn and nothing
+// collides), set once after the reset or, when `every_step`, again before every step.
+Timing run_bare(ecosim::SumoTraffic& traffic, const std::vector<Episode>& episodes, int steps,
+                double speed, bool every_step) {
+  Timing t;
+  std::vector<std::string> ids;
+  const Clock::time_point t0 = Clock::now();
+  for (const Episode& e : episodes) {
+    const Clock::time_point r0 = Clock::now();
+    traffic.reset(e.spec.placements);
+    t.reset_seconds += seconds_since(r0);
+    ids.clear();
+    for (std::size_t i = 0; i < e.spec.placements.size(); ++i) {
+      ids.push_back(traffic.vehicle_id(static_cast<int>(i)));
+      libsumo::Vehicle::setSpeed(ids.back(), speed);
+    }
+    for (int k = 0; k < steps; ++k) {
+      if (every_step) {
+        for (const std::string& id : ids) libsumo::Vehicle::setSpeed(id, speed);
+      }
+      libsumo::Simulation::step();
+    }
+    t.steps += steps;
+  }
+  t.seconds = seconds_since(t0);
+  return t;
+}
+
+// (c) and (d).
+Timing run_ecosim(ecosim::EpisodeRunner& runner, const std::vector<Episode>& episodes, bool record,
+                  EcosimTally& tally) {
+  std::vector<ecosim::Rng> rngs;  // copied before the clock starts
+  rngs.reserve(episodes.size());
+  for (const Episode& e : episodes) rngs.push_back(e.rng);
+  Timing t;
+  tally = {};
+  const Clock::time_point t0 = Clock::now();
+  for (std::size_t k = 0; k < episodes.size(); ++k) {
+    const ecosim::EpisodeResult r = runner.run(episodes[k].spec, rngs[k], record);
+    t.steps += r.steps;
+    tally.lane_changes += r.lane_changes_total;
+    tally.collisions += r.collisions;
+    tally.ego_collisions += r.ego_collision_step ? 1 : 0;
+    tally.vehicle_rows += static_cast<long long>(r.vehicle_steps.size());
+  }
+  t.seconds = seconds_since(t0);
+  return t;
+}
+
+const Timing& median(std::vector<Timing>& v) {
+  std::sort(v.begin(), v.end(),
+            [](const Timing& x, const Timing& y) { return x.us_per_step() < y.us_per_step(); });
+  return v[v.size() / 2];
+}
+
+int run(const Options& o) {
+  const ecosim::ExperimentConfig c = load_config(o.scenario);
+  const ecosim::VehicleFile vehicle = ecosim::load_vehicle_file(c.vehicle);
+  const ecosim::EpisodePolicies policies = make_policies(c);
+  ecosim::SumoTraffic traffic({c.sumocfg, c.seed});  // libsumo: one per process, shared by all arms
+  ecosim::EpisodeRunner runner(traffic, c, vehicle.params, policies);
+
+  std::vector<Episode> episodes;
+  for (int k = 0; k < o.episodes; ++k) {
+    ecosim::Rng rng = ecosim::Rng::for_stream(c.seed, static_cast<std::uint64_t>(k));
+    ecosim::EpisodeSpec spec =
+        ecosim::draw_episode(c, traffic.road(), traffic.vehicle_length_m(), k, rng);
+    if (static_cast<int>(spec.placements.size()) != kVehicles) {
+      std::fprintf(stderr, "cosim_step_bench: episode %d has %zu vehicles, expected %d\n", k,
+                   spec.placements.size(), kVehicles);
+      return 1;
+    }
+    episodes.push_back({std::move(spec), rng});
+  }
+  const int steps = c.episode_steps;
+  const double bare_speed = 0.5 * (c.initial_speed_min_mps + c.initial_speed_max_mps);
+  const bool arm[4] = {o.arms.find('a') != std::string::npos, o.arms.find('b') != std::string::npos,
+                       o.arms.find('c') != std::string::npos,
+                       o.arms.find('d') != std::string::npos};
+
+  std::printf("cosim_step_bench: %s (%s), %s via libsumo\n", o.scenario.c_str(), c.file.c_str(),
+              libsumo::Simulation::getVersion().second.c_str());
+  std::printf(
+      "%d vehicles (ego + %d cars), %d episodes x %d steps per arm, %d repetitions (arms "
+      "alternate), median repetition shown\n",
+      kVehicles, kCars, o.episodes, steps, o.reps);
+  std::printf(
+      "every arm's time includes one reset per episode (remove + add %d vehicles + 1 insertion "
+      "step); bare arms: all vehicles at %.1f m/s, speed mode 0\n\n",
+      kVehicles, bare_speed);
+
+  // Warm-up: one episode of each selected arm, not timed.
+  {
+    const std::vector<Episode> one(episodes.begin(), episodes.begin() + 1);
+    EcosimTally unused;
+    if (arm[0]) run_bare(traffic, one, steps, bare_speed, false);
+    if (arm[1]) run_bare(traffic, one, steps, bare_speed, true);
+    if (arm[2]) run_ecosim(runner, one, false, unused);
+    if (arm[3]) run_ecosim(runner, one, true, unused);
+  }
+
+  std::vector<Timing> times[4];
+  EcosimTally tally_c, tally_d;
+  for (int r = 0; r < o.reps; ++r) {
+    if (arm[0]) times[0].push_back(run_bare(traffic, episodes, steps, bare_speed, false));
+    if (arm[1]) times[1].push_back(run_bare(traffic, episodes, steps, bare_speed, true));
+    if (arm[2]) times[2].push_back(run_ecosim(runner, episodes, false, tally_c));
+    if (arm[3]) times[3].push_back(run_ecosim(runner, episodes, true, tally_d));
+  }
+
+  const char* names[4] = {"(a) bare libsumo, speeds set once",
+                          "(b) bare libsumo, setSpeed x31/step", "(c) ecosim, record_steps none",
+                          "(d) ecosim, record_steps all"};
+  std::printf("%-37s %9s %10s %10s %15s  %s\n", "arm", "us/step", "steps/s", "steps", "veh upd/s",
+              "us/step of each rep");
+  double med[4] = {0, 0, 0, 0};
+  for (std::size_t a = 0; a < 4; ++a) {
+    if (!arm[a]) continue;
+    std::vector<Timing> v = times[a];
+    std::string reps;
+    for (const Timing& t : v) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%s%.1f", reps.empty() ? "" : " ", t.us_per_step());
+      reps += buf;
+    }
+    const Timing& m = median(v);
+    med[a] = m.us_per_step();
+    const double sps = 1e6 / med[a];
+    std::printf("%-37s %9.1f %10.0f %10lld %15.0f  %s\n", names[a], med[a], sps, m.steps,
+                sps * kVehicles, reps.c_str());
+  }
+  if (arm[0] || arm[1]) {
+    const Timing& m = median(times[arm[0] ? 0 : 1]);
+    std::printf("\nreset (in the bare arm's time): %.2f ms per episode = %.1f us per step\n",
+                1e3 * m.reset_seconds / o.episodes, 1e6 * m.reset_seconds / m.steps);
+  }
+  if (arm[2]) {
+    std::printf(
+        "ecosim episodes (c): %.1f lane changes, %.2f collisions per episode; %lld of %d ended "
+        "early by an ego collision\n",
+        static_cast<double>(tally_c.lane_changes) / o.episodes,
+        static_cast<double>(tally_c.collisions) / o.episodes, tally_c.ego_collisions, o.episodes);
+  }
+  if (arm[3]) {
+    std::printf("record all (d): %lld vehicle rows per repetition kept in memory\n",
+                tally_d.vehicle_rows);
+  }
+  std::printf("\n");
+  if (arm[0] && arm[2]) {
+    const double q = med[2] / med[0];
+    std::printf("(c)/(a) ecosim / bare libsumo        = %.3f   target <= %.2f: %s\n", q,
+                kTargetRatio, q <= kTargetRatio ? "PASS" : "FAIL");
+  }
+  if (arm[1] && arm[2]) {
+    std::printf("(c)/(b) ecosim / commanded libsumo   = %.3f\n", med[2] / med[1]);
+  }
+  if (arm[0] && arm[1])
+    std::printf("(b)/(a) commanded / bare             = %.3f\n", med[1] / med[0]);
+  if (arm[2] && arm[3])
+    std::printf("(d)/(c) record all / record none     = %.3f\n", med[3] / med[2]);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse_options(argc, argv);
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cosim_step_bench: error: %s\n", e.what());
+    return 1;
+  }
+}
