@@ -1,6 +1,6 @@
 # Libraries in dependency order:
 #   util -> powertrain -> config
-#   util -> traffic -> sumo;  traffic -> driving -> policy
+#   util -> traffic -> sumo;  traffic -> driving -> policy -> rl
 #   config, sumo, policy -> experiment -> results -> cli
 # The powertrain knows nothing of files, SUMO or SQLite; only src/sumo includes libsumo.
 add_subdirectory(util)
@@ -10,6 +10,7 @@ add_subdirectory(traffic)
 add_subdirectory(sumo)
 add_subdirectory(driving)
 add_subdirectory(policy)
+add_subdirectory(rl)
 add_subdirectory(experiment)
 add_subdirectory(results)
 add_subdirectory(cli)
