@@ -2,6 +2,7 @@
 #   util -> powertrain -> config
 #   util -> traffic -> sumo;  traffic -> driving -> policy -> rl
 #   config, sumo, policy -> experiment -> results -> cli
+#   rl, results, sumo -> training -> cli
 # The powertrain knows nothing of files, SUMO or SQLite; only src/sumo includes libsumo.
 add_subdirectory(util)
 add_subdirectory(powertrain)
@@ -13,4 +14,5 @@ add_subdirectory(policy)
 add_subdirectory(rl)
 add_subdirectory(experiment)
 add_subdirectory(results)
+add_subdirectory(training)
 add_subdirectory(cli)

@@ -20,7 +20,8 @@ void EpisodeRunner::record_vehicles(EpisodeResult& out, int step) {
   }
 }
 
-EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, Rng& rng, bool record) {
+EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, Rng& rng, bool record,
+                                 EgoStepListener* listener) {
   EpisodeResult out;
   out.spec = spec;
   const RingRoad& road = traffic_.road();
@@ -45,6 +46,7 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, Rng& rng, bool record)
 
   BevState ego;
   ego.soc_pct = spec.soc_start_pct;
+  std::uint32_t ego_observation = 0;
   for (int t = 1; t <= config_.episode_steps; ++t) {
     // Observe, choose and command, every vehicle from the same snapshot.
     for (std::size_t i = 0; i < n; ++i) {
@@ -57,6 +59,7 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, Rng& rng, bool record)
       Observation obs = i == 0 ? observe_av(scan, me.lane, road.lanes, me.speed, ego.soc_pct, op)
                                : observe_level_k(scan, me.lane, road.lanes, op);
       obs.count = policy_of_[i]->observation_count();
+      if (i == 0) ego_observation = obs.index();
       action_[i] = policy_of_[i]->act(obs, mask, rng);
       cmd_speed_[i] = commanded_speed(me.speed, action_[i], kin);
       const int lane = commanded_lane(me.lane, action_[i]);
@@ -108,6 +111,7 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, Rng& rng, bool record)
     const RewardComponents r = compute_reward(
         ego_hit, cmd_speed_[0], headway, action_[0],
         {ego.distance_m, ego.energy_j, pt.mean_speed_mps, pt.battery_power_w}, config_.reward);
+    if (listener != nullptr) listener->on_ego_step(ego_observation, action_[0], r);
     out.reward_sum.c += r.c;
     out.reward_sum.v += r.v;
     out.reward_sum.h += r.h;

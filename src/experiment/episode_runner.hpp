@@ -60,6 +60,13 @@ struct EpisodeResult {
   std::vector<CollisionRow> collision_rows;   // always
 };
 
+// Told of every ego decision and its reward, e.g. by a learner.
+class EgoStepListener {
+ public:
+  virtual ~EgoStepListener() = default;
+  virtual void on_ego_step(std::uint32_t observation, Action action, const RewardComponents& r) = 0;
+};
+
 struct EpisodePolicies {
   std::shared_ptr<const Policy> ego;
   std::array<std::shared_ptr<const Policy>, 3> level;  // by driver level
@@ -71,7 +78,8 @@ class EpisodeRunner {
                 EpisodePolicies policies);
 
   // Runs the episode; `rng` continues the stream that drew `spec`.
-  EpisodeResult run(const EpisodeSpec& spec, Rng& rng, bool record_steps);
+  EpisodeResult run(const EpisodeSpec& spec, Rng& rng, bool record_steps,
+                    EgoStepListener* listener = nullptr);
 
  private:
   void record_vehicles(EpisodeResult& out, int step);

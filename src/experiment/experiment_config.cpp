@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "config/yaml_reader.hpp"
+#include "experiment/policy_factory.hpp"
 #include "util/errors.hpp"
 #include "util/number_text.hpp"
 
@@ -35,13 +36,13 @@ void read_traffic(const YamlReader& t, ExperimentConfig& c) {
   for (int k = 0; k < 3; ++k) {
     const std::string key = "level" + std::to_string(k);
     c.level_policy[static_cast<std::size_t>(k)] =
-        pol.string_or(key, c.level_policy[static_cast<std::size_t>(k)]);
+        read_policy_spec(pol, key, c.level_policy[static_cast<std::size_t>(k)]);
   }
 }
 
 void read_ego(const YamlReader& e, ExperimentConfig& c) {
   e.expect_keys({"policy", "soc_start_pct", "vehicle"});
-  c.ego_policy = e.string_or("policy", c.ego_policy);
+  c.ego_policy = read_policy_spec(e, "policy", c.ego_policy);
   std::tie(c.soc_start_min_pct, c.soc_start_max_pct) =
       e.range_or("soc_start_pct", 0, 100, {c.soc_start_min_pct, c.soc_start_max_pct});
   if (e.has("vehicle")) c.vehicle = e.file_path("vehicle");
@@ -89,10 +90,15 @@ void read_reward(const YamlReader& r, RewardParams& p) {
 
 }  // namespace
 
-ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
+ExperimentConfig load_experiment_config(const std::filesystem::path& path, bool training_section) {
   const YamlReader y = YamlReader::load_file(path);
-  y.expect_keys({"scenario", "seed", "episodes", "episode_steps", "traffic", "ego", "initial_state",
-                 "kinematics", "observation", "reward", "record"});
+  if (training_section) {
+    y.expect_keys({"scenario", "seed", "episodes", "episode_steps", "traffic", "ego",
+                   "initial_state", "kinematics", "observation", "reward", "record", "training"});
+  } else {
+    y.expect_keys({"scenario", "seed", "episodes", "episode_steps", "traffic", "ego",
+                   "initial_state", "kinematics", "observation", "reward", "record"});
+  }
   ExperimentConfig c;
   c.file = path;
   if (y.has("scenario")) c.sumocfg = y.file_path("scenario");

@@ -41,7 +41,9 @@ struct ExperimentConfig {
 };
 
 // Reads and checks the file; paths inside it are relative to its directory.
-ExperimentConfig load_experiment_config(const std::filesystem::path& path);
+// `training_section`: also accept a top-level `training` map (read by the trainer).
+ExperimentConfig load_experiment_config(const std::filesystem::path& path,
+                                        bool training_section = false);
 // Cross-field checks, after command-line overrides; throws InputError.
 void validate_experiment_config(const ExperimentConfig& c);
 // The complete resolved configuration as YAML, every key with its value: stored in the run row,

@@ -1,6 +1,7 @@
 #include "experiment/policy_factory.hpp"
 
 #include "policy/level0_policy.hpp"
+#include "policy/policy_file.hpp"
 #include "util/errors.hpp"
 
 namespace ecosim {
@@ -22,8 +23,21 @@ std::shared_ptr<const Policy> make_policy(const std::string& spec, int observati
                      "move_right, found '" +
                      spec + "'");
   }
-  throw InputError(where + ": expected a policy: level0, random or constant:<action>, found '" +
-                   spec + "'");
+  if (!std::filesystem::exists(spec)) {
+    throw InputError(where + ": expected a policy: level0, random, constant:<action> or a policy "
+                     "file, found '" + spec + "' (no such file)");
+  }
+  return load_policy(spec, observations, std::make_shared<Level0Policy>(observations));
+}
+
+bool is_builtin_policy(const std::string& spec) {
+  return spec == "level0" || spec == "random" || spec.rfind("constant:", 0) == 0;
+}
+
+std::string read_policy_spec(const YamlReader& y, std::string_view key, const std::string& fallback) {
+  if (!y.has(key)) return fallback;
+  const std::string s = y.string(key);
+  return is_builtin_policy(s) ? s : y.file_path(key).string();
 }
 
 }  // namespace ecosim

@@ -1,8 +1,11 @@
 #pragma once
 // Policies by name, as written in an experiment file: "level0", "random", "constant:<action>"
-// (e.g. constant:maintain). Trained policy files come with the training issue.
+// (e.g. constant:maintain), or the path of a policy file (docs/policy-file.md), whose unvisited
+// states get the level-0 rule.
 #include <memory>
 #include <string>
+
+#include "config/yaml_reader.hpp"
 
 #include "policy/policy.hpp"
 
@@ -12,5 +15,11 @@ namespace ecosim {
 // (e.g. "exp.yaml: ego.policy").
 std::shared_ptr<const Policy> make_policy(const std::string& spec, int observations,
                                           const std::string& where);
+
+// True for the built-in names; anything else is a policy file path.
+bool is_builtin_policy(const std::string& spec);
+// A policy key of an experiment file: a built-in name as written, a file path made absolute
+// relative to the file's directory.
+std::string read_policy_spec(const YamlReader& y, std::string_view key, const std::string& fallback);
 
 }  // namespace ecosim

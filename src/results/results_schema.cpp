@@ -128,6 +128,21 @@ CREATE TABLE collisions (
   PRIMARY KEY (run_id, episode, step, vehicle_a, vehicle_b),
   FOREIGN KEY (run_id, episode) REFERENCES episodes(run_id, episode) ON DELETE CASCADE
 ) WITHOUT ROWID;
+CREATE TABLE training_blocks (
+  run_id  INTEGER NOT NULL REFERENCES runs(run_id) ON DELETE CASCADE,
+  block   INTEGER NOT NULL,            -- 0, 1, ...: episodes [block * n, (block + 1) * n)
+  episodes_end INTEGER NOT NULL,       -- episodes done at the end of the block
+  steps_total  INTEGER NOT NULL,       -- learner steps t at the end of the block
+  block_steps  INTEGER NOT NULL,
+  mean_reward  REAL NOT NULL,          -- mean R per step within the block
+  average_reward REAL NOT NULL,        -- the learner's Rbar (mean of all rewards so far)
+  collision_rate REAL NOT NULL,        -- share of the block's episodes with an ego collision
+  mean_lane_changes REAL NOT NULL,     -- ego lane changes per episode
+  mean_speed_mps REAL NOT NULL,
+  entropy REAL NOT NULL,               -- mean entropy of pi(o, .) (nats) over observations seen
+  states_visited INTEGER NOT NULL,     -- observations seen so far
+  PRIMARY KEY (run_id, block)
+) WITHOUT ROWID;
 )sql";
 
 int user_version(SqliteDb& db) {

@@ -1,5 +1,7 @@
-add_library(ecosim_util STATIC csv_table.cpp text_file.cpp data_dir.cpp utc_time.cpp number_text.cpp rng.cpp ${ECOSIM_VERSION_OUT})
+add_library(ecosim_util STATIC csv_table.cpp text_file.cpp data_dir.cpp utc_time.cpp number_text.cpp rng.cpp binary_io.cpp ${ECOSIM_VERSION_OUT})
 add_dependencies(ecosim_util ecosim_version_gen)
+find_package(ZLIB REQUIRED)
 target_include_directories(ecosim_util PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(ecosim_util PRIVATE ZLIB::ZLIB)
 target_compile_definitions(ecosim_util PRIVATE ECOSIM_SOURCE_DATA_DIR="${ECOSIM_SOURCE_DATA_DIR}")
 ecosim_warnings(ecosim_util)

@@ -1,0 +1,71 @@
+#include "training/checkpoint.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include "util/binary_io.hpp"
+#include "util/errors.hpp"
+
+namespace ecosim {
+namespace {
+constexpr char kMagic[8] = {'E', 'C', 'O', 'S', 'I', 'M', 'C', 'K'};
+constexpr std::uint32_t kVersion = 1;
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& path, const std::string& identity,
+                      std::uint64_t episodes_done, const JaakkolaLearner& learner) {
+  ByteWriter w;
+  w.put_bytes(kMagic, sizeof kMagic);
+  w.put(kVersion);
+  w.put_string(identity);
+  w.put(episodes_done);
+  w.put(learner.steps());
+  w.put(learner.reward_sum());
+  std::vector<std::uint32_t> keys;
+  keys.reserve(learner.table().size());
+  for (const auto& [o, e] : learner.table()) keys.push_back(o);
+  std::sort(keys.begin(), keys.end());  // a deterministic file
+  w.put(static_cast<std::uint64_t>(keys.size()));
+  for (std::uint32_t o : keys) {
+    const auto& e = learner.table().at(o);
+    w.put(o);
+    w.put(e.v);
+    w.put(e.k);
+    for (double q : e.q) w.put(q);
+    for (std::uint64_t k : e.k_a) w.put(k);
+    for (float p : e.pi) w.put(p);
+  }
+  w.write_with_checksum(path);
+}
+
+std::optional<std::uint64_t> read_checkpoint(const std::filesystem::path& path,
+                                             const std::string& identity, JaakkolaLearner& learner) {
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  ByteReader r(path, "checkpoint", kMagic);
+  if (r.get<std::uint32_t>("the version") != kVersion) r.fail("unknown checkpoint version");
+  if (r.get_string("the configuration") != identity) {
+    r.fail("the checkpoint was made by another training configuration; remove it or pass "
+           "--restart to train from scratch");
+  }
+  const auto episodes = r.get<std::uint64_t>("the episode count");
+  const auto t = r.get<std::uint64_t>("the step count");
+  const auto reward_sum = r.get<double>("the reward sum");
+  const auto n = r.get<std::uint64_t>("the entry count");
+  std::unordered_map<std::uint32_t, JaakkolaLearner::Entry> table;
+  table.reserve(n);
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const auto o = r.get<std::uint32_t>("an observation");
+    JaakkolaLearner::Entry e;
+    e.v = r.get<double>("V");
+    e.k = r.get<std::uint64_t>("K");
+    for (double& q : e.q) q = r.get<double>("Q");
+    for (std::uint64_t& k : e.k_a) k = r.get<std::uint64_t>("K(o, a)");
+    for (float& p : e.pi) p = r.get<float>("pi");
+    table.emplace(o, e);
+  }
+  r.expect_end();
+  learner.restore(t, reward_sum, std::move(table));
+  return episodes;
+}
+
+}  // namespace ecosim

@@ -1,0 +1,29 @@
+#pragma once
+// A training configuration (docs/training.md): an experiment configuration (scenario, traffic,
+// reward, ...) plus a `training` section. `episodes` is the number of training episodes and
+// `record.out` the database for the learning curves.
+#include <filesystem>
+#include <string>
+
+#include "experiment/experiment_config.hpp"
+#include "rl/jaakkola_learner.hpp"
+
+namespace ecosim {
+
+struct TrainingConfig {
+  ExperimentConfig experiment;
+  std::string name;                       // e.g. "level1"
+  int observations = kLevelKObservations;  // 11 (level-k, AV w/o e) or 13 (AV w/ e)
+  int min_visits = 20;          // [paper] states visited fewer times get the level-0 policy
+  int block_episodes = 500;     // learning-curve block
+  int checkpoint_episodes = 1000;  // a multiple of block_episodes
+  std::filesystem::path policy_out;
+  std::filesystem::path checkpoint;
+  JaakkolaParams learner;
+};
+
+TrainingConfig load_training_config(const std::filesystem::path& path);
+// The resolved configuration: the experiment's keys and the training section.
+std::string resolved_training_yaml(const TrainingConfig& c);
+
+}  // namespace ecosim
