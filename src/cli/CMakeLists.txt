@@ -1,6 +1,6 @@
-add_library(ecosim_cli STATIC cli_app.cpp cycle_command.cpp run_command.cpp progress.cpp
-)
-target_link_libraries(ecosim_cli PUBLIC ecosim_results ecosim_sumo CLI11::CLI11)
+add_library(ecosim_cli STATIC cli_app.cpp cycle_command.cpp run_command.cpp train_command.cpp
+                              progress.cpp)
+target_link_libraries(ecosim_cli PUBLIC ecosim_training CLI11::CLI11)
 ecosim_warnings(ecosim_cli)
 
 add_executable(ecosim main.cpp)

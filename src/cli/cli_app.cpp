@@ -9,6 +9,7 @@
 
 #include "cli/cycle_command.hpp"
 #include "cli/run_command.hpp"
+#include "cli/train_command.hpp"
 #include "util/errors.hpp"
 #include "util/version.hpp"
 
@@ -31,6 +32,7 @@ int run_cli(int argc, char** argv) {
   const std::vector<std::pair<std::string, std::function<int()>>> commands = {
       {"cycle", add_cycle_command(app, command_line)},
       {"run", add_run_command(app, command_line)},
+      {"train", add_train_command(app, command_line)},
   };
 
   try {

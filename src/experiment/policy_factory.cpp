@@ -8,6 +8,16 @@ namespace ecosim {
 
 std::shared_ptr<const Policy> make_policy(const std::string& spec, int observations,
                                           const std::string& where) {
+  if (!is_builtin_policy(spec)) {
+    if (!std::filesystem::exists(spec)) {
+      throw InputError(where +
+                       ": expected a policy: level0, random, constant:<action> or a policy "
+                       "file, found '" +
+                       spec + "' (no such file)");
+    }
+    return load_policy(spec, observations, std::make_shared<Level0Policy>());
+  }
+  if (observations == 0) observations = kAvObservations;  // the ego observes all 13
   if (spec == "level0") return std::make_shared<Level0Policy>(observations);
   if (spec == "random") return std::make_shared<UniformRandomPolicy>();
   if (spec.rfind("constant:", 0) == 0) {
@@ -23,18 +33,16 @@ std::shared_ptr<const Policy> make_policy(const std::string& spec, int observati
                      "move_right, found '" +
                      spec + "'");
   }
-  if (!std::filesystem::exists(spec)) {
-    throw InputError(where + ": expected a policy: level0, random, constant:<action> or a policy "
-                     "file, found '" + spec + "' (no such file)");
-  }
-  return load_policy(spec, observations, std::make_shared<Level0Policy>(observations));
+  throw InputError(where + ": expected a policy: level0, random or constant:<action>, found '" +
+                   spec + "'");
 }
 
 bool is_builtin_policy(const std::string& spec) {
   return spec == "level0" || spec == "random" || spec.rfind("constant:", 0) == 0;
 }
 
-std::string read_policy_spec(const YamlReader& y, std::string_view key, const std::string& fallback) {
+std::string read_policy_spec(const YamlReader& y, std::string_view key,
+                             const std::string& fallback) {
   if (!y.has(key)) return fallback;
   const std::string s = y.string(key);
   return is_builtin_policy(s) ? s : y.file_path(key).string();

@@ -6,12 +6,12 @@
 #include <string>
 
 #include "config/yaml_reader.hpp"
-
 #include "policy/policy.hpp"
 
 namespace ecosim {
 
-// `observations`: 11 for level-k drivers, 13 for the ego. `where` prefixes errors
+// `observations`: 11 for level-k drivers; 0 for the ego, which may use an 11- or a 13-observation
+// policy (built-in policies then see all 13). `where` prefixes errors
 // (e.g. "exp.yaml: ego.policy").
 std::shared_ptr<const Policy> make_policy(const std::string& spec, int observations,
                                           const std::string& where);
@@ -20,6 +20,7 @@ std::shared_ptr<const Policy> make_policy(const std::string& spec, int observati
 bool is_builtin_policy(const std::string& spec);
 // A policy key of an experiment file: a built-in name as written, a file path made absolute
 // relative to the file's directory.
-std::string read_policy_spec(const YamlReader& y, std::string_view key, const std::string& fallback);
+std::string read_policy_spec(const YamlReader& y, std::string_view key,
+                             const std::string& fallback);
 
 }  // namespace ecosim

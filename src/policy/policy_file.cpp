@@ -79,7 +79,8 @@ PolicyFileContents read_policy_file(const std::filesystem::path& path) {
     double total = 0;
     for (float& p : s.pi) {
       p = r.get<float>("a probability");
-      if (!(p >= 0) || !std::isfinite(p)) r.fail("state " + std::to_string(i) + ": a negative probability");
+      if (!(p >= 0) || !std::isfinite(p))
+        r.fail("state " + std::to_string(i) + ": a negative probability");
       total += p;
     }
     if (s.observation >= space) {

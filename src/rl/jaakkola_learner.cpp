@@ -53,13 +53,16 @@ void JaakkolaLearner::update(std::uint32_t o_t, Action action, double reward) {
     bool any = false;
     if (o == o_t) {  // chi = 1
       const double w = 1.0 / static_cast<double>(e.k);
-      e.beta = (1.0 - w) * g * e.beta + w;                   // (1.25)
-      e.v = (1.0 - w) * e.v + e.beta * delta;                // (1.26)
-    } else {         // chi = 0
+      e.beta = (1.0 - w) * g * e.beta + w;     // (1.25)
+      e.v = (1.0 - w) * e.v + e.beta * delta;  // (1.26)
+    } else {                                   // chi = 0
       e.beta *= g;
       e.v += e.beta * delta;
     }
-    if (e.beta < p_.trace_threshold) e.beta = 0; else any = true;
+    if (e.beta < p_.trace_threshold)
+      e.beta = 0;
+    else
+      any = true;
     for (std::size_t a = 0; a < static_cast<std::size_t>(kActionCount); ++a) {
       const bool hit = o == o_t && a == a_t;
       if (!hit && e.beta_a[a] == 0) continue;
@@ -71,7 +74,10 @@ void JaakkolaLearner::update(std::uint32_t o_t, Action action, double reward) {
         e.beta_a[a] *= g;
         e.q[a] += e.beta_a[a] * delta;
       }
-      if (e.beta_a[a] < p_.trace_threshold) e.beta_a[a] = 0; else any = true;
+      if (e.beta_a[a] < p_.trace_threshold)
+        e.beta_a[a] = 0;
+      else
+        any = true;
     }
     if (any) {
       live_[keep++] = o;
@@ -85,7 +91,9 @@ void JaakkolaLearner::update(std::uint32_t o_t, Action action, double reward) {
   int best = -1;
   for (int a = 0; a < kActionCount; ++a) {
     if (visited.k_a[static_cast<std::size_t>(a)] == 0) continue;
-    if (best < 0 || visited.q[static_cast<std::size_t>(a)] > visited.q[static_cast<std::size_t>(best)]) best = a;
+    if (best < 0 ||
+        visited.q[static_cast<std::size_t>(a)] > visited.q[static_cast<std::size_t>(best)])
+      best = a;
   }
   // argmax of Q - V equals argmax of Q: V(o) does not depend on a.
   const auto eps = static_cast<float>(p_.epsilon);

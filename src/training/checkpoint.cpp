@@ -39,13 +39,15 @@ void write_checkpoint(const std::filesystem::path& path, const std::string& iden
 }
 
 std::optional<std::uint64_t> read_checkpoint(const std::filesystem::path& path,
-                                             const std::string& identity, JaakkolaLearner& learner) {
+                                             const std::string& identity,
+                                             JaakkolaLearner& learner) {
   if (!std::filesystem::exists(path)) return std::nullopt;
   ByteReader r(path, "checkpoint", kMagic);
   if (r.get<std::uint32_t>("the version") != kVersion) r.fail("unknown checkpoint version");
   if (r.get_string("the configuration") != identity) {
-    r.fail("the checkpoint was made by another training configuration; remove it or pass "
-           "--restart to train from scratch");
+    r.fail(
+        "the checkpoint was made by another training configuration; remove it or pass "
+        "--restart to train from scratch");
   }
   const auto episodes = r.get<std::uint64_t>("the episode count");
   const auto t = r.get<std::uint64_t>("the step count");

@@ -38,22 +38,28 @@ struct BlockStats {
   double speed = 0;
 };
 
+// Summed in observation order, so that a resumed run writes the same numbers.
 double mean_entropy(const JaakkolaLearner& l) {
   if (l.table().empty()) return 0;
+  std::vector<std::uint32_t> keys;
+  keys.reserve(l.table().size());
+  for (const auto& [o, e] : l.table()) keys.push_back(o);
+  std::sort(keys.begin(), keys.end());
   double sum = 0;
-  for (const auto& [o, e] : l.table()) {
-    for (float p : e.pi) {
+  for (std::uint32_t o : keys) {
+    for (float p : l.table().at(o).pi) {
       if (p > 0) sum -= p * std::log(static_cast<double>(p));
     }
   }
-  return sum / static_cast<double>(l.table().size());
+  return sum / static_cast<double>(keys.size());
 }
 
 void write_block(SqliteDb& db, std::int64_t run_id, int block, int episodes_end,
                  const JaakkolaLearner& l, const BlockStats& b) {
-  SqliteStatement s(db,
-                    "INSERT OR REPLACE INTO training_blocks VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, "
-                    "?9, ?10, ?11, ?12)");
+  SqliteStatement s(
+      db,
+      "INSERT OR REPLACE INTO training_blocks VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, "
+      "?9, ?10, ?11, ?12)");
   auto w = s.binder();
   const double n = std::max(1, b.episodes);
   w << run_id << block << episodes_end << static_cast<std::int64_t>(l.steps())
@@ -79,7 +85,9 @@ PolicyFileContents policy_contents(const TrainingConfig& c, const JaakkolaLearne
     if (e.k >= static_cast<std::uint64_t>(c.min_visits)) out.states.push_back({o, e.k, e.pi});
   }
   std::sort(out.states.begin(), out.states.end(),
-            [](const PolicyFileState& a, const PolicyFileState& b) { return a.observation < b.observation; });
+            [](const PolicyFileState& a, const PolicyFileState& b) {
+              return a.observation < b.observation;
+            });
   return out;
 }
 

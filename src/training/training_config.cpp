@@ -20,12 +20,14 @@ TrainingConfig load_training_config(const std::filesystem::path& path) {
     t.fail("observations", "11 or 13", std::to_string(c.observations));
   }
   c.min_visits = static_cast<int>(t.number_in_or("min_visits", 0, 1e9, c.min_visits));
-  if (t.has("block_episodes")) c.block_episodes = static_cast<int>(t.positive_integer("block_episodes"));
+  if (t.has("block_episodes"))
+    c.block_episodes = static_cast<int>(t.positive_integer("block_episodes"));
   if (t.has("checkpoint_episodes")) {
     c.checkpoint_episodes = static_cast<int>(t.positive_integer("checkpoint_episodes"));
   }
   if (c.checkpoint_episodes % c.block_episodes != 0) {
-    t.fail("checkpoint_episodes", "a multiple of block_episodes (" + std::to_string(c.block_episodes) + ")",
+    t.fail("checkpoint_episodes",
+           "a multiple of block_episodes (" + std::to_string(c.block_episodes) + ")",
            std::to_string(c.checkpoint_episodes));
   }
   c.policy_out = t.file_path("policy");
@@ -40,7 +42,8 @@ TrainingConfig load_training_config(const std::filesystem::path& path) {
   if (c.experiment.sumocfg.empty()) {
     y.fail("scenario", "the .sumocfg of the training scenario", "no such key");
   }
-  if (c.experiment.out.empty()) y.fail("record", "record.out, the database for the learning curves", "none");
+  if (c.experiment.out.empty())
+    y.fail("record", "record.out, the database for the learning curves", "none");
   return c;
 }
 

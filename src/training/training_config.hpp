@@ -12,10 +12,10 @@ namespace ecosim {
 
 struct TrainingConfig {
   ExperimentConfig experiment;
-  std::string name;                       // e.g. "level1"
+  std::string name;                        // e.g. "level1"
   int observations = kLevelKObservations;  // 11 (level-k, AV w/o e) or 13 (AV w/ e)
-  int min_visits = 20;          // [paper] states visited fewer times get the level-0 policy
-  int block_episodes = 500;     // learning-curve block
+  int min_visits = 20;             // [paper] states visited fewer times get the level-0 policy
+  int block_episodes = 500;        // learning-curve block
   int checkpoint_episodes = 1000;  // a multiple of block_episodes
   std::filesystem::path policy_out;
   std::filesystem::path checkpoint;

@@ -44,8 +44,8 @@ ByteReader::ByteReader(const std::filesystem::path& path, const char* kind, cons
   std::memcpy(&stored, data_.data() + end_, 4);
   pos_ = 8;
   if (stored != crc32_of(data_.data(), end_)) {
-    throw InputError(file_ + ": checksum mismatch: the " + kind_ +
-                     " is truncated or corrupt (" + std::to_string(data_.size()) + " bytes)");
+    throw InputError(file_ + ": checksum mismatch: the " + kind_ + " is truncated or corrupt (" +
+                     std::to_string(data_.size()) + " bytes)");
   }
 }
 

@@ -22,7 +22,7 @@ struct Rig {
   FakeTraffic traffic{test::ring3(), test::kCar};
   EpisodePolicies policies;
   Rig(const std::string& ego = "level0", const std::string& l1 = "level0") {
-    policies.ego = make_policy(ego, kAvObservations, "ego");
+    policies.ego = make_policy(ego, 0, "ego");
     policies.level = {make_policy("level0", 11, "l0"), make_policy(l1, 11, "l1"),
                       make_policy("level0", 11, "l2")};
   }

@@ -1,0 +1,73 @@
+#include "cli/train_command.hpp"
+
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "cli/progress.hpp"
+#include "training/trainer.hpp"
+
+namespace ecosim {
+namespace {
+
+struct TrainOptions {
+  std::string config;
+  std::optional<int> episodes;
+  bool restart = false;
+  bool quiet = false;
+};
+
+int execute(const TrainOptions& o, const std::string& command_line) {
+  TrainingConfig c = load_training_config(o.config);
+  if (o.episodes) c.experiment.episodes = *o.episodes;
+  validate_experiment_config(c.experiment);
+  Progress progress("training " + c.name, c.experiment.episodes, !o.quiet);
+  TrainingOptions opt;
+  opt.restart = o.restart;
+  opt.command_line = command_line;
+  opt.progress = [&progress](int done, int) { progress.update(done); };
+  if (!o.quiet) {
+    std::fprintf(stderr, "ecosim train: %s, %d episodes (seed %llu), curves in %s\n",
+                 c.name.c_str(), c.experiment.episodes,
+                 static_cast<unsigned long long>(c.experiment.seed), c.experiment.out.c_str());
+  }
+  const TrainingSummary s = train(c, opt);
+  progress.finish();
+  if (!o.quiet) {
+    std::printf("policy       %s: %s\n", c.name.c_str(), c.policy_out.c_str());
+    std::printf("episodes     %d (%d in this call%s), %llu steps\n", s.episodes,
+                s.episodes_this_call, s.resumed ? ", resumed from the checkpoint" : "",
+                static_cast<unsigned long long>(s.steps));
+    std::printf("wall time    %.1f s, %.0f steps/s\n", s.wall_s,
+                s.wall_s > 0 ? static_cast<double>(s.steps_this_call) / s.wall_s : 0.0);
+    std::printf("states       %zu visited, %zu kept (visited >= %d times; the rest use level-0)\n",
+                s.states_visited, s.states_kept, c.min_visits);
+    std::printf("avg reward   %.4f\n", s.average_reward);
+    std::printf("curves       %s (run %lld, table training_blocks)\n", c.experiment.out.c_str(),
+                static_cast<long long>(s.run_id));
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> add_train_command(CLI::App& app, const std::string& command_line) {
+  auto o = std::make_shared<TrainOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "train", "Train a policy with the Jaakkola algorithm (Algorithm 1) and write a policy file");
+  cmd->footer(
+      "CONFIG is an experiment configuration with a `training` section (docs/training.md; the "
+      "shipped ones are in policies/). A checkpoint is written every training.checkpoint_episodes "
+      "episodes; running the same command again resumes from it and gives the same policy as an "
+      "uninterrupted run.");
+  cmd->add_option("CONFIG", o->config, "Training configuration YAML")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--episodes", o->episodes, "Training episodes (episodes)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--restart", o->restart, "Ignore an existing checkpoint and train from scratch");
+  cmd->add_flag("--quiet", o->quiet, "No progress or summary output");
+  return [o, command_line]() { return execute(*o, command_line); };
+}
+
+}  // namespace ecosim
