@@ -30,7 +30,11 @@ add_executable(ecosim_tests
   experiment/episode_runner_test.cpp
   experiment/experiment_config_test.cpp
   sumo/sumo_traffic_test.cpp
-  cli/run_command_test.cpp)
+  cli/run_command_test.cpp
+  rl/jaakkola_learner_test.cpp
+  policy/fsm_controller_test.cpp
+  policy/policy_file_test.cpp
+  training/trainer_test.cpp)
 target_include_directories(ecosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ecosim_tests PRIVATE ecosim_cli GTest::gtest_main GTest::gmock)
 ecosim_warnings(ecosim_tests)

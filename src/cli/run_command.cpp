@@ -97,7 +97,12 @@ ExperimentConfig resolve_config(const RunOptions& o) {
 EpisodePolicies make_policies(const ExperimentConfig& c) {
   EpisodePolicies p;
   const std::string f = c.file.string() + ": ";
-  p.ego = make_policy(c.ego_policy, 0, f + "ego.policy");
+  if (c.ego_policy == "fsm") {
+    p.ego_fsm = std::make_shared<FsmController>();
+    p.ego = make_policy("level0", 0, f + "ego.policy");  // unused while the FSM drives
+  } else {
+    p.ego = make_policy(c.ego_policy, 0, f + "ego.policy");
+  }
   for (int k = 0; k < 3; ++k) {
     p.level[static_cast<std::size_t>(k)] =
         make_policy(c.level_policy[static_cast<std::size_t>(k)], kLevelKObservations,

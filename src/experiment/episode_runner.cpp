@@ -46,6 +46,9 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, Rng& rng, bool record,
 
   BevState ego;
   ego.soc_pct = spec.soc_start_pct;
+  FsmController* fsm = policies_.ego_fsm.get();
+  out.fsm = fsm != nullptr;
+  if (fsm != nullptr) fsm->reset();
   std::uint32_t ego_observation = 0;
   for (int t = 1; t <= config_.episode_steps; ++t) {
     // Observe, choose and command, every vehicle from the same snapshot.
@@ -56,13 +59,24 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, Rng& rng, bool record,
           scan_neighbours(now_, active_, static_cast<int>(i), road, L, op.horizon_m);
       const ActionMask mask =
           action_mask(me.speed, me.lane, road.lanes, scan.left_overlap, scan.right_overlap, kin);
-      Observation obs = i == 0 ? observe_av(scan, me.lane, road.lanes, me.speed, ego.soc_pct, op)
-                               : observe_level_k(scan, me.lane, road.lanes, op);
-      obs.count = policy_of_[i]->observation_count();
-      if (i == 0) ego_observation = obs.index();
-      action_[i] = policy_of_[i]->act(obs, mask, rng);
-      cmd_speed_[i] = commanded_speed(me.speed, action_[i], kin);
-      const int lane = commanded_lane(me.lane, action_[i]);
+      int lane = me.lane;
+      if (i == 0 && fsm != nullptr) {
+        // The FSM's acceleration is continuous (spec section 4); its nearest action is recorded.
+        const FsmDecision d = fsm->decide(scan, me.speed, me.lane, road.lanes, kin);
+        ++out.fsm_mode_steps[static_cast<std::size_t>(d.mode)];
+        action_[i] = d.nearest;
+        cmd_speed_[i] =
+            std::clamp(me.speed + d.accel_mps2 * kin.dt_s, kin.speed_min_mps, kin.speed_max_mps);
+        lane = me.lane + d.lane_change;
+      } else {
+        Observation obs = i == 0 ? observe_av(scan, me.lane, road.lanes, me.speed, ego.soc_pct, op)
+                                 : observe_level_k(scan, me.lane, road.lanes, op);
+        obs.count = policy_of_[i]->observation_count();
+        if (i == 0) ego_observation = obs.index();
+        action_[i] = policy_of_[i]->act(obs, mask, rng);
+        cmd_speed_[i] = commanded_speed(me.speed, action_[i], kin);
+        lane = commanded_lane(me.lane, action_[i]);
+      }
       if (lane != me.lane) {
         ++out.lane_changes_total;
         if (i == 0) ++out.ego_lane_changes;

@@ -10,6 +10,7 @@
 #include "driving/collisions.hpp"
 #include "driving/reward.hpp"
 #include "experiment/episode_setup.hpp"
+#include "policy/fsm_controller.hpp"
 #include "policy/policy.hpp"
 #include "powertrain/bev_powertrain.hpp"
 
@@ -53,6 +54,8 @@ struct EpisodeResult {
   std::optional<CollisionKind> ego_collision_kind;
   int collisions = 0;
   int sumo_only_collisions = 0;  // SUMO reported a pair our geometry did not (cross-check)
+  bool fsm = false;              // the ego drove with the FSM controller
+  std::array<int, kFsmModes> fsm_mode_steps{};  // steps in A, C, L, R, P
   PowertrainDiagnostics diagnostics;
   RewardComponents reward_sum;
   std::vector<VehicleStepRow> vehicle_steps;  // when recorded
@@ -69,6 +72,7 @@ class EgoStepListener {
 
 struct EpisodePolicies {
   std::shared_ptr<const Policy> ego;
+  std::shared_ptr<FsmController> ego_fsm;  // if set, the ego drives with it instead of `ego`
   std::array<std::shared_ptr<const Policy>, 3> level;  // by driver level
 };
 

@@ -38,7 +38,7 @@ std::shared_ptr<const Policy> make_policy(const std::string& spec, int observati
 }
 
 bool is_builtin_policy(const std::string& spec) {
-  return spec == "level0" || spec == "random" || spec.rfind("constant:", 0) == 0;
+  return spec == "level0" || spec == "random" || spec == "fsm" || spec.rfind("constant:", 0) == 0;
 }
 
 std::string read_policy_spec(const YamlReader& y, std::string_view key,

@@ -92,6 +92,8 @@ CREATE TABLE episodes (
   reward_c REAL NOT NULL, reward_v REAL NOT NULL, reward_h REAL NOT NULL, reward_u REAL NOT NULL,
   reward_e REAL NOT NULL, reward_r1 REAL NOT NULL, reward_r2 REAL NOT NULL, reward_r REAL NOT NULL,
   steps_recorded INTEGER NOT NULL,       -- 1 if vehicle_steps and ego_steps hold this episode
+  fsm_steps_a INTEGER, fsm_steps_c INTEGER, fsm_steps_l INTEGER,  -- FSM ego: steps per mode;
+  fsm_steps_r INTEGER, fsm_steps_p INTEGER,                        -- NULL for other egos
   PRIMARY KEY (run_id, episode)
 ) WITHOUT ROWID;
 CREATE TABLE vehicle_steps (

@@ -1,0 +1,73 @@
+#include "policy/fsm_controller.hpp"
+
+#include <gtest/gtest.h>
+
+namespace ecosim {
+namespace {
+
+const Kinematics kK{};
+
+NeighbourScan with(Neighbour n, double gap, double rate) {
+  NeighbourScan s;
+  s.n[static_cast<std::size_t>(n)] = {true, gap, rate};
+  return s;
+}
+
+TEST(FsmController, EmptyRoadCruisesTowardsTheTopSpeed) {
+  FsmController f;
+  const auto d = f.decide(NeighbourScan{}, 20.0, 1, 3, kK);
+  EXPECT_EQ(d.mode, FsmMode::C);  // p2: no car in front
+  EXPECT_NEAR(d.accel_mps2, 0.3 * (27.22 - 20.0), 1e-12);
+  EXPECT_EQ(d.lane_change, 0);
+  EXPECT_EQ(d.nearest, Action::Accelerate);  // 2.17 m/s^2 is closest to 2.5
+}
+
+TEST(FsmController, AdaptiveCruiseBehindACloseCar) {
+  FsmController f;
+  // d_fc = 30 < t_cc v + d_over = 73: stays in A; a = 0.1 (30 - 2 * 20) + 0.1 * (-1) = -1.1.
+  auto s = with(Neighbour::Front, 30.0, -1.0);
+  s.left_overlap = s.right_overlap = true;  // no room to either side
+  const auto d = f.decide(s, 20.0, 1, 3, kK);
+  EXPECT_EQ(d.mode, FsmMode::A);
+  EXPECT_NEAR(d.accel_mps2, -1.1, 1e-12);
+  EXPECT_EQ(d.nearest, Action::Maintain);
+}
+
+TEST(FsmController, ChangesLaneWhenTheLeftLaneIsFreeAndFaster) {
+  FsmController f;
+  // A car 30 m ahead (a = -1.0); the left lane is empty (a_l = a_max = 4 > a + 2).
+  const auto d = f.decide(with(Neighbour::Front, 30.0, 0.0), 20.0, 1, 3, kK);
+  EXPECT_EQ(d.mode, FsmMode::L);
+  EXPECT_EQ(d.lane_change, +1);
+  EXPECT_EQ(d.nearest, Action::MoveLeft);
+  // The change completes within the step: back to A (then C on an empty road).
+  EXPECT_NE(f.decide(NeighbourScan{}, 20.0, 2, 3, kK).mode, FsmMode::L);
+}
+
+TEST(FsmController, PrefersTheRightOnlyWhenItIsBetterThanTheLeft) {
+  FsmController f;
+  auto s = with(Neighbour::Front, 30.0, 0.0);
+  s.n[static_cast<std::size_t>(Neighbour::FrontLeft)] = {true, 35.0, 0.0};  // a_l = -0.5
+  const auto d = f.decide(s, 20.0, 1, 3, kK);
+  EXPECT_EQ(d.mode, FsmMode::R);  // a_r = 4 > a + 2 and > a_l
+  EXPECT_EQ(d.lane_change, -1);
+}
+
+TEST(FsmController, NoLaneChangeIntoAMissingLaneOrBesideACar) {
+  FsmController f;
+  auto s = with(Neighbour::Front, 30.0, 0.0);
+  EXPECT_EQ(f.decide(s, 20.0, 2, 3, kK).lane_change, -1);  // left-most lane: goes right
+  f.reset();
+  s.right_overlap = true;
+  EXPECT_EQ(f.decide(s, 20.0, 2, 3, kK).mode, FsmMode::A);
+}
+
+TEST(FsmController, AccelerationIsClamped) {
+  FsmController f;
+  const auto d = f.decide(with(Neighbour::Front, 2.0, -8.0), 25.0, 0, 3, kK);
+  EXPECT_DOUBLE_EQ(d.accel_mps2, -5.0);
+  EXPECT_EQ(d.nearest, Action::HardDecelerate);
+}
+
+}  // namespace
+}  // namespace ecosim

@@ -1,0 +1,108 @@
+// Short trainings on the shipped scenario with real SUMO.
+#include "training/trainer.hpp"
+
+#include <gtest/gtest.h>
+
+#include "policy/policy_file.hpp"
+#include "results/sqlite_db.hpp"
+#include "support/cli_runner.hpp"
+#include "support/db_dump.hpp"
+#include "support/scenario_builder.hpp"
+#include "support/temp_dir.hpp"
+#include "util/data_dir.hpp"
+#include "util/text_file.hpp"
+
+namespace ecosim {
+namespace {
+
+// A level-1 training configuration against level-0 traffic, writing into `dir`.
+std::filesystem::path level1_config(const test::TempDir& dir, int episodes, int block = 50,
+                                    int checkpoint = 100) {
+  return dir.write(
+      "level1.train.yaml",
+      "scenario: " + test::shipped_scenario().string() +
+          "\nseed: 11\nepisodes: " + std::to_string(episodes) +
+          "\nepisode_steps: 100\ntraffic: {cars: [21, 30], mix: {level0: 1, level1: "
+          "0, level2: 0}}\nego: {vehicle: " +
+          (data_dir() / "vehicles/leaf40/vehicle.yaml").string() +
+          "}\nreward: {w5: 0}\nrecord: {steps: none, out: curves.db}\n"
+          "training: {name: level1, observations: 11, min_visits: 5, block_episodes: " +
+          std::to_string(block) + ", checkpoint_episodes: " + std::to_string(checkpoint) +
+          ", policy: level1.policy}\n");
+}
+
+double mean_reward(const std::filesystem::path& db, const std::string& policy_like) {
+  SqliteDb con = SqliteDb::open_read_only(db);
+  SqliteStatement q(con,
+                    "SELECT avg(reward_r / steps) FROM episodes e JOIN runs r USING (run_id) "
+                    "WHERE r.config_text LIKE ?1");
+  q.bind(1, "%policy: " + policy_like + "%");
+  return q.step() ? q.column_double(0) : 0.0;
+}
+
+TEST(Trainer, BriefLevelOneTrainingBeatsUniformRandomOnTheSameSeeds) {
+  test::TempDir dir;
+  const auto cfg = level1_config(dir, 400);
+  ASSERT_EQ(test::run_ecosim({"train", cfg.string(), "--quiet"}).code, 0);
+  const auto policy = dir.path() / "level1.policy";
+  ASSERT_TRUE(std::filesystem::exists(policy));
+  EXPECT_GT(read_policy_file(policy).states.size(), 10u);
+  // Evaluate both on 40 episodes of the same seeds against level-0 traffic.
+  const auto eval = dir.path() / "eval.db";
+  for (const std::string& p : {policy.string(), std::string("random")}) {
+    ASSERT_EQ(test::run_ecosim({"run", test::shipped_scenario().string(), "--episodes", "40",
+                                "--episode-steps", "100", "--seed", "77", "--record", "none",
+                                "--ego-policy", p, "--out", eval.string(), "--quiet"})
+                  .code,
+              0);
+  }
+  const double trained = mean_reward(eval, policy.string());
+  const double random = mean_reward(eval, "random");
+  EXPECT_GT(trained, random) << "trained " << trained << " random " << random;
+  // The learning curve was stored, one row per block of 50 episodes.
+  EXPECT_EQ(test::count_rows(dir.path() / "curves.db", "SELECT count(*) FROM training_blocks"), 8);
+}
+
+TEST(Trainer, AResumedTrainingEqualsAnUninterruptedOne) {
+  test::TempDir a, b;
+  // Uninterrupted: 60 episodes.
+  ASSERT_EQ(test::run_ecosim({"train", level1_config(a, 60, 10, 20).string(), "--quiet"}).code, 0);
+  // Interrupted after the checkpoint at 40 episodes, then resumed with the same command.
+  const auto cfg_b = level1_config(b, 60, 10, 20);
+  ASSERT_EQ(test::run_ecosim({"train", cfg_b.string(), "--episodes", "40", "--quiet"}).code, 0);
+  const auto resumed = test::run_ecosim({"train", cfg_b.string()});
+  ASSERT_EQ(resumed.code, 0);
+  EXPECT_NE(resumed.out.find("20 in this call, resumed from the checkpoint"), std::string::npos)
+      << resumed.out;
+  EXPECT_EQ(read_text_file(a.path() / "level1.policy").size(),
+            read_text_file(b.path() / "level1.policy").size());
+  const auto pa = read_policy_file(a.path() / "level1.policy");
+  const auto pb = read_policy_file(b.path() / "level1.policy");
+  ASSERT_EQ(pa.states.size(), pb.states.size());
+  for (std::size_t i = 0; i < pa.states.size(); ++i) {
+    EXPECT_EQ(pa.states[i].observation, pb.states[i].observation);
+    EXPECT_EQ(pa.states[i].visits, pb.states[i].visits);
+    EXPECT_EQ(pa.states[i].pi, pb.states[i].pi);
+  }
+  EXPECT_EQ(test::dump_table(a.path() / "curves.db", "training_blocks", "block"),
+            test::dump_table(b.path() / "curves.db", "training_blocks", "block"));
+  // Running the finished training again changes nothing.
+  ASSERT_EQ(test::run_ecosim({"train", cfg_b.string(), "--quiet"}).code, 0);
+  EXPECT_EQ(read_policy_file(b.path() / "level1.policy").states.size(), pb.states.size());
+}
+
+TEST(Trainer, ACheckpointOfAnotherConfigurationIsRefused) {
+  test::TempDir dir;
+  const auto cfg = level1_config(dir, 20, 10, 10);
+  ASSERT_EQ(test::run_ecosim({"train", cfg.string(), "--quiet"}).code, 0);
+  std::string text = read_text_file(cfg);
+  text.replace(text.find("seed: 11"), 8, "seed: 12");
+  dir.write("level1.train.yaml", text);
+  const auto r = test::run_ecosim({"train", cfg.string(), "--quiet"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("made by another training configuration"), std::string::npos) << r.err;
+  EXPECT_EQ(test::run_ecosim({"train", cfg.string(), "--quiet", "--restart"}).code, 0);
+}
+
+}  // namespace
+}  // namespace ecosim
