@@ -12,6 +12,8 @@ packages=(
   libsqlite3-dev sqlite3                       # results
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   clang-format                                 # style check in tools/test.sh
+  zlib1g-dev                                   # CRC-32 of policy files
+  python3-matplotlib                           # tools/plot_training.py
 )
 
 missing=()

@@ -1,0 +1,259 @@
+// Training steps/s against co-simulation steps/s, in one run and one SUMO (target: training cost
+// per step / co-simulation cost per step <= 1.3). policies/level1.train.yaml's experiment
+// configuration (highway3, 21-30 cars, all level-0, so no trained policy file is needed); the
+// episodes are drawn once with draw_episode (Rng::for_stream(seed, k), k = 0 .. N-1, as training
+// draws them) and every arm runs the same N episodes through EpisodeRunner::run (record_steps
+// none):
+//   (a) co-simulation: the ego is a UniformRandomPolicy (stochastic, as early in training), no
+//       listener;
+//   (b) lookup: the ego is a LearnerPolicy of a learner that is not updated (the warm-up
+//       learner, below), no listener: the policy lookup in the learner's table, no learning;
+//   (c) training: the ego is a LearnerPolicy and a listener calls learner.update at every step,
+//       begin_episode before every episode, the learner persisting across the N episodes (the
+//       trainer's loop, trainer.cpp, without its per-block SQLite rows and checkpoints). Each
+//       repetition starts from a copy of the warm-up learner.
+// Warm-up (untimed): a training pass over episodes N .. 2N-1, which also gives the learner of (b)
+// and the starting learner of (c). Arms alternate (a, b, c, a, ...), each is repeated, the
+// median repetition is reported. Cost per step = arm time (episode resets included) / decision
+// steps actually run: episodes end early on an ego collision, differently in each arm.
+// Run (from the repository top): build/release/bench/training_step_bench
+//   options: --episodes N (default 100), --reps N (default 3),
+//            --config FILE (default policies/level1.train.yaml)
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "config/vehicle_file.hpp"
+#include "experiment/episode_runner.hpp"
+#include "experiment/episode_setup.hpp"
+#include "experiment/policy_factory.hpp"
+#include "rl/jaakkola_learner.hpp"
+#include "rl/learner_policy.hpp"
+#include "sumo/sumo_traffic.hpp"
+#include "training/training_config.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr double kTargetRatio = 1.3;
+
+struct Options {
+  std::filesystem::path config = "policies/level1.train.yaml";
+  int episodes = 100;
+  int reps = 3;
+};
+
+struct Episode {
+  ecosim::EpisodeSpec spec;
+  ecosim::Rng rng;  // the stream that drew `spec`, continued by EpisodeRunner::run
+};
+
+struct Timing {
+  double seconds = 0;
+  long long steps = 0;
+  int ego_collisions = 0;
+  long long ego_lane_changes = 0;
+  double live_sum = 0;  // (c): live traces after each update, summed
+  double us_per_step() const { return 1e6 * seconds / static_cast<double>(steps); }
+};
+
+[[noreturn]] void usage(const char* what) {
+  std::fprintf(stderr,
+               "training_step_bench: %s\nusage: training_step_bench [--episodes N] [--reps N] "
+               "[--config FILE.train.yaml]\n",
+               what);
+  std::exit(2);
+}
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) usage(("missing value after " + a).c_str());
+    const std::string v = argv[++i];
+    if (a == "--episodes" || a == "--reps") {
+      const int n = std::atoi(v.c_str());
+      if (n < 1) usage((a + ": expected a number >= 1").c_str());
+      (a == "--episodes" ? o.episodes : o.reps) = n;
+    } else if (a == "--config") {
+      o.config = v;
+    } else {
+      usage(("unknown option " + a).c_str());
+    }
+  }
+  return o;
+}
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// The trainer's listener, plus a tally of live traces (one addition per step).
+class Learn final : public ecosim::EgoStepListener {
+ public:
+  explicit Learn(ecosim::JaakkolaLearner& l) : l_(l) {}
+  void on_ego_step(std::uint32_t o, ecosim::Action a, const ecosim::RewardComponents& r) override {
+    l_.update(o, a, r.total);
+    live_sum_ += static_cast<double>(l_.live_traces());
+  }
+  double take_live_sum() {
+    const double s = live_sum_;
+    live_sum_ = 0;
+    return s;
+  }
+
+ private:
+  ecosim::JaakkolaLearner& l_;
+  double live_sum_ = 0;
+};
+
+std::vector<Episode> draw(const ecosim::ExperimentConfig& x, ecosim::SumoTraffic& traffic,
+                          int first, int count) {
+  std::vector<Episode> out;
+  for (int k = first; k < first + count; ++k) {
+    ecosim::Rng rng = ecosim::Rng::for_stream(x.seed, static_cast<std::uint64_t>(k));
+    ecosim::EpisodeSpec spec =
+        ecosim::draw_episode(x, traffic.road(), traffic.vehicle_length_m(), k, rng);
+    out.push_back({std::move(spec), rng});
+  }
+  return out;
+}
+
+// One arm over all episodes; with `learner` set, begin_episode before each episode (training).
+Timing run_arm(ecosim::EpisodeRunner& runner, const std::vector<Episode>& episodes,
+               ecosim::JaakkolaLearner* learner, Learn* listener) {
+  std::vector<ecosim::Rng> rngs;  // copied before the clock starts
+  rngs.reserve(episodes.size());
+  for (const Episode& e : episodes) rngs.push_back(e.rng);
+  Timing t;
+  const Clock::time_point t0 = Clock::now();
+  for (std::size_t k = 0; k < episodes.size(); ++k) {
+    if (learner != nullptr) learner->begin_episode();
+    const ecosim::EpisodeResult r = runner.run(episodes[k].spec, rngs[k], false, listener);
+    t.steps += r.steps;
+    t.ego_collisions += r.ego_collision_step ? 1 : 0;
+    t.ego_lane_changes += r.ego_lane_changes;
+  }
+  t.seconds = seconds_since(t0);
+  if (listener != nullptr) t.live_sum = listener->take_live_sum();
+  return t;
+}
+
+const Timing& median(std::vector<Timing>& v) {
+  std::sort(v.begin(), v.end(),
+            [](const Timing& x, const Timing& y) { return x.us_per_step() < y.us_per_step(); });
+  return v[v.size() / 2];
+}
+
+int run(const Options& o) {
+  const ecosim::TrainingConfig c = ecosim::load_training_config(o.config);
+  const ecosim::ExperimentConfig& x = c.experiment;
+  ecosim::validate_experiment_config(x);
+  const ecosim::VehicleFile vehicle = ecosim::load_vehicle_file(x.vehicle);
+  ecosim::SumoTraffic traffic({x.sumocfg, x.seed});  // libsumo: one per process, for all arms
+
+  std::array<std::shared_ptr<const ecosim::Policy>, 3> level;
+  for (std::size_t k = 0; k < 3; ++k) {
+    level[k] =
+        ecosim::make_policy(x.level_policy[k], ecosim::kLevelKObservations,
+                            x.file.string() + ": traffic.policies.level" + std::to_string(k));
+  }
+  const auto policies = [&](std::shared_ptr<const ecosim::Policy> ego) {
+    ecosim::EpisodePolicies p;
+    p.ego = std::move(ego);
+    p.level = level;
+    return p;
+  };
+
+  // The learner of (c), trained (untimed) on episodes N .. 2N-1; (b) drives with a frozen copy.
+  ecosim::JaakkolaLearner learner(c.learner);
+  Learn listen(learner);
+  ecosim::EpisodeRunner run_c(traffic, x, vehicle.params,
+                              policies(std::make_shared<ecosim::LearnerPolicy>(
+                                  learner, "jaakkola:" + c.name, c.observations)));
+  const std::vector<Episode> warm = draw(x, traffic, o.episodes, o.episodes);
+  const Clock::time_point w0 = Clock::now();
+  const Timing warm_t = run_arm(run_c, warm, &learner, &listen);
+  const double warm_s = seconds_since(w0);
+  const ecosim::JaakkolaLearner warmed = learner;
+  const ecosim::JaakkolaLearner frozen = learner;
+
+  ecosim::EpisodeRunner run_a(traffic, x, vehicle.params,
+                              policies(std::make_shared<ecosim::UniformRandomPolicy>()));
+  ecosim::EpisodeRunner run_b(traffic, x, vehicle.params,
+                              policies(std::make_shared<ecosim::LearnerPolicy>(
+                                  frozen, "frozen:" + c.name, c.observations)));
+
+  const std::vector<Episode> episodes = draw(x, traffic, 0, o.episodes);
+  std::printf("training_step_bench: %s (%s), %s via libsumo\n", x.sumocfg.c_str(), x.file.c_str(),
+              ecosim::SumoTraffic::version().c_str());
+  std::printf(
+      "%d episodes (cars %d-%d, %d observations, w5 = %g) x up to %d steps per arm, %d "
+      "repetitions (arms alternate), median repetition shown; record_steps none\n",
+      o.episodes, x.cars_min, x.cars_max, c.observations, x.reward.w5, x.episode_steps, o.reps);
+  std::printf(
+      "warm-up (untimed): training on episodes %d-%d, %lld steps in %.2f s; learner table %zu "
+      "observations, t = %llu\n\n",
+      o.episodes, 2 * o.episodes - 1, warm_t.steps, warm_s, warmed.table().size(),
+      static_cast<unsigned long long>(warmed.steps()));
+
+  std::vector<Timing> times[3];
+  for (int r = 0; r < o.reps; ++r) {
+    times[0].push_back(run_arm(run_a, episodes, nullptr, nullptr));
+    times[1].push_back(run_arm(run_b, episodes, nullptr, nullptr));
+    learner = warmed;  // untimed: every repetition of (c) starts from the same learner
+    times[2].push_back(run_arm(run_c, episodes, &learner, &listen));
+  }
+
+  const char* names[3] = {"(a) co-sim, ego uniform random", "(b) co-sim, ego frozen learner",
+                          "(c) training (update every step)"};
+  std::printf("%-34s %9s %9s %8s %9s %9s %10s  %s\n", "arm", "us/step", "steps/s", "steps",
+              "ego coll", "ego lc/st", "live mean", "us/step of each rep");
+  double med[3] = {0, 0, 0};
+  for (std::size_t a = 0; a < 3; ++a) {
+    std::vector<Timing> v = times[a];
+    std::string reps;
+    for (const Timing& t : v) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%s%.1f", reps.empty() ? "" : " ", t.us_per_step());
+      reps += buf;
+    }
+    const Timing& m = median(v);
+    med[a] = m.us_per_step();
+    char live[16] = "-";
+    if (a == 2) std::snprintf(live, sizeof live, "%.1f", m.live_sum / static_cast<double>(m.steps));
+    std::printf("%-34s %9.1f %9.0f %8lld %9d %9.3f %10s  %s\n", names[a], med[a], 1e6 / med[a],
+                m.steps, m.ego_collisions,
+                static_cast<double>(m.ego_lane_changes) / static_cast<double>(m.steps), live,
+                reps.c_str());
+  }
+  std::printf("\n(c) learner after its last repetition: table %zu observations, t = %llu\n\n",
+              learner.table().size(), static_cast<unsigned long long>(learner.steps()));
+  const double q = med[2] / med[0];
+  std::printf("(c)/(a) training / co-simulation     = %.3f   target <= %.2f: %s\n", q, kTargetRatio,
+              q <= kTargetRatio ? "PASS" : "FAIL");
+  std::printf("(c)/(b) training / frozen-learner    = %.3f\n", med[2] / med[1]);
+  std::printf("(b)/(a) frozen-learner / co-sim      = %.3f\n", med[1] / med[0]);
+  std::printf("(c)-(b) learning cost                = %.2f us per step\n", med[2] - med[1]);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse_options(argc, argv);
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "training_step_bench: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""Learning curves of the shipped policies: reads the training_blocks table of the curves database
+(default policies/training-curves.db), draws docs/training-curves.png and writes the table
+docs/training-curves.md. Uses the newest training run of each policy name.
+
+    tools/plot_training.py [--db FILE] [--png FILE] [--md FILE]
+"""
+import argparse
+import re
+import sqlite3
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ORDER = ["level1", "level2", "av_with_e", "av_without_e"]
+LABEL = {"level1": "level-1", "level2": "level-2", "av_with_e": "AV w/ e", "av_without_e": "AV w/o e"}
+
+
+def load(db):
+    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    runs = {}
+    for run_id, text, cmd, started, finished in con.execute(
+            "SELECT run_id, config_text, command_line, started_at, finished_at FROM runs "
+            "WHERE kind = 'train' ORDER BY run_id"):
+        m = re.search(r"^training:\n  name: (\S+)", text, re.M)
+        if m:
+            runs[m.group(1)] = (run_id, cmd, started, finished)
+    curves = {}
+    for name, (run_id, cmd, started, finished) in runs.items():
+        rows = con.execute(
+            "SELECT episodes_end, steps_total, mean_reward, average_reward, collision_rate, "
+            "mean_lane_changes, mean_speed_mps, entropy, states_visited FROM training_blocks "
+            "WHERE run_id = ? ORDER BY block", (run_id,)).fetchall()
+        curves[name] = dict(rows=rows, cmd=cmd, started=started, finished=finished)
+    return curves
+
+
+def plot(curves, png):
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7), constrained_layout=True)
+    panels = [(3, "average reward Rbar (Fig. 1.3)"), (2, "mean reward per step, per block"),
+              (4, "ego collision rate per block"), (7, "mean policy entropy (nats)")]
+    for ax, (col, title) in zip(axes.flat, panels):
+        for name in ORDER:
+            if name in curves:
+                rows = curves[name]["rows"]
+                ax.plot([r[0] for r in rows], [r[col] for r in rows], label=LABEL[name])
+        ax.set_title(title)
+        ax.set_xlabel("training episodes")
+        ax.grid(True, alpha=0.3)
+    axes.flat[0].legend()
+    fig.suptitle("ecosim training (tools/plot_training.py on policies/training-curves.db)")
+    fig.savefig(png, dpi=100)
+
+
+def table(curves, md):
+    out = ["# Learning curves of the shipped policies", "",
+           "Written by `tools/plot_training.py` from `policies/training-curves.db` (table",
+           "`training_blocks`); the plot is `training-curves.png`. One row per tenth of training.", ""]
+    for name in ORDER:
+        if name not in curves:
+            continue
+        c = curves[name]
+        rows = c["rows"]
+        out += [f"## {LABEL[name]}", "", f"Command: `{c['cmd']}` (started {c['started']}, finished {c['finished']})", "",
+                "| episodes | learner steps | Rbar | mean reward / step (block) | collision rate (block) | lane changes / ep | speed m/s | entropy | observations seen |",
+                "|---|---|---|---|---|---|---|---|---|"]
+        step = max(1, len(rows) // 10)
+        picked = rows[step - 1::step]
+        if rows and picked[-1] != rows[-1]:
+            picked.append(rows[-1])
+        for r in picked:
+            out.append(f"| {r[0]} | {r[1]} | {r[3]:.3f} | {r[2]:.3f} | {100 * r[4]:.1f} % | {r[5]:.2f} | {r[6]:.2f} | {r[7]:.3f} | {r[8]} |")
+        out.append("")
+    with open(md, "w") as f:
+        f.write("\n".join(out))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--db", default="policies/training-curves.db")
+    ap.add_argument("--png", default="docs/training-curves.png")
+    ap.add_argument("--md", default="docs/training-curves.md")
+    a = ap.parse_args()
+    curves = load(a.db)
+    if not curves:
+        sys.exit(f"{a.db}: no training runs found")
+    plot(curves, a.png)
+    table(curves, a.md)
+    print(f"wrote {a.png} and {a.md} ({', '.join(n for n in ORDER if n in curves)})")
+
+
+if __name__ == "__main__":
+    main()
