@@ -15,11 +15,15 @@
 //              updates are exactly those of `fresh` (same live traces), only |O| differs;
 //   +learned:  a learner that first learned one step at each of E unvisited observations
 //              (random action, a reward drawn from the trace), then begin_episode: a larger t,
-//              so a larger gamma_t and somewhat longer-lived traces.
+//              so a larger gamma_t and somewhat longer-lived traces;
+//   no resets: a new learner and the same updates but no begin_episode at the episode starts,
+//              with gamma0 0.9 and 0.99: traces then outlive the (short) episodes, so the same
+//              visits leave many more live traces. Not what training does; it shows what the cost
+//              follows.
 // Reported: us per update (median of the repetitions), the mean and maximum number of live traces
 // after each update (JaakkolaLearner::live_traces()), ns per live trace, and the table size.
 // Run (from the repository top): build/release/bench/learner_bench
-//   options: --episodes N (default 200), --reps N (default 5), --extra N (default 100000)
+//   options: --episodes N (default 1000), --reps N (default 21), --extra N (default 100000)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -47,8 +51,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct Options {
-  int episodes = 200;
-  int reps = 5;
+  int episodes = 1000;
+  int reps = 21;
   int extra = 100000;
 };
 
@@ -166,12 +170,12 @@ Trace record(ecosim::SumoTraffic& traffic, const ecosim::TrainingConfig& c, int 
 }
 
 // Replays the whole trace into `l`; `live` (if given) gets the live-trace statistics.
-void replay(const Trace& t, ecosim::JaakkolaLearner& l, LiveStats* live) {
+void replay(const Trace& t, ecosim::JaakkolaLearner& l, LiveStats* live, bool resets = true) {
   double live_sum = 0;
   std::size_t next_episode = 0;
   for (std::size_t i = 0; i < t.steps.size(); ++i) {
     if (next_episode < t.episode_start.size() && t.episode_start[next_episode] == i) {
-      l.begin_episode();
+      if (resets) l.begin_episode();
       ++next_episode;
     }
     const Step& s = t.steps[i];
@@ -209,30 +213,38 @@ std::vector<std::uint32_t> unvisited(const Trace& t, int extra, ecosim::Rng& rng
 struct Variant {
   std::string name;
   ecosim::JaakkolaLearner start;  // copied before each timed replay
+  bool resets = true;             // begin_episode at every episode start
 };
 
 std::vector<Variant> variants(const Trace& t, int extra) {
   std::vector<Variant> v;
   v.push_back({"fresh learner", ecosim::JaakkolaLearner(t.params)});
-  if (extra == 0) return v;
-  ecosim::Rng rng(12345);
-  const std::vector<std::uint32_t> obs = unvisited(t, extra, rng);
+  if (extra > 0) {
+    ecosim::Rng rng(12345);
+    const std::vector<std::uint32_t> obs = unvisited(t, extra, rng);
 
-  std::unordered_map<std::uint32_t, ecosim::JaakkolaLearner::Entry> table;
-  table.reserve(obs.size());
-  for (std::uint32_t o : obs) table.emplace(o, ecosim::JaakkolaLearner::Entry{});
-  ecosim::JaakkolaLearner present(t.params);
-  present.restore(0, 0, std::move(table));
-  v.push_back({"+" + std::to_string(extra) + " present entries", present});
+    std::unordered_map<std::uint32_t, ecosim::JaakkolaLearner::Entry> table;
+    table.reserve(obs.size());
+    for (std::uint32_t o : obs) table.emplace(o, ecosim::JaakkolaLearner::Entry{});
+    ecosim::JaakkolaLearner present(t.params);
+    present.restore(0, 0, std::move(table));
+    v.push_back({"+" + std::to_string(extra) + " present entries", present});
 
-  ecosim::JaakkolaLearner learned(t.params);
-  for (std::uint32_t o : obs) {
-    const auto a = static_cast<ecosim::Action>(rng.below(ecosim::kActionCount));
-    learned.update(o, a, t.steps[rng.below(t.steps.size())].reward);
+    ecosim::JaakkolaLearner learned(t.params);
+    for (std::uint32_t o : obs) {
+      const auto a = static_cast<ecosim::Action>(rng.below(ecosim::kActionCount));
+      learned.update(o, a, t.steps[rng.below(t.steps.size())].reward);
+    }
+    learned.begin_episode();
+    v.push_back(
+        {"+" + std::to_string(extra) + " learned (t=" + std::to_string(learned.steps()) + ")",
+         learned});
   }
-  learned.begin_episode();
-  v.push_back({"+" + std::to_string(extra) + " learned (t=" + std::to_string(learned.steps()) + ")",
-               learned});
+  // More live traces on the same visits: the cost follows them.
+  v.push_back({"no resets, gamma0 0.9", ecosim::JaakkolaLearner(t.params), false});
+  ecosim::JaakkolaParams longer = t.params;
+  longer.gamma0 = 0.99;
+  v.push_back({"no resets, gamma0 0.99", ecosim::JaakkolaLearner(longer), false});
   return v;
 }
 
@@ -264,30 +276,24 @@ void report(const Trace& t, const Options& o) {
 
   std::vector<Variant> vs = variants(t, o.extra);
   std::printf("  %-34s %10s %10s %10s %9s %13s  %s\n", "learner at the start", "us/update",
-              "live mean", "live max", "table", "ns/live trace", "us/update of each rep");
+              "live mean", "live max", "table", "ns/live trace", "min / max of reps");
   for (const Variant& v : vs) {
     LiveStats live;
     {
       ecosim::JaakkolaLearner l = v.start;  // untimed warm-up pass, also gives the statistics
-      replay(t, l, &live);
+      replay(t, l, &live, v.resets);
     }
     std::vector<double> us;
     for (int r = 0; r < o.reps; ++r) {
       ecosim::JaakkolaLearner l = v.start;
       const Clock::time_point t0 = Clock::now();
-      replay(t, l, nullptr);
+      replay(t, l, nullptr, v.resets);
       us.push_back(1e6 * seconds_since(t0) / steps);
-    }
-    std::string reps;
-    for (double u : us) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%s%.3f", reps.empty() ? "" : " ", u);
-      reps += buf;
     }
     std::sort(us.begin(), us.end());
     const double med = us[us.size() / 2];
-    std::printf("  %-34s %10.3f %10.1f %10zu %9zu %13.1f  %s\n", v.name.c_str(), med, live.mean,
-                live.max, live.table, 1e3 * med / live.mean, reps.c_str());
+    std::printf("  %-34s %10.3f %10.1f %10zu %9zu %13.1f  %.3f / %.3f\n", v.name.c_str(), med,
+                live.mean, live.max, live.table, 1e3 * med / live.mean, us.front(), us.back());
   }
   std::printf("\n");
 }

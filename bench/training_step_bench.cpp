@@ -15,9 +15,13 @@
 // Warm-up (untimed): a training pass over episodes N .. 2N-1, which also gives the learner of (b)
 // and the starting learner of (c). Arms alternate (a, b, c, a, ...), each is repeated, the
 // median repetition is reported. Cost per step = arm time (episode resets included) / decision
-// steps actually run: episodes end early on an ego collision, differently in each arm.
+// steps actually run: episodes end early on an ego collision, differently in each arm. As the
+// episodes are short (about 20-30 steps) the reset (remove + add all vehicles + one insertion
+// step, about 0.6 ms) is a large part of a step's cost and the arms' episode lengths differ, so
+// the reset time is also measured (SUMO wrapped in a Traffic that times reset()) and the cost per
+// step without it is reported beside the ratio.
 // Run (from the repository top): build/release/bench/training_step_bench
-//   options: --episodes N (default 100), --reps N (default 3),
+//   options: --episodes N (default 1000), --reps N (default 5),
 //            --config FILE (default policies/level1.train.yaml)
 #include <algorithm>
 #include <array>
@@ -47,8 +51,8 @@ constexpr double kTargetRatio = 1.3;
 
 struct Options {
   std::filesystem::path config = "policies/level1.train.yaml";
-  int episodes = 100;
-  int reps = 3;
+  int episodes = 1000;  // early-training episodes are short (an ego collision after ~20 steps)
+  int reps = 5;
 };
 
 struct Episode {
@@ -58,11 +62,45 @@ struct Episode {
 
 struct Timing {
   double seconds = 0;
+  double reset_seconds = 0;  // the part of `seconds` spent in Traffic::reset
   long long steps = 0;
   int ego_collisions = 0;
   long long ego_lane_changes = 0;
   double live_sum = 0;  // (c): live traces after each update, summed
   double us_per_step() const { return 1e6 * seconds / static_cast<double>(steps); }
+  double us_per_step_without_reset() const {
+    return 1e6 * (seconds - reset_seconds) / static_cast<double>(steps);
+  }
+};
+
+// Forwards to SUMO and times reset() (two clock reads per episode).
+class ResetTimer final : public ecosim::Traffic {
+ public:
+  explicit ResetTimer(ecosim::Traffic& t) : t_(t) {}
+  const ecosim::RingRoad& road() const override { return t_.road(); }
+  double vehicle_length_m() const override { return t_.vehicle_length_m(); }
+  void reset(const std::vector<ecosim::Placement>& vehicles) override {
+    const auto t0 = std::chrono::steady_clock::now();
+    t_.reset(vehicles);
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  ecosim::VehicleState state(int vehicle) override { return t_.state(vehicle); }
+  ecosim::VehiclePose pose(int vehicle) override { return t_.pose(vehicle); }
+  void command(int vehicle, double speed, int lane) override { t_.command(vehicle, speed, lane); }
+  void step() override { t_.step(); }
+  void remove(int vehicle) override { t_.remove(vehicle); }
+  std::vector<std::pair<int, int>> reported_collisions() override {
+    return t_.reported_collisions();
+  }
+  double take_seconds() {
+    const double s = seconds_;
+    seconds_ = 0;
+    return s;
+  }
+
+ private:
+  ecosim::Traffic& t_;
+  double seconds_ = 0;
 };
 
 [[noreturn]] void usage(const char* what) {
@@ -115,7 +153,7 @@ class Learn final : public ecosim::EgoStepListener {
   double live_sum_ = 0;
 };
 
-std::vector<Episode> draw(const ecosim::ExperimentConfig& x, ecosim::SumoTraffic& traffic,
+std::vector<Episode> draw(const ecosim::ExperimentConfig& x, const ecosim::Traffic& traffic,
                           int first, int count) {
   std::vector<Episode> out;
   for (int k = first; k < first + count; ++k) {
@@ -128,12 +166,14 @@ std::vector<Episode> draw(const ecosim::ExperimentConfig& x, ecosim::SumoTraffic
 }
 
 // One arm over all episodes; with `learner` set, begin_episode before each episode (training).
-Timing run_arm(ecosim::EpisodeRunner& runner, const std::vector<Episode>& episodes,
-               ecosim::JaakkolaLearner* learner, Learn* listener) {
+Timing run_arm(ecosim::EpisodeRunner& runner, ResetTimer& timer,
+               const std::vector<Episode>& episodes, ecosim::JaakkolaLearner* learner,
+               Learn* listener) {
   std::vector<ecosim::Rng> rngs;  // copied before the clock starts
   rngs.reserve(episodes.size());
   for (const Episode& e : episodes) rngs.push_back(e.rng);
   Timing t;
+  timer.take_seconds();
   const Clock::time_point t0 = Clock::now();
   for (std::size_t k = 0; k < episodes.size(); ++k) {
     if (learner != nullptr) learner->begin_episode();
@@ -143,6 +183,7 @@ Timing run_arm(ecosim::EpisodeRunner& runner, const std::vector<Episode>& episod
     t.ego_lane_changes += r.ego_lane_changes;
   }
   t.seconds = seconds_since(t0);
+  t.reset_seconds = timer.take_seconds();
   if (listener != nullptr) t.live_sum = listener->take_live_sum();
   return t;
 }
@@ -158,7 +199,8 @@ int run(const Options& o) {
   const ecosim::ExperimentConfig& x = c.experiment;
   ecosim::validate_experiment_config(x);
   const ecosim::VehicleFile vehicle = ecosim::load_vehicle_file(x.vehicle);
-  ecosim::SumoTraffic traffic({x.sumocfg, x.seed});  // libsumo: one per process, for all arms
+  ecosim::SumoTraffic sumo({x.sumocfg, x.seed});  // libsumo: one per process, for all arms
+  ResetTimer traffic(sumo);
 
   std::array<std::shared_ptr<const ecosim::Policy>, 3> level;
   for (std::size_t k = 0; k < 3; ++k) {
@@ -181,7 +223,7 @@ int run(const Options& o) {
                                   learner, "jaakkola:" + c.name, c.observations)));
   const std::vector<Episode> warm = draw(x, traffic, o.episodes, o.episodes);
   const Clock::time_point w0 = Clock::now();
-  const Timing warm_t = run_arm(run_c, warm, &learner, &listen);
+  const Timing warm_t = run_arm(run_c, traffic, warm, &learner, &listen);
   const double warm_s = seconds_since(w0);
   const ecosim::JaakkolaLearner warmed = learner;
   const ecosim::JaakkolaLearner frozen = learner;
@@ -207,17 +249,18 @@ int run(const Options& o) {
 
   std::vector<Timing> times[3];
   for (int r = 0; r < o.reps; ++r) {
-    times[0].push_back(run_arm(run_a, episodes, nullptr, nullptr));
-    times[1].push_back(run_arm(run_b, episodes, nullptr, nullptr));
+    times[0].push_back(run_arm(run_a, traffic, episodes, nullptr, nullptr));
+    times[1].push_back(run_arm(run_b, traffic, episodes, nullptr, nullptr));
     learner = warmed;  // untimed: every repetition of (c) starts from the same learner
-    times[2].push_back(run_arm(run_c, episodes, &learner, &listen));
+    times[2].push_back(run_arm(run_c, traffic, episodes, &learner, &listen));
   }
 
   const char* names[3] = {"(a) co-sim, ego uniform random", "(b) co-sim, ego frozen learner",
                           "(c) training (update every step)"};
-  std::printf("%-34s %9s %9s %8s %9s %9s %10s  %s\n", "arm", "us/step", "steps/s", "steps",
-              "ego coll", "ego lc/st", "live mean", "us/step of each rep");
-  double med[3] = {0, 0, 0};
+  std::printf("%-34s %8s %8s %7s %7s %8s %9s %9s %9s %6s  %s\n", "arm", "us/step", "steps/s",
+              "steps", "st/ep", "ego coll", "ego lc/st", "reset ms", "w/o reset", "live",
+              "us/step of each rep");
+  double med[3] = {0, 0, 0}, med_nr[3] = {0, 0, 0};
   for (std::size_t a = 0; a < 3; ++a) {
     std::vector<Timing> v = times[a];
     std::string reps;
@@ -228,21 +271,31 @@ int run(const Options& o) {
     }
     const Timing& m = median(v);
     med[a] = m.us_per_step();
+    med_nr[a] = m.us_per_step_without_reset();
     char live[16] = "-";
     if (a == 2) std::snprintf(live, sizeof live, "%.1f", m.live_sum / static_cast<double>(m.steps));
-    std::printf("%-34s %9.1f %9.0f %8lld %9d %9.3f %10s  %s\n", names[a], med[a], 1e6 / med[a],
-                m.steps, m.ego_collisions,
-                static_cast<double>(m.ego_lane_changes) / static_cast<double>(m.steps), live,
-                reps.c_str());
+    const auto steps = static_cast<double>(m.steps);
+    std::printf("%-34s %8.1f %8.0f %7lld %7.1f %8d %9.3f %9.3f %9.1f %6s  %s\n", names[a], med[a],
+                1e6 / med[a], m.steps, steps / o.episodes, m.ego_collisions,
+                static_cast<double>(m.ego_lane_changes) / steps, 1e3 * m.reset_seconds / o.episodes,
+                med_nr[a], live, reps.c_str());
   }
+  std::printf(
+      "(us/step = arm time / steps; st/ep = steps per episode; ego lc/st = ego lane changes per "
+      "step; reset ms = Traffic::reset per episode; w/o reset = us/step without the resets; "
+      "ego coll = episodes ended by an ego collision; live = live traces per update)\n");
   std::printf("\n(c) learner after its last repetition: table %zu observations, t = %llu\n\n",
               learner.table().size(), static_cast<unsigned long long>(learner.steps()));
   const double q = med[2] / med[0];
-  std::printf("(c)/(a) training / co-simulation     = %.3f   target <= %.2f: %s\n", q, kTargetRatio,
-              q <= kTargetRatio ? "PASS" : "FAIL");
-  std::printf("(c)/(b) training / frozen-learner    = %.3f\n", med[2] / med[1]);
-  std::printf("(b)/(a) frozen-learner / co-sim      = %.3f\n", med[1] / med[0]);
-  std::printf("(c)-(b) learning cost                = %.2f us per step\n", med[2] - med[1]);
+  std::printf(
+      "(c)/(a) training / co-simulation     = %.3f   target <= %.2f: %s   (without resets: %.3f)\n",
+      q, kTargetRatio, q <= kTargetRatio ? "PASS" : "FAIL", med_nr[2] / med_nr[0]);
+  std::printf("(c)/(b) training / frozen-learner    = %.3f   (without resets: %.3f)\n",
+              med[2] / med[1], med_nr[2] / med_nr[1]);
+  std::printf("(b)/(a) frozen-learner / co-sim      = %.3f   (without resets: %.3f)\n",
+              med[1] / med[0], med_nr[1] / med_nr[0]);
+  std::printf("(c)-(b) learning cost                = %.2f us per step   (without resets: %.2f)\n",
+              med[2] - med[1], med_nr[2] - med_nr[1]);
   return 0;
 }
 
