@@ -209,7 +209,7 @@ int execute(const RunOptions& o, const std::string& command_line) {
   ExperimentConfig identity = c;  // a rerun with more episodes or another --out continues the run
   identity.episodes = 0;
   identity.out.clear();
-  run.run_key = resolved_config_yaml(identity);
+  const std::string identity_text = resolved_config_yaml(identity);
   run.sumo_version = SumoTraffic::version();
   run.seed = static_cast<std::int64_t>(c.seed);
   run.started_at = utc_now_iso8601();
@@ -219,6 +219,16 @@ int execute(const RunOptions& o, const std::string& command_line) {
     run.files.push_back({"scenario:" + std::to_string(n++), f, read_text_file(f)});
   }
   for (const auto& f : vehicle.files) run.files.push_back(f);
+  if (!is_builtin_policy(c.ego_policy))
+    run.files.push_back(policy_input("policy:ego", c.ego_policy));
+  for (int k = 0; k < 3; ++k) {
+    const std::string& spec = c.level_policy[static_cast<std::size_t>(k)];
+    if (!is_builtin_policy(spec))
+      run.files.push_back(policy_input("policy:level" + std::to_string(k), spec));
+  }
+  // Same configuration and same input contents: the same run (the experiment file itself is
+  // covered by the resolved configuration, which leaves out episodes and out).
+  run.run_key = identity_text + input_fingerprints(run.files, {"experiment"});
 
   SqliteDb db = SqliteDb::open_for_writing(c.out);
   const RunHandle h = open_run(db, run);
@@ -226,6 +236,7 @@ int execute(const RunOptions& o, const std::string& command_line) {
   for (int k = 0; k < c.episodes; ++k) {
     if (k % shard_n == shard_i && !h.episodes_done.count(k)) todo.push_back(k);
   }
+  if (h.resumed && !todo.empty()) mark_run_unfinished(db, h.run_id);
   if (!o.quiet) {
     std::fprintf(stderr,
                  "ecosim run: %s, run %lld%s: %zu of %d episodes to run (seed %llu, %d worker%s)\n",

@@ -50,6 +50,7 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, Rng& rng, bool record,
   out.fsm = fsm != nullptr;
   if (fsm != nullptr) fsm->reset();
   std::uint32_t ego_observation = 0;
+  std::vector<std::pair<int, int>> sumo_only;  // pairs only SUMO reported, this episode
   for (int t = 1; t <= config_.episode_steps; ++t) {
     // Observe, choose and command, every vehicle from the same snapshot.
     for (std::size_t i = 0; i < n; ++i) {
@@ -109,10 +110,13 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, Rng& rng, bool record,
         }
       }
     }
-    // SUMO repeats a report while it still sees the pair colliding; count distinct new pairs.
-    std::sort(reported.begin(), reported.end());
-    out.sumo_only_collisions +=
-        static_cast<int>(std::unique(reported.begin(), reported.end()) - reported.begin());
+    // SUMO repeats a report every step while it still sees the pair colliding: count each pair
+    // once per episode.
+    for (const auto& pair : reported) {
+      if (std::find(sumo_only.begin(), sumo_only.end(), pair) == sumo_only.end()) {
+        sumo_only.push_back(pair);
+      }
+    }
     out.collisions += static_cast<int>(found.size());
 
     // The ego's powertrain on its commanded speed, and its reward.
@@ -151,6 +155,7 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, Rng& rng, bool record,
       }
     }
   }
+  out.sumo_only_collisions = static_cast<int>(sumo_only.size());
   out.soc_end_pct = ego.soc_pct;
   out.distance_m = ego.distance_m;
   out.energy_j = ego.energy_j;

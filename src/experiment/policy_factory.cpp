@@ -1,8 +1,12 @@
 #include "experiment/policy_factory.hpp"
 
+#include <cstdio>
+
 #include "policy/level0_policy.hpp"
 #include "policy/policy_file.hpp"
+#include "util/binary_io.hpp"
 #include "util/errors.hpp"
+#include "util/text_file.hpp"
 
 namespace ecosim {
 
@@ -35,6 +39,19 @@ std::shared_ptr<const Policy> make_policy(const std::string& spec, int observati
   }
   throw InputError(where + ": expected a policy: level0, random or constant:<action>, found '" +
                    spec + "'");
+}
+
+InputFile policy_input(const std::string& role, const std::filesystem::path& path) {
+  const std::string bytes = read_text_file(path);
+  const PolicyFileContents c = read_policy_file(path);
+  char crc[16];
+  std::snprintf(crc, sizeof crc, "%08x", crc32_of(bytes.data(), bytes.size()));
+  return {role, path,
+          "policy file crc32 " + std::string(crc) + ", " + std::to_string(bytes.size()) +
+              " bytes, name " + c.header.name + ", " + std::to_string(c.header.observations) +
+              " observations, seed " + std::to_string(c.header.seed) + ", " +
+              std::to_string(c.header.episodes) + " episodes, " + std::to_string(c.states.size()) +
+              " states, ecosim " + c.header.ecosim_revision + "\n"};
 }
 
 bool is_builtin_policy(const std::string& spec) {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "config/vehicle_file.hpp"
 #include "config/yaml_reader.hpp"
 #include "policy/policy.hpp"
 
@@ -15,6 +16,10 @@ namespace ecosim {
 // (e.g. "exp.yaml: ego.policy").
 std::shared_ptr<const Policy> make_policy(const std::string& spec, int observations,
                                           const std::string& where);
+
+// A policy file as a run's input: its path, and as content a line with its CRC-32, size and
+// header (the binary itself stays in the file).
+InputFile policy_input(const std::string& role, const std::filesystem::path& path);
 
 // True for the built-in names; anything else is a policy file path.
 bool is_builtin_policy(const std::string& spec);

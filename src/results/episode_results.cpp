@@ -105,6 +105,12 @@ void write_episode(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c,
   tx.commit();
 }
 
+void mark_run_unfinished(SqliteDb& db, std::int64_t run_id) {
+  SqliteStatement up(db, "UPDATE runs SET finished_at = NULL WHERE run_id = ?1");
+  up.bind(1, run_id);
+  up.run();
+}
+
 void finish_run(SqliteDb& db, std::int64_t run_id, const std::string& finished_at) {
   SqliteStatement up(db, "UPDATE runs SET finished_at = ?2 WHERE run_id = ?1");
   up.bind(1, run_id).bind(2, finished_at);

@@ -21,5 +21,7 @@ RunHandle open_run(SqliteDb& db, const RunRecord& run);
 void write_episode(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& config,
                    const EpisodeResult& e, bool steps_recorded);
 void finish_run(SqliteDb& db, std::int64_t run_id, const std::string& finished_at);
+// finished_at = NULL: a resumed run has work left.
+void mark_run_unfinished(SqliteDb& db, std::int64_t run_id);
 
 }  // namespace ecosim

@@ -22,6 +22,11 @@ struct RunRecord {
   std::vector<InputFile> files;
 };
 
+// "role path crc32" of each input, one per line: appended to a run's identity so that a rerun only
+// continues a run whose inputs have the same contents. Roles in `skip` are left out.
+std::string input_fingerprints(const std::vector<InputFile>& files,
+                               const std::vector<std::string>& skip = {});
+
 // Inserts the run and its files; returns the run_id. Call inside a transaction.
 std::int64_t insert_run(SqliteDb& db, const RunRecord& run);
 

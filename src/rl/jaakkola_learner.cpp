@@ -59,10 +59,13 @@ void JaakkolaLearner::update(std::uint32_t o_t, Action action, double reward) {
       e.beta *= g;
       e.v += e.beta * delta;
     }
-    if (e.beta < p_.trace_threshold)
+    // Relative to the visit count: beta is about 1/K right after a visit, so a fixed threshold
+    // would drop the trace of every observation visited more than 1/threshold times at once.
+    if (e.beta * static_cast<double>(e.k) < p_.trace_threshold) {
       e.beta = 0;
-    else
+    } else {
       any = true;
+    }
     for (std::size_t a = 0; a < static_cast<std::size_t>(kActionCount); ++a) {
       const bool hit = o == o_t && a == a_t;
       if (!hit && e.beta_a[a] == 0) continue;
@@ -74,10 +77,11 @@ void JaakkolaLearner::update(std::uint32_t o_t, Action action, double reward) {
         e.beta_a[a] *= g;
         e.q[a] += e.beta_a[a] * delta;
       }
-      if (e.beta_a[a] < p_.trace_threshold)
+      if (e.beta_a[a] * static_cast<double>(e.k_a[a]) < p_.trace_threshold) {
         e.beta_a[a] = 0;
-      else
+      } else {
         any = true;
+      }
     }
     if (any) {
       live_[keep++] = o;

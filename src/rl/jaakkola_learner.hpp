@@ -6,8 +6,10 @@
 //
 // Choices [chosen, documented in docs/training.md]:
 //  - gamma_t = 1 - (1 - gamma0) tau / (tau + t): rises from gamma0 to 1.
-//  - Traces below `trace_threshold` are set to 0 and the observation leaves the live list; all
-//    traces are reset at each episode start. The cost of a step is O(live traces), never O(|O|).
+//  - A trace whose weight relative to its visits, beta K, falls below `trace_threshold` is set to 0
+//    and the observation leaves the live list (right after a visit beta is about 1/K, so beta K is
+//    the decay since the last visit); all traces are reset at each episode start. The cost of a
+//    step is O(live traces), never O(|O|).
 //  - The policy step (1.29) is applied at the observation visited at t only, towards the action
 //    with the largest Q(o, a) - V(o) among the actions tried in o (ties: lowest index).
 //  - Jaakkola et al.'s correction of V and Q for changes of Rbar is not applied (it would touch
@@ -25,7 +27,7 @@ struct JaakkolaParams {
   double epsilon = 0.01;           // learning rate of the policy step (1.29) [chosen]
   double gamma0 = 0.9;             // gamma_t at t = 0 [chosen]
   double gamma_tau_steps = 1.0e6;  // steps until 1 - gamma_t has halved [chosen]
-  double trace_threshold = 1e-4;   // [chosen]
+  double trace_threshold = 1e-4;   // [chosen], on beta * K
 };
 
 class JaakkolaLearner {

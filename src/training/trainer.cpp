@@ -11,8 +11,10 @@
 #include "results/episode_results.hpp"
 #include "results/results_schema.hpp"
 #include "rl/learner_policy.hpp"
+#include "sumo/scenario_files.hpp"
 #include "sumo/sumo_traffic.hpp"
 #include "training/checkpoint.hpp"
+#include "util/errors.hpp"
 #include "util/text_file.hpp"
 #include "util/utc_time.hpp"
 #include "util/version.hpp"
@@ -99,15 +101,38 @@ TrainingSummary train(const TrainingConfig& c, const TrainingOptions& opt) {
   TrainingConfig id_config = c;  // the identity: more episodes, or another out, continue it
   id_config.experiment.episodes = 0;
   id_config.experiment.out.clear();
-  const std::string identity = resolved_training_yaml(id_config);
-
   const VehicleFile vehicle = load_vehicle_file(x.vehicle);
+  // Inputs whose contents the result depends on: vehicle, scenario, the traffic's policy files.
+  std::vector<InputFile> inputs = vehicle.files;
+  int n_scenario = 0;
+  for (const auto& f : scenario_files(x.sumocfg)) {
+    inputs.push_back({"scenario:" + std::to_string(n_scenario++), f, read_text_file(f)});
+  }
+  for (int k = 0; k < 3; ++k) {
+    const std::string& spec = x.level_policy[static_cast<std::size_t>(k)];
+    if (!is_builtin_policy(spec))
+      inputs.push_back(policy_input("policy:level" + std::to_string(k), spec));
+  }
+  const std::string identity = resolved_training_yaml(id_config) + input_fingerprints(inputs);
+
   JaakkolaLearner learner(c.learner);
   std::uint64_t done = 0;
   if (!opt.restart) {
     if (const auto e = read_checkpoint(c.checkpoint, identity, learner)) done = *e;
   }
-  done = std::min<std::uint64_t>(done, static_cast<std::uint64_t>(x.episodes));
+  if (done > static_cast<std::uint64_t>(x.episodes)) {
+    throw InputError(c.checkpoint.string() + ": the checkpoint holds " + std::to_string(done) +
+                     " episodes, more than the " + std::to_string(x.episodes) +
+                     " asked for; pass --restart to train from scratch");
+  }
+  if (done < static_cast<std::uint64_t>(x.episodes) &&
+      done % static_cast<std::uint64_t>(c.block_episodes) != 0) {
+    // The learning-curve block in progress at the checkpoint cannot be completed exactly.
+    throw InputError(
+        c.checkpoint.string() + ": the checkpoint ends at episode " + std::to_string(done) +
+        ", inside a learning-curve block of " + std::to_string(c.block_episodes) +
+        "; extend trainings only from a multiple of training.block_episodes, or --restart");
+  }
 
   EpisodePolicies policies;
   policies.ego = std::make_shared<LearnerPolicy>(learner, "jaakkola:" + c.name, c.observations);
@@ -126,7 +151,7 @@ TrainingSummary train(const TrainingConfig& c, const TrainingOptions& opt) {
   run.seed = static_cast<std::int64_t>(x.seed);
   run.started_at = utc_now_iso8601();
   run.files.push_back({"training", x.file, read_text_file(x.file)});
-  for (const auto& f : vehicle.files) run.files.push_back(f);
+  for (const auto& f : inputs) run.files.push_back(f);
   SqliteDb db = SqliteDb::open_for_writing(x.out);
   const RunHandle h = open_run(db, run);
 

@@ -56,7 +56,7 @@ TEST(JaakkolaLearner, UpdatesMatchStepsWorkedOutByHand) {
 
 TEST(JaakkolaLearner, TracesAreTruncatedAndResetSoLiveTracesStaySmall) {
   JaakkolaParams p = half_gamma();
-  p.trace_threshold = 0.01;
+  p.trace_threshold = 0.01;  // on beta K: observation 5 (K = 1) decays by 0.5 a step
   JaakkolaLearner l(p);
   l.begin_episode();
   l.update(5, Action::Maintain, 1.0);
@@ -67,6 +67,25 @@ TEST(JaakkolaLearner, TracesAreTruncatedAndResetSoLiveTracesStaySmall) {
   l.begin_episode();
   EXPECT_EQ(l.live_traces(), 0u);
   EXPECT_EQ(l.table().at(6).beta, 0.0);
+}
+
+// An observation visited more than 1 / threshold times must still be credited with later rewards
+// (review finding: a fixed threshold on beta, which is about 1/K, dropped such traces at once).
+TEST(JaakkolaLearner, FrequentlyVisitedObservationsKeepTheirTraces) {
+  for (int visits : {100, 20000, 50000}) {
+    JaakkolaLearner l(half_gamma());
+    for (int i = 0; i < visits; ++i) {
+      if (i % 100 == 0) l.begin_episode();
+      l.update(1, Action::Maintain, 0.0);
+    }
+    l.begin_episode();
+    l.update(1, Action::Maintain, 0.0);
+    const double q_before = l.table().at(1).q[0];
+    l.update(2, Action::Maintain, -10000.0);  // a penalty one step after visiting o = 1
+    const double change = l.table().at(1).q[0] - q_before;
+    // beta(1, maintain) after the visit is about 1/K (the old trace was reset), times gamma 0.5.
+    EXPECT_LT(change, -10000.0 * 0.4 / (visits + 1)) << visits << " visits";
+  }
 }
 
 TEST(JaakkolaLearner, GammaRisesToOne) {
