@@ -1,4 +1,5 @@
 add_library(ecosim_cli STATIC cli_app.cpp cycle_command.cpp run_command.cpp train_command.cpp
+                              episodes_command.cpp
                               progress.cpp)
 target_link_libraries(ecosim_cli PUBLIC ecosim_training CLI11::CLI11)
 ecosim_warnings(ecosim_cli)

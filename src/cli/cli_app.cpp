@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/cycle_command.hpp"
+#include "cli/episodes_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/train_command.hpp"
 #include "util/errors.hpp"
@@ -33,6 +34,7 @@ int run_cli(int argc, char** argv) {
       {"cycle", add_cycle_command(app, command_line)},
       {"run", add_run_command(app, command_line)},
       {"train", add_train_command(app, command_line)},
+      {"episodes", add_episodes_command(app)},
   };
 
   try {
