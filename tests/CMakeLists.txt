@@ -34,14 +34,23 @@ add_executable(ecosim_tests
   rl/jaakkola_learner_test.cpp
   policy/fsm_controller_test.cpp
   policy/policy_file_test.cpp
-  training/trainer_test.cpp)
+  training/trainer_test.cpp
+  replay/replay_test.cpp)
 target_include_directories(ecosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ecosim_tests PRIVATE ecosim_cli GTest::gtest_main GTest::gmock)
+find_package(PNG REQUIRED)
+target_link_libraries(ecosim_tests PRIVATE ecosim_cli GTest::gtest_main GTest::gmock PNG::PNG)
 ecosim_warnings(ecosim_tests)
 # Tests read the shipped data from the source tree.
 gtest_discover_tests(ecosim_tests
   PROPERTIES ENVIRONMENT "ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data;SUMO_HOME=/usr/share/sumo"
   DISCOVERY_TIMEOUT 60)
+
+# sumo-gui under a virtual X server: a replay screenshot must show the ego.
+add_test(NAME replay_gui_under_xvfb
+         COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:ecosim_tests>
+                 --gtest_filter=ReplayGui.*)
+set_tests_properties(replay_gui_under_xvfb PROPERTIES
+  ENVIRONMENT "ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data;SUMO_HOME=/usr/share/sumo" TIMEOUT 300)
 
 # The committed SUMO network must be what its plain-XML sources generate.
 add_test(NAME network_matches_sources COMMAND ${PROJECT_SOURCE_DIR}/tools/check-network.sh)

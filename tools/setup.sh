@@ -14,6 +14,7 @@ packages=(
   clang-format                                 # style check in tools/test.sh
   zlib1g-dev                                   # CRC-32 of policy files
   python3-matplotlib                           # tools/plot_training.py
+  xvfb xauth libpng-dev                        # sumo-gui replay test under a virtual display
 )
 
 missing=()

@@ -9,6 +9,7 @@
 
 #include "cli/cycle_command.hpp"
 #include "cli/episodes_command.hpp"
+#include "cli/replay_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/train_command.hpp"
 #include "util/errors.hpp"
@@ -35,6 +36,7 @@ int run_cli(int argc, char** argv) {
       {"run", add_run_command(app, command_line)},
       {"train", add_train_command(app, command_line)},
       {"episodes", add_episodes_command(app)},
+      {"replay", add_replay_command(app)},
   };
 
   try {

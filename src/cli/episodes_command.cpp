@@ -36,8 +36,8 @@ int execute(const EpisodesOptions& o) {
                     "SELECT e.run_id, e.episode, e.policy, e.cars, e.steps, e.collision_kind, "
                     "e.collision_time_s, e.ego_lane_changes, e.mpge, e.mean_speed_mps, "
                     "e.soc_start_pct, e.steps_recorded, count(*) OVER () "
-                    "FROM episodes e " + where +
-                        " ORDER BY e.run_id, e.episode LIMIT ?3");
+                    "FROM episodes e " +
+                        where + " ORDER BY e.run_id, e.episode LIMIT ?3");
   if (o.run) q.bind(1, *o.run);
   if (!o.kind.empty()) q.bind(2, o.kind);
   q.bind(3, o.limit);
@@ -47,10 +47,12 @@ int execute(const EpisodesOptions& o) {
   int shown = 0;
   while (q.step()) {
     std::string policy = q.column_text(2);
-    if (const auto slash = policy.rfind('/'); slash != std::string::npos) policy = policy.substr(slash + 1);
+    if (const auto slash = policy.rfind('/'); slash != std::string::npos)
+      policy = policy.substr(slash + 1);
     char collision[40] = "-";
     if (!q.column_is_null(5)) {
-      std::snprintf(collision, sizeof collision, "%s at %.0f s", q.column_text(5).c_str(), q.column_double(6));
+      std::snprintf(collision, sizeof collision, "%s at %.0f s", q.column_text(5).c_str(),
+                    q.column_double(6));
     }
     std::printf("%5lld %7lld  %-24.24s %4lld %5lld  %-18s %4lld %7.1f %6.2f %6.1f %5s\n",
                 static_cast<long long>(q.column_int(0)), static_cast<long long>(q.column_int(1)),
@@ -61,9 +63,10 @@ int execute(const EpisodesOptions& o) {
     total = q.column_int(12);
     ++shown;
   }
-  std::printf("%d of %lld matching episodes shown%s; replay one with: ecosim replay %s --run RUN "
-              "--episode EPISODE\n",
-              shown, total, shown < total ? " (--limit for more)" : "", o.db.c_str());
+  std::printf(
+      "%d of %lld matching episodes shown%s; replay one with: ecosim replay %s --run RUN "
+      "--episode EPISODE\n",
+      shown, total, shown < total ? " (--limit for more)" : "", o.db.c_str());
   return 0;
 }
 
@@ -72,7 +75,9 @@ int execute(const EpisodesOptions& o) {
 std::function<int()> add_episodes_command(CLI::App& app) {
   auto o = std::make_shared<EpisodesOptions>();
   CLI::App* cmd = app.add_subcommand("episodes", "List the stored episodes of a results database");
-  cmd->add_option("RESULTS", o->db, "Results database (SQLite)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("RESULTS", o->db, "Results database (SQLite)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--run", o->run, "Only this run");
   cmd->add_flag("--collisions", o->collisions, "Only episodes that ended in an ego collision");
   cmd->add_option("--kind", o->kind, "Only ego collisions of this kind")

@@ -1,0 +1,167 @@
+#include "replay/traci_replay.hpp"
+
+#include <libsumo/libtraci.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+
+#include "traffic/ring_check.hpp"
+#include "util/errors.hpp"
+#include "util/number_text.hpp"
+
+namespace ecosim {
+namespace {
+
+constexpr int kRouteLaps = 40;
+
+std::string vehicle_id(int v) {
+  return v == 0 ? std::string("ego") : "car" + std::to_string(v - 1);
+}
+
+RingRoad discover_ring(const std::filesystem::path& cfg) {
+  std::vector<EdgeDescription> edges;
+  for (const auto& id : libtraci::Edge::getIDList()) {
+    if (!id.empty() && id[0] == ':') continue;
+    EdgeDescription e{id, {}, {}};
+    const int n = libtraci::Edge::getLaneNumber(id);
+    for (int l = 0; l < n; ++l) {
+      const std::string lane = id + "_" + std::to_string(l);
+      e.lane_lengths_m.push_back(libtraci::Lane::getLength(lane));
+      std::vector<std::string> to;
+      for (const auto& link : libtraci::Lane::getLinks(lane)) to.push_back(link.approachedLane);
+      e.lane_links.push_back(std::move(to));
+    }
+    edges.push_back(std::move(e));
+  }
+  return check_ring(edges, 3, cfg.string());
+}
+
+void add_vehicle(const StoredPose& p, const RingRoad& road,
+                 const std::vector<std::string>& routes) {
+  std::size_t edge = 0;
+  while (edge < road.edges.size() && road.edges[edge] != p.edge) ++edge;
+  if (edge == road.edges.size())
+    throw Error("replay: stored edge '" + p.edge + "' is not on the ring");
+  const double pos = std::max(0.0, p.ring_pos_m - road.edge_offset_m[edge]);
+  const std::string id = vehicle_id(p.vehicle);
+  libtraci::Vehicle::add(id, routes[edge], p.level < 0 ? "ego" : "car", "now",
+                         std::to_string(p.lane), number_text(pos), "0");
+  const int* c = p.level < 0 ? kEgoColour : kLevelColour[std::clamp(p.level, 0, 2)];
+  libtraci::Vehicle::setColor(id, libsumo::TraCIColor(c[0], c[1], c[2]));
+}
+
+}  // namespace
+
+ReplayReport replay_episode(const StoredEpisode& e, const ReplayOptions& o) {
+  const int first = std::clamp(o.begin_s, 0, e.steps);
+  const int last = o.end_s < 0 ? e.steps : std::clamp(o.end_s, first, e.steps);
+  std::vector<std::string> cmd = {o.headless ? "sumo" : "sumo-gui",
+                                  "-c",
+                                  e.sumocfg.string(),
+                                  "--step-length",
+                                  "1",
+                                  "--collision.action",
+                                  "none",
+                                  "--time-to-teleport",
+                                  "-1",
+                                  "--no-step-log",
+                                  "true",
+                                  "--no-warnings",
+                                  "true"};
+  if (!o.headless) {
+    cmd.insert(cmd.end(), {"--start", "true", "--quit-on-end", "true", "--delay",
+                           std::to_string(o.delay_ms), "--window-size", "1280,900"});
+    if (!o.gui_settings.empty())
+      cmd.insert(cmd.end(), {"--gui-settings-file", o.gui_settings.string()});
+  }
+  // The sumo binaries validate their XML against the schemas under SUMO_HOME (libsumo does not).
+  setenv("SUMO_HOME", "/usr/share/sumo", 0);
+  try {
+    libtraci::Simulation::start(cmd);
+  } catch (const std::exception& ex) {
+    throw Error(std::string("replay: cannot start ") + cmd[0] + " through libtraci: " + ex.what());
+  }
+  ReplayReport report;
+  try {
+    const RingRoad road = discover_ring(e.sumocfg);
+    std::vector<std::string> routes;
+    for (std::size_t k = 0; k < road.edges.size(); ++k) {
+      std::vector<std::string> edges;
+      for (std::size_t j = 0; j < road.edges.size() * kRouteLaps; ++j) {
+        edges.push_back(road.edges[(k + j) % road.edges.size()]);
+      }
+      routes.push_back("replay_from_" + road.edges[k]);
+      libtraci::Route::add(routes.back(), edges);
+    }
+    for (const auto& p : e.poses[static_cast<std::size_t>(first)]) add_vehicle(p, road, routes);
+    libtraci::Simulation::step();
+    for (const auto& p : e.poses[static_cast<std::size_t>(first)]) {
+      libtraci::Vehicle::setSpeedMode(vehicle_id(p.vehicle), 0);
+      libtraci::Vehicle::setLaneChangeMode(vehicle_id(p.vehicle), 0);
+    }
+    report.vehicles = static_cast<int>(e.poses[static_cast<std::size_t>(first)].size());
+    // Follow the ego by centring the view on it every step (trackVehicle alone did not keep it in
+    // the middle of screenshots under Xvfb).
+    auto follow = [&](const std::vector<StoredPose>& poses) {
+      if (o.headless) return;
+      for (const auto& p : poses) {
+        if (p.vehicle == 0) libtraci::GUI::setOffset("View #0", p.x, p.y);
+      }
+    };
+    if (!o.headless) libtraci::GUI::setZoom("View #0", o.zoom);
+    follow(e.poses[static_cast<std::size_t>(first)]);
+    auto check = [&](const std::vector<StoredPose>& poses) {
+      for (const auto& p : poses) {
+        const std::string id = vehicle_id(p.vehicle);
+        const auto xy = libtraci::Vehicle::getPosition(id);
+        report.max_position_error_m =
+            std::max(report.max_position_error_m, std::hypot(xy.x - p.x, xy.y - p.y));
+        if (libtraci::Vehicle::getLaneIndex(id) != p.lane) ++report.lane_mismatches;
+      }
+    };
+    if (o.verify) check(e.poses[static_cast<std::size_t>(first)]);
+    auto shoot = [&](int step) {
+      if (o.screenshots.empty() || o.headless) return;
+      char name[32];
+      std::snprintf(name, sizeof name, "step_%04d.png", step);
+      libtraci::GUI::screenshot("View #0",
+                                std::filesystem::absolute(o.screenshots / name).string());
+      ++report.screenshots;
+    };
+    if (!o.screenshots.empty()) std::filesystem::create_directories(o.screenshots);
+    shoot(first);
+    for (int step = first + 1; step <= last; ++step) {
+      const auto& prev = e.poses[static_cast<std::size_t>(step - 1)];
+      const auto& now = e.poses[static_cast<std::size_t>(step)];
+      // Vehicles removed after a collision have no rows from the next step on.
+      for (const auto& p : prev) {
+        bool still = false;
+        for (const auto& q : now) still = still || q.vehicle == p.vehicle;
+        if (!still) libtraci::Vehicle::remove(vehicle_id(p.vehicle));
+      }
+      for (const auto& p : now) {
+        libtraci::Vehicle::moveToXY(vehicle_id(p.vehicle), p.edge, p.lane, p.x, p.y, p.angle, 2);
+      }
+      follow(now);
+      libtraci::Simulation::step();  // moveToXY takes effect during this step
+      if (o.verify) check(now);
+      ++report.steps;
+      if ((step - first) % std::max(1, o.every) == 0 || step == last) shoot(step);
+    }
+    // sumo-gui writes a screenshot at the end of the following step.
+    if (report.screenshots > 0) libtraci::Simulation::step();
+    libtraci::Simulation::close();
+  } catch (const libsumo::TraCIException& ex) {
+    try {
+      libtraci::Simulation::close();
+    } catch (...) {
+    }
+    throw Error(std::string("replay: SUMO: ") + ex.what());
+  }
+  return report;
+}
+
+}  // namespace ecosim

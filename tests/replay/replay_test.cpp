@@ -1,0 +1,139 @@
+// Replay of stored episodes through libtraci: headless accuracy, errors, and (under Xvfb) a
+// screenshot from sumo-gui.
+#include <png.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "replay/traci_replay.hpp"
+#include "support/cli_runner.hpp"
+#include "support/error_matchers.hpp"
+#include "support/scenario_builder.hpp"
+#include "support/temp_dir.hpp"
+#include "util/errors.hpp"
+#include "util/text_file.hpp"
+
+namespace ecosim {
+namespace {
+using ::testing::HasSubstr;
+
+// A run of `episodes` short episodes on a copy of the shipped scenario in `dir`.
+std::filesystem::path make_run(const test::TempDir& dir, const std::string& ego, int episodes = 2,
+                               const std::string& record = "all") {
+  const auto src = test::shipped_scenario().parent_path();
+  for (const char* f : {"scenario.sumocfg", "ring.net.xml", "vehicles.rou.xml", "experiment.yaml",
+                        "replay-view.xml"}) {
+    std::filesystem::copy_file(src / f, dir.path() / f,
+                               std::filesystem::copy_options::overwrite_existing);
+  }
+  std::string exp = read_text_file(dir.path() / "experiment.yaml");
+  exp.replace(exp.find("../../data"), 10, (src.parent_path().parent_path() / "data").string());
+  dir.write("experiment.yaml", exp);
+  const auto db = dir.path() / "r.db";
+  EXPECT_EQ(test::run_ecosim({"run", (dir.path() / "scenario.sumocfg").string(), "--episodes",
+                              std::to_string(episodes), "--episode-steps", "60", "--ego-policy",
+                              ego, "--record", record, "--out", db.string(), "--quiet"})
+                .code,
+            0);
+  return db;
+}
+
+TEST(Replay, HeadlessReplayPutsEveryVehicleWithinOneCentimetreAndInItsLane) {
+  test::TempDir dir;
+  // A random ego collides and changes lanes, so removals and lane changes are replayed too.
+  const auto db = make_run(dir, "random", 3);
+  for (int episode = 0; episode < 3; ++episode) {
+    const StoredEpisode e = load_stored_episode(db, 0, episode);
+    ReplayOptions o;
+    o.headless = true;
+    o.verify = true;
+    const ReplayReport r = replay_episode(e, o);
+    EXPECT_EQ(r.steps, e.steps);
+    EXPECT_LT(r.max_position_error_m, 0.01) << "episode " << episode;
+    EXPECT_EQ(r.lane_mismatches, 0) << "episode " << episode;
+  }
+}
+
+TEST(Replay, BeginAndEndSelectTheSteps) {
+  test::TempDir dir;
+  const auto db = make_run(dir, "level0", 1);
+  ReplayOptions o;
+  o.headless = o.verify = true;
+  o.begin_s = 20;
+  o.end_s = 35;
+  const ReplayReport r = replay_episode(load_stored_episode(db, 0, 0), o);
+  EXPECT_EQ(r.steps, 15);
+  EXPECT_LT(r.max_position_error_m, 0.01);
+}
+
+TEST(Replay, EpisodeWithoutStepsIsRefused) {
+  test::TempDir dir;
+  const auto db = make_run(dir, "level0", 1, "none");
+  EXPECT_THROW_MSG(load_stored_episode(db, 0, 0), InputError,
+                   HasSubstr("episode 0 of run 1 was recorded without steps"));
+  EXPECT_THROW_MSG(load_stored_episode(db, 0, 7), InputError, HasSubstr("no episode 7 in any run"));
+}
+
+TEST(Replay, MissingOrChangedScenarioFilesAreRefused) {
+  test::TempDir dir;
+  const auto db = make_run(dir, "level0", 1);
+  std::string net = read_text_file(dir.path() / "ring.net.xml");
+  dir.write("ring.net.xml", net + "<!-- edited -->\n");
+  EXPECT_THROW_MSG(load_stored_episode(db, 0, 0), InputError,
+                   HasSubstr("ring.net.xml differs from the one run 1 used (CRC-32"));
+  std::filesystem::remove(dir.path() / "ring.net.xml");
+  EXPECT_THROW_MSG(load_stored_episode(db, 0, 0), InputError,
+                   HasSubstr("ring.net.xml, which is missing"));
+  const auto r = test::run_ecosim({"replay", db.string(), "--episode", "0", "--headless"});
+  EXPECT_EQ(r.code, 2);
+}
+
+TEST(Replay, EpisodesCommandListsAndFilters) {
+  test::TempDir dir;
+  const auto db = make_run(dir, "random", 3);
+  auto r = test::run_ecosim({"episodes", db.string()});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_THAT(r.out, HasSubstr("3 of 3 matching episodes shown"));
+  r = test::run_ecosim({"episodes", db.string(), "--collisions"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_THAT(r.out, HasSubstr("matching episodes shown"));
+}
+
+// Reads a PNG into RGB triples (libpng's simplified API).
+std::vector<unsigned char> read_png(const std::filesystem::path& path, int& w, int& h) {
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&img, path.c_str())) return {};
+  img.format = PNG_FORMAT_RGB;
+  std::vector<unsigned char> px(PNG_IMAGE_SIZE(img));
+  if (!png_image_finish_read(&img, nullptr, px.data(), 0, nullptr)) return {};
+  w = static_cast<int>(img.width);
+  h = static_cast<int>(img.height);
+  return px;
+}
+
+// Runs under Xvfb (CTest entry replay_gui_under_xvfb); skipped where no display exists.
+TEST(ReplayGui, ScreenshotIsNotBlankAndShowsTheEgo) {
+  if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "no DISPLAY: run through xvfb-run";
+  test::TempDir dir;
+  const auto db = make_run(dir, "level0", 1);
+  const auto shots = dir.path() / "shots";
+  const auto r = test::run_ecosim({"replay", db.string(), "--episode", "0", "--screenshots",
+                                   shots.string(), "--every", "20", "--delay", "0", "--end", "40"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  int w = 0, h = 0;
+  const auto px = read_png(shots / "step_0040.png", w, h);
+  ASSERT_FALSE(px.empty()) << "no readable screenshot";
+  ASSERT_GT(w, 100);
+  std::size_t ego = 0, distinct_first = 0;
+  for (std::size_t i = 0; i + 2 < px.size(); i += 3) {
+    const int R = px[i], G = px[i + 1], B = px[i + 2];
+    if (R > 180 && G < 60 && B < 60) ++ego;  // the ego's red
+    if (R != px[0] || G != px[1] || B != px[2]) ++distinct_first;
+  }
+  EXPECT_GT(distinct_first, px.size() / 3 / 20) << "the screenshot is (nearly) one colour";
+  EXPECT_GT(ego, 50u) << "no ego-red pixels";
+}
+
+}  // namespace
+}  // namespace ecosim
