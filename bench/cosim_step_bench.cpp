@@ -1,6 +1,7 @@
 // Cost of one co-simulation step (target: ecosim / bare libsumo <= 1.25) on the shipped highway3
-// scenario with its experiment.yaml, 31 vehicles (the ego and 30 cars), in one process and one
-// SUMO. Four arms, each over the same pre-drawn episodes (placements from draw_episode):
+// scenario with eval-vs-level0.yaml (every driver on the level-0 rule), 31 vehicles (the ego and 30
+// cars), in one process and one SUMO. Four arms, each over the same pre-drawn episodes (placements
+// from draw_episode):
 //   (a) bare libsumo: SumoTraffic::reset, setSpeed once on every vehicle, then only
 //       libsumo::Simulation::step() for the episode's steps;
 //   (b) bare libsumo, commanded: the same with setSpeed on every vehicle before every step;
@@ -94,10 +95,11 @@ Options parse_options(int argc, char** argv) {
   return o;
 }
 
-// The shipped configuration as `ecosim run` resolves it, with n_c fixed to 30.
+// The all-level-0 evaluation configuration (as when the figures in docs/performance.md were
+// taken) as `ecosim run` resolves it, with n_c fixed to 30.
 ecosim::ExperimentConfig load_config(const std::filesystem::path& sumocfg) {
   ecosim::ExperimentConfig c =
-      ecosim::load_experiment_config(sumocfg.parent_path() / "experiment.yaml");
+      ecosim::load_experiment_config(sumocfg.parent_path() / "eval-vs-level0.yaml");
   c.sumocfg = std::filesystem::absolute(sumocfg).lexically_normal();
   c.cars_min = c.cars_max = kCars;
   if (c.vehicle.empty()) c.vehicle = ecosim::default_vehicle_path();

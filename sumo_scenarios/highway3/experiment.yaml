@@ -7,11 +7,10 @@ episode_steps: 200            # 1-s decisions per episode [paper]
 traffic:
   cars: 25                    # n_c surrounding cars; a range [21, 30] draws n_c per episode
   mix: {level0: 0.15, level1: 0.55, level2: 0.30}   # [paper] level of each car
-  # Trained level-1 and level-2 policies do not exist yet (training issue): those cars drive
-  # with the level-0 rule until then.
-  policies: {level0: level0, level1: level0, level2: level0}
+  # The shipped policies, trained with `ecosim train policies/<name>.train.yaml`.
+  policies: {level0: level0, level1: ../../policies/level1.policy, level2: ../../policies/level2.policy}
 ego:
-  policy: level0              # the best policy shipped so far
+  policy: ../../policies/av_with_e.policy   # AV w/ e, the energy-aware policy
   soc_start_pct: [15, 90]     # [paper] uniform
   vehicle: ../../data/vehicles/leaf40/vehicle.yaml
 initial_state:

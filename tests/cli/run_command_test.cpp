@@ -21,6 +21,8 @@ using ::testing::HasSubstr;
 std::vector<std::string> run_args(const std::filesystem::path& db, int episodes, int seed = 1) {
   return {"run",
           test::shipped_scenario().string(),
+          "--config",
+          test::level0_experiment().string(),
           "--episodes",
           std::to_string(episodes),
           "--episode-steps",

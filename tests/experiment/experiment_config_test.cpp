@@ -15,7 +15,9 @@ TEST(ExperimentConfig, ShippedConfigurationLoads) {
   EXPECT_EQ(c.episode_steps, 200);
   EXPECT_EQ(c.cars_min, 25);
   EXPECT_DOUBLE_EQ(c.mix[1], 0.55);
-  EXPECT_EQ(c.ego_policy, "level0");
+  EXPECT_EQ(std::filesystem::path(c.ego_policy).filename(), "av_with_e.policy");  // AV w/ e
+  EXPECT_EQ(std::filesystem::path(c.level_policy[1]).filename(), "level1.policy");
+  EXPECT_EQ(c.level_policy[0], "level0");
   EXPECT_TRUE(std::filesystem::exists(c.vehicle));
   EXPECT_DOUBLE_EQ(c.kinematics.speed_max_mps, 27.22);
 }

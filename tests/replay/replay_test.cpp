@@ -21,12 +21,12 @@ using ::testing::HasSubstr;
 std::filesystem::path make_run(const test::TempDir& dir, const std::string& ego, int episodes = 2,
                                const std::string& record = "all") {
   const auto src = test::shipped_scenario().parent_path();
-  for (const char* f : {"scenario.sumocfg", "ring.net.xml", "vehicles.rou.xml", "experiment.yaml",
-                        "replay-view.xml"}) {
+  for (const char* f :
+       {"scenario.sumocfg", "ring.net.xml", "vehicles.rou.xml", "replay-view.xml"}) {
     std::filesystem::copy_file(src / f, dir.path() / f,
                                std::filesystem::copy_options::overwrite_existing);
   }
-  std::string exp = read_text_file(dir.path() / "experiment.yaml");
+  std::string exp = read_text_file(test::level0_experiment());
   exp.replace(exp.find("../../data"), 10, (src.parent_path().parent_path() / "data").string());
   dir.write("experiment.yaml", exp);
   const auto db = dir.path() / "r.db";

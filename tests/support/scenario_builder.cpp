@@ -71,6 +71,10 @@ std::filesystem::path build_straight_scenario(const TempDir& dir, int lanes) {
   return finish(dir, "-n road.nod.xml -e road.edg.xml");
 }
 
+std::filesystem::path level0_experiment() {
+  return data_dir().parent_path() / "tests/data/level0-experiment.yaml";
+}
+
 std::filesystem::path shipped_scenario() {
   return data_dir().parent_path() / "sumo_scenarios/highway3/scenario.sumocfg";
 }

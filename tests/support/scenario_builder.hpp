@@ -13,5 +13,7 @@ std::filesystem::path build_ring_scenario(const TempDir& dir, int lanes,
 std::filesystem::path build_straight_scenario(const TempDir& dir, int lanes = 3);
 // The shipped scenario (sumo_scenarios/highway3/scenario.sumocfg) in the source tree.
 std::filesystem::path shipped_scenario();
+// tests/data/level0-experiment.yaml: the shipped scenario with every driver on the level-0 rule.
+std::filesystem::path level0_experiment();
 
 }  // namespace ecosim::test

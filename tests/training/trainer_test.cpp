@@ -50,7 +50,8 @@ TEST(Trainer, BriefLevelOneTrainingBeatsUniformRandomOnTheSameSeeds) {
   // Evaluate both on 40 episodes of the same seeds against level-0 traffic.
   const auto eval = dir.path() / "eval.db";
   for (const std::string& p : {policy.string(), std::string("random")}) {
-    ASSERT_EQ(test::run_ecosim({"run", test::shipped_scenario().string(), "--episodes", "40",
+    ASSERT_EQ(test::run_ecosim({"run", test::shipped_scenario().string(), "--config",
+                                test::level0_experiment().string(), "--episodes", "40",
                                 "--episode-steps", "100", "--seed", "77", "--record", "none",
                                 "--ego-policy", p, "--out", eval.string(), "--quiet"})
                   .code,
