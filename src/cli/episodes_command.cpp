@@ -54,11 +54,13 @@ int execute(const EpisodesOptions& o) {
       std::snprintf(collision, sizeof collision, "%s at %.0f s", q.column_text(5).c_str(),
                     q.column_double(6));
     }
-    std::printf("%5lld %7lld  %-24.24s %4lld %5lld  %-18s %4lld %7.1f %6.2f %6.1f %5s\n",
+    char mpge[16] = "-";  // NULL when E_batt <= 0
+    if (!q.column_is_null(8)) std::snprintf(mpge, sizeof mpge, "%.1f", q.column_double(8));
+    std::printf("%5lld %7lld  %-24.24s %4lld %5lld  %-18s %4lld %7s %6.2f %6.1f %5s\n",
                 static_cast<long long>(q.column_int(0)), static_cast<long long>(q.column_int(1)),
                 policy.c_str(), static_cast<long long>(q.column_int(3)),
                 static_cast<long long>(q.column_int(4)), collision,
-                static_cast<long long>(q.column_int(7)), q.column_double(8), q.column_double(9),
+                static_cast<long long>(q.column_int(7)), mpge, q.column_double(9),
                 q.column_double(10), q.column_int(11) ? "yes" : "no");
     total = q.column_int(12);
     ++shown;
