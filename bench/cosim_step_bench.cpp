@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "config/vehicle_file.hpp"
 #include "experiment/episode_runner.hpp"
 #include "experiment/episode_setup.hpp"
@@ -32,8 +33,9 @@
 #include "sumo/sumo_traffic.hpp"
 
 namespace {
+using ecosim::bench::seconds_since;
 
-using Clock = std::chrono::steady_clock;
+using ecosim::bench::Clock;
 
 constexpr int kCars = 30;
 constexpr int kVehicles = kCars + 1;
@@ -63,38 +65,6 @@ struct EcosimTally {
   long long vehicle_rows = 0;
 };
 
-[[noreturn]] void usage(const char* what) {
-  std::fprintf(stderr,
-               "cosim_step_bench: %s\nusage: cosim_step_bench [--episodes N] [--reps N] "
-               "[--arms abcd] [--scenario FILE.sumocfg]\n",
-               what);
-  std::exit(2);
-}
-
-Options parse_options(int argc, char** argv) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (i + 1 >= argc) usage(("missing value after " + a).c_str());
-    const std::string v = argv[++i];
-    if (a == "--episodes" || a == "--reps") {
-      const int n = std::atoi(v.c_str());
-      if (n < 1) usage((a + ": expected a number >= 1").c_str());
-      (a == "--episodes" ? o.episodes : o.reps) = n;
-    } else if (a == "--arms") {
-      if (v.empty() || v.find_first_not_of("abcd") != std::string::npos) {
-        usage("--arms: expected letters among a, b, c, d");
-      }
-      o.arms = v;
-    } else if (a == "--scenario") {
-      o.scenario = v;
-    } else {
-      usage(("unknown option " + a).c_str());
-    }
-  }
-  return o;
-}
-
 // The all-level-0 evaluation configuration (as when the figures in docs/performance.md were
 // taken) as `ecosim run` resolves it, with n_c fixed to 30.
 ecosim::ExperimentConfig load_config(const std::filesystem::path& sumocfg) {
@@ -117,10 +87,6 @@ ecosim::EpisodePolicies make_policies(const ecosim::ExperimentConfig& c) {
                                      f + "traffic.policies.level" + std::to_string(k));
   }
   return p;
-}
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
 // (a) and (b): every vehicle at one fixed speed (so same-lane gaps stay as drawn and nothing
@@ -289,11 +255,19 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options o = parse_options(argc, argv);
-  try {
-    return run(o);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cosim_step_bench: error: %s\n", e.what());
-    return 1;
-  }
+  Options o;
+  CLI::App app{"Cost of a co-simulation step against bare libsumo (docs/performance.md)",
+               "cosim_step_bench"};
+  app.add_option("--episodes", o.episodes, "Episodes per arm and repetition (default 50)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--reps", o.reps, "Repetitions of each arm (default 3)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--arms", o.arms, "Arms to run, among a, b, c, d (default abcd)")
+      ->check([](const std::string& v) {
+        return v.empty() || v.find_first_not_of("abcd") != std::string::npos
+                   ? std::string("expected letters among a, b, c, d")
+                   : std::string();
+      });
+  app.add_option("--scenario", o.scenario, "SUMO configuration (default: the shipped highway3)");
+  return ecosim::bench::run_tool(app, argc, argv, [&] { return run(o); });
 }

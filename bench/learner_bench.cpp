@@ -37,6 +37,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "config/vehicle_file.hpp"
 #include "experiment/episode_runner.hpp"
 #include "experiment/episode_setup.hpp"
@@ -47,8 +48,9 @@
 #include "training/training_config.hpp"
 
 namespace {
+using ecosim::bench::seconds_since;
 
-using Clock = std::chrono::steady_clock;
+using ecosim::bench::Clock;
 
 struct Options {
   int episodes = 1000;
@@ -86,36 +88,6 @@ struct LiveStats {
   std::size_t max = 0;
   std::size_t table = 0;
 };
-
-[[noreturn]] void usage(const char* what) {
-  std::fprintf(stderr,
-               "learner_bench: %s\nusage: learner_bench [--episodes N] [--reps N] [--extra N]\n",
-               what);
-  std::exit(2);
-}
-
-Options parse_options(int argc, char** argv) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (i + 1 >= argc) usage(("missing value after " + a).c_str());
-    const int n = std::atoi(argv[++i]);
-    if (a == "--episodes" && n >= 1) {
-      o.episodes = n;
-    } else if (a == "--reps" && n >= 1) {
-      o.reps = n;
-    } else if (a == "--extra" && n >= 0) {
-      o.extra = n;
-    } else {
-      usage(("bad option or value: " + a).c_str());
-    }
-  }
-  return o;
-}
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // Records and learns, as the trainer's listener does.
 class RecordAndLearn final : public ecosim::EgoStepListener {
@@ -333,11 +305,14 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options o = parse_options(argc, argv);
-  try {
-    return run(o);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "learner_bench: error: %s\n", e.what());
-    return 1;
-  }
+  Options o;
+  CLI::App app{
+      "The Jaakkola learner's update cost on recorded training traces (docs/performance.md)",
+      "learner_bench"};
+  app.add_option("--episodes", o.episodes, "Training episodes recorded per trace (default 1000)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--reps", o.reps, "Replays timed (default 21)")->check(CLI::PositiveNumber);
+  app.add_option("--extra", o.extra, "Extra table entries for the |O| check (default 100000)")
+      ->check(CLI::NonNegativeNumber);
+  return ecosim::bench::run_tool(app, argc, argv, [&] { return run(o); });
 }

@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "config/vehicle_file.hpp"
 #include "experiment/episode_runner.hpp"
 #include "experiment/episode_setup.hpp"
@@ -44,8 +45,9 @@
 #include "training/training_config.hpp"
 
 namespace {
+using ecosim::bench::seconds_since;
 
-using Clock = std::chrono::steady_clock;
+using ecosim::bench::Clock;
 
 constexpr double kTargetRatio = 1.3;
 
@@ -102,37 +104,6 @@ class ResetTimer final : public ecosim::Traffic {
   ecosim::Traffic& t_;
   double seconds_ = 0;
 };
-
-[[noreturn]] void usage(const char* what) {
-  std::fprintf(stderr,
-               "training_step_bench: %s\nusage: training_step_bench [--episodes N] [--reps N] "
-               "[--config FILE.train.yaml]\n",
-               what);
-  std::exit(2);
-}
-
-Options parse_options(int argc, char** argv) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (i + 1 >= argc) usage(("missing value after " + a).c_str());
-    const std::string v = argv[++i];
-    if (a == "--episodes" || a == "--reps") {
-      const int n = std::atoi(v.c_str());
-      if (n < 1) usage((a + ": expected a number >= 1").c_str());
-      (a == "--episodes" ? o.episodes : o.reps) = n;
-    } else if (a == "--config") {
-      o.config = v;
-    } else {
-      usage(("unknown option " + a).c_str());
-    }
-  }
-  return o;
-}
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // The trainer's listener, plus a tally of live traces (one addition per step).
 class Learn final : public ecosim::EgoStepListener {
@@ -302,11 +273,14 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options o = parse_options(argc, argv);
-  try {
-    return run(o);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "training_step_bench: error: %s\n", e.what());
-    return 1;
-  }
+  Options o;
+  CLI::App app{"Training steps/s against co-simulation steps/s (docs/performance.md)",
+               "training_step_bench"};
+  app.add_option("--episodes", o.episodes, "Episodes per arm and repetition (default 1000)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--reps", o.reps, "Repetitions of each arm (default 5)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--config", o.config,
+                 "Training configuration (default policies/level1.train.yaml)");
+  return ecosim::bench::run_tool(app, argc, argv, [&] { return run(o); });
 }

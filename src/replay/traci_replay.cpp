@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <map>
 
-#include "traffic/ring_check.hpp"
+#include "traffic/network_description.hpp"
 #include "util/errors.hpp"
 #include "util/number_text.hpp"
 
@@ -22,21 +22,7 @@ std::string vehicle_id(int v) {
 }
 
 RingRoad discover_ring(const std::filesystem::path& cfg) {
-  std::vector<EdgeDescription> edges;
-  for (const auto& id : libtraci::Edge::getIDList()) {
-    if (!id.empty() && id[0] == ':') continue;
-    EdgeDescription e{id, {}, {}};
-    const int n = libtraci::Edge::getLaneNumber(id);
-    for (int l = 0; l < n; ++l) {
-      const std::string lane = id + "_" + std::to_string(l);
-      e.lane_lengths_m.push_back(libtraci::Lane::getLength(lane));
-      std::vector<std::string> to;
-      for (const auto& link : libtraci::Lane::getLinks(lane)) to.push_back(link.approachedLane);
-      e.lane_links.push_back(std::move(to));
-    }
-    edges.push_back(std::move(e));
-  }
-  return check_ring(edges, 3, cfg.string());
+  return check_ring(describe_network<libtraci::Edge, libtraci::Lane>(), 3, cfg.string());
 }
 
 void add_vehicle(const StoredPose& p, const RingRoad& road,

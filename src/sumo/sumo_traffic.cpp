@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "traffic/ring_check.hpp"
+#include "traffic/network_description.hpp"
 #include "util/errors.hpp"
 #include "util/number_text.hpp"
 
@@ -70,21 +70,8 @@ SumoTraffic::SumoTraffic(const SumoOptions& options) : options_(options) {
   }
   g_running = true;
   try {
-    std::vector<EdgeDescription> edges;
-    for (const auto& id : libsumo::Edge::getIDList()) {
-      if (!id.empty() && id[0] == ':') continue;  // junction-internal
-      EdgeDescription e{id, {}, {}};
-      const int n = libsumo::Edge::getLaneNumber(id);
-      for (int l = 0; l < n; ++l) {
-        const std::string lane = id + "_" + std::to_string(l);
-        e.lane_lengths_m.push_back(libsumo::Lane::getLength(lane));
-        std::vector<std::string> to;
-        for (const auto& link : libsumo::Lane::getLinks(lane)) to.push_back(link.approachedLane);
-        e.lane_links.push_back(std::move(to));
-      }
-      edges.push_back(std::move(e));
-    }
-    road_ = check_ring(edges, options.lanes, options.sumocfg.string());
+    road_ = check_ring(describe_network<libsumo::Edge, libsumo::Lane>(), options.lanes,
+                       options.sumocfg.string());
     const auto types = libsumo::VehicleType::getIDList();
     for (const auto& t : {options.car_type, options.ego_type}) {
       if (std::find(types.begin(), types.end(), t) == types.end()) {
