@@ -75,10 +75,11 @@ TEST(Trainer, AResumedTrainingEqualsAnUninterruptedOne) {
   ASSERT_EQ(resumed.code, 0);
   EXPECT_NE(resumed.out.find("20 in this call, resumed from the checkpoint"), std::string::npos)
       << resumed.out;
-  EXPECT_EQ(read_text_file(a.path() / "level1.policy").size(),
-            read_text_file(b.path() / "level1.policy").size());
+  // The two files differ only in the training configuration text, which names each temp dir.
   const auto pa = read_policy_file(a.path() / "level1.policy");
   const auto pb = read_policy_file(b.path() / "level1.policy");
+  EXPECT_EQ(pa.header.episodes, pb.header.episodes);
+  EXPECT_EQ(pa.header.seed, pb.header.seed);
   ASSERT_EQ(pa.states.size(), pb.states.size());
   for (std::size_t i = 0; i < pa.states.size(); ++i) {
     EXPECT_EQ(pa.states[i].observation, pb.states[i].observation);
