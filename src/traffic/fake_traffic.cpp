@@ -33,7 +33,6 @@ void FakeTraffic::reset(const std::vector<Placement>& vehicles) {
     cars_.push_back(
         {{wrap_ring(p.s, road_.circumference_m), p.lane, p.speed}, p.speed, p.lane, true});
   }
-  reported_.clear();
 }
 
 VehicleState FakeTraffic::state(int vehicle) { return car(vehicle).now; }
@@ -61,17 +60,9 @@ void FakeTraffic::step() {
     c.now.speed = c.cmd_speed;
     c.now.lane = c.cmd_lane;
   }
-  ++steps_;
 }
 
 void FakeTraffic::remove(int vehicle) { car(vehicle).present = false; }
-
-void FakeTraffic::set_state(int vehicle, VehicleState s) {
-  Car& c = car(vehicle);
-  c.now = s;
-  c.cmd_speed = s.speed;
-  c.cmd_lane = s.lane;
-}
 
 bool FakeTraffic::present(int vehicle) const {
   return vehicle >= 0 && vehicle < static_cast<int>(cars_.size()) &&

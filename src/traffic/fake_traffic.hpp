@@ -19,11 +19,9 @@ class FakeTraffic final : public Traffic {
   void remove(int vehicle) override;
   std::vector<std::pair<int, int>> reported_collisions() override { return reported_; }
 
-  // Test hooks.
-  void set_state(int vehicle, VehicleState s);
+  // Test hooks. The reported pairs are returned after every step, across resets.
   void set_reported_collisions(std::vector<std::pair<int, int>> r) { reported_ = std::move(r); }
   bool present(int vehicle) const;
-  int steps_taken() const { return steps_; }
 
  private:
   struct Car {
@@ -38,7 +36,6 @@ class FakeTraffic final : public Traffic {
   double dt_;
   std::vector<Car> cars_;
   std::vector<std::pair<int, int>> reported_;
-  int steps_ = 0;
 };
 
 // A ring of `lanes` lanes and the given circumference made of one edge, for tests.

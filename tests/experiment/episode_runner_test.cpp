@@ -138,6 +138,18 @@ TEST(EpisodeRunner, OtherCollidingCarsAreRemovedAndTheEpisodeGoesOn) {
   }
 }
 
+TEST(EpisodeRunner, APairOnlySumoReportsIsCountedOncePerEpisode) {
+  Rig rig;
+  rig.config.episode_steps = 20;
+  // SUMO (here the fake) keeps reporting cars 1 and 2, 200 m apart, at every step.
+  rig.traffic.set_reported_collisions({{2, 1}});
+  const auto r = rig.run(hand_spec(
+      {{true, 0, 0, 20.0}, {false, 1, 100, 20.0}, {false, 1, 300, 20.0}}, {kEgoLevel, 0, 0}));
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_EQ(r.sumo_only_collisions, 1);
+  EXPECT_TRUE(r.collision_rows.empty());
+}
+
 TEST(EpisodeRunner, LaneChangesAreCountedForTheEgo) {
   Rig rig("constant:move_left");
   rig.config.episode_steps = 4;
