@@ -299,8 +299,9 @@ std::function<int()> add_run_command(CLI::App& app, const std::string& command_l
       ->check(CLI::PositiveNumber);
   cmd->add_option("--record", o->record, "Per-step rows: all or none (record.steps)")
       ->check(CLI::IsMember({"all", "none"}));
-  cmd->add_option("--ego-policy", o->ego_policy,
-                  "Ego policy: level0, random or constant:<action> (ego.policy)");
+  cmd->add_option(
+      "--ego-policy", o->ego_policy,
+      "Ego policy: level0, random, constant:<action>, fsm or a policy file (ego.policy)");
   cmd->add_option("--workers", o->workers,
                   "Processes on this machine, each with its own SUMO (default 1); results do not "
                   "depend on it")
