@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "util/mpge.hpp"
+
 namespace ecosim {
 namespace {
-
-// gamma of eq 1.16 for x in m and E in J (kept here so that driving does not need the powertrain).
-constexpr double kGamma = 33.705 * 3.6e6 / 1609.344;
 
 double effort(Action a) {  // (1.23)
   switch (a) {
@@ -31,7 +30,8 @@ double effort(Action a) {  // (1.23)
 double energy_rate_feature(const EnergyRate& in, const RewardParams& p) {
   const double E = in.energy_j;
   if (std::abs(E) < p.energy_floor_j) return 0.0;
-  const double e = (in.mean_speed_mps * E - in.distance_m * in.battery_power_w) / (E * E) * kGamma;
+  const double e =
+      (in.mean_speed_mps * E - in.distance_m * in.battery_power_w) / (E * E) * kMpgeGamma;
   return std::clamp(e, -p.energy_rate_clip, p.energy_rate_clip);  // (1.24), bounded
 }
 

@@ -25,6 +25,10 @@ struct RewardComponents {
   static constexpr std::array<std::string_view, 8> kNames = {"c", "v",  "h",  "u",
                                                              "e", "r1", "r2", "r"};
   std::array<double, 8> values() const { return {c, v, h, u, e, r1, r2, total}; }
+  RewardComponents& operator+=(const RewardComponents& o) {
+    c += o.c, v += o.v, h += o.h, u += o.u, e += o.e, r1 += o.r1, r2 += o.r2, total += o.total;
+    return *this;
+  }
 };
 
 // Energy inputs of e: the ego's distance x and E_batt since the episode start (after this step),

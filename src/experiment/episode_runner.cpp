@@ -130,14 +130,7 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, Rng& rng, bool record,
         ego_hit, cmd_speed_[0], headway, action_[0],
         {ego.distance_m, ego.energy_j, pt.mean_speed_mps, pt.battery_power_w}, config_.reward);
     if (listener != nullptr) listener->on_ego_step(ego_observation, action_[0], r);
-    out.reward_sum.c += r.c;
-    out.reward_sum.v += r.v;
-    out.reward_sum.h += r.h;
-    out.reward_sum.u += r.u;
-    out.reward_sum.e += r.e;
-    out.reward_sum.r1 += r.r1;
-    out.reward_sum.r2 += r.r2;
-    out.reward_sum.total += r.total;
+    out.reward_sum += r;
     out.steps = t;
     if (record) {
       record_vehicles(out, t);

@@ -6,6 +6,7 @@
 
 #include "powertrain/bev_params.hpp"
 #include "powertrain/diagnostics.hpp"
+#include "util/mpge.hpp"
 
 namespace ecosim {
 
@@ -38,9 +39,6 @@ struct BevStepSignals {
 // or negative input, or a negative discriminant in eq 1.13.
 BevStepSignals bev_step(const BevParams& p, BevState& state, double v0, double v1, double dt,
                         PowertrainDiagnostics& diag);
-
-// gamma of eq 1.16 for x in m and E_batt in J: 33.705 kWh/gal * 3.6e6 J/kWh / 1609.344 m/mi.
-inline constexpr double kMpgeGamma = 33.705 * 3.6e6 / 1609.344;
 
 // MPGe = x / E_batt * gamma (eq 1.16); empty when E_batt <= 0 (net regeneration or no motion).
 std::optional<double> mpge(double distance_m, double energy_j);

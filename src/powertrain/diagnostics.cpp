@@ -14,16 +14,4 @@ PowertrainDiagnostics::items() const {
            {"off_map_ocv", off_map_ocv}}};
 }
 
-PowertrainDiagnostics& PowertrainDiagnostics::operator+=(const PowertrainDiagnostics& o) {
-  steps += o.steps;
-  motor_torque_saturated += o.motor_torque_saturated;
-  brake_torque_saturated += o.brake_torque_saturated;
-  regen_torque_limited += o.regen_torque_limited;
-  off_map_motor_envelope += o.off_map_motor_envelope;
-  off_map_efficiency += o.off_map_efficiency;
-  off_map_regen_fraction += o.off_map_regen_fraction;
-  off_map_ocv += o.off_map_ocv;
-  return *this;
-}
-
 }  // namespace ecosim

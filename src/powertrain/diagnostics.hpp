@@ -20,7 +20,6 @@ struct PowertrainDiagnostics {
   static constexpr std::size_t kCount = 8;
   // (name, value) pairs in a fixed order, for printing and storage.
   std::array<std::pair<std::string_view, std::int64_t>, kCount> items() const;
-  PowertrainDiagnostics& operator+=(const PowertrainDiagnostics& o);
 };
 
 }  // namespace ecosim

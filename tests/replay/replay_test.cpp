@@ -7,6 +7,7 @@
 
 #include "replay/traci_replay.hpp"
 #include "support/cli_runner.hpp"
+#include "support/db_dump.hpp"
 #include "support/error_matchers.hpp"
 #include "support/scenario_builder.hpp"
 #include "support/temp_dir.hpp"
@@ -94,9 +95,14 @@ TEST(Replay, EpisodesCommandListsAndFilters) {
   auto r = test::run_ecosim({"episodes", db.string()});
   EXPECT_EQ(r.code, 0);
   EXPECT_THAT(r.out, HasSubstr("3 of 3 matching episodes shown"));
+  const long long collided =
+      test::count_rows(db, "SELECT count(*) FROM episodes WHERE collision_step IS NOT NULL");
   r = test::run_ecosim({"episodes", db.string(), "--collisions"});
   EXPECT_EQ(r.code, 0);
-  EXPECT_THAT(r.out, HasSubstr("matching episodes shown"));
+  EXPECT_THAT(r.out, HasSubstr(std::to_string(collided) + " of " + std::to_string(collided) +
+                               " matching episodes shown"));
+  r = test::run_ecosim({"episodes", db.string(), "--limit", "1"});
+  EXPECT_THAT(r.out, HasSubstr("1 of 3 matching episodes shown (--limit for more)"));
 }
 
 // Reads a PNG into RGB triples (libpng's simplified API).
