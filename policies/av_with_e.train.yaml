@@ -25,5 +25,3 @@ training:
   block_episodes: 500
   checkpoint_episodes: 1000
   policy: av_with_e.policy
-  learner:
-    epsilon: 0.2             # [chosen] 0.2, not the default 0.01: docs/training.md, "Choosing eps"

@@ -1,22 +1,45 @@
 #!/usr/bin/env bash
 # Sanity figures of the shipped policies: collision rate, lane changes and mean speed over 100
 # episodes at n_c = 25 for each ego (level-0, level-1, level-2, AV w/ e, AV w/o e, FSM) against
-# all-level-0 traffic and in the 15/55/30 mix. Results in results/sanity-eval.db; prints a table.
-#   tools/sanity-eval.sh [ECOSIM_BINARY]
+# all-level-0 traffic and in the 15/55/30 mix. Prints a table.
+#   tools/sanity-eval.sh [ECOSIM_BINARY] [POLICY_DIR]
+# POLICY_DIR (default policies) holds level1/level2/av_with_e/av_without_e.policy; its level-1 and
+# level-2 policies also drive the mix's cars. Results go to results/sanity-eval.db for the shipped
+# policies, else to results/sanity-eval-<name of POLICY_DIR>.db.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ecosim="${1:-build/release/ecosim}"
+dir="${2:-policies}"
+dir="${dir%/}"
+[ -d "$dir" ] || { echo "sanity-eval: $dir: no such policy directory" >&2; exit 2; }
 scenario=sumo_scenarios/highway3/scenario.sumocfg
-egos=(level0 policies/level1.policy policies/level2.policy policies/av_with_e.policy
-      policies/av_without_e.policy fsm)
+configs=sumo_scenarios/highway3
+out=results/sanity-eval.db
+tmp=""
+if [ "$dir" != policies ]; then
+  # The same evaluation configurations, with the mix's policies and the output redirected; paths
+  # made absolute because a configuration's relative paths are read from its own folder.
+  out="results/sanity-eval-$(basename "$dir").db"
+  tmp=$(mktemp -d)
+  trap 'rm -rf "$tmp"' EXIT
+  top=$(pwd)
+  for env in level0 mix; do
+    sed -e "s#\.\./\.\./policies/#$top/$dir/#g" -e "s#\.\./\.\./results/sanity-eval.db#$top/$out#" \
+        -e "s#\.\./\.\./#$top/#g" "$configs/eval-vs-$env.yaml" > "$tmp/eval-vs-$env.yaml"
+  done
+  configs="$tmp"
+fi
+mkdir -p results
+egos=(level0 "$dir/level1.policy" "$dir/level2.policy" "$dir/av_with_e.policy"
+      "$dir/av_without_e.policy" fsm)
 for env in level0 mix; do
   for ego in "${egos[@]}"; do
     [ "$ego" = level0 ] || [ "$ego" = fsm ] || [ -f "$ego" ] || { echo "skipping $ego (not trained)"; continue; }
-    "$ecosim" run "$scenario" --config "sumo_scenarios/highway3/eval-vs-$env.yaml" \
+    "$ecosim" run "$scenario" --config "$configs/eval-vs-$env.yaml" \
       --ego-policy "$ego" --workers 2 --quiet
   done
 done
-sqlite3 -header -column results/sanity-eval.db "
+sqlite3 -header -column "$out" "
   SELECT CASE WHEN e.traffic LIKE 'mix 1/0/0%' THEN 'level-0' ELSE 'mix' END AS traffic,
          replace(replace(e.policy, rtrim(e.policy, replace(e.policy, '/', '')), ''), '.policy', '') AS ego,
          count(*) AS episodes,
