@@ -6,6 +6,7 @@ docs/training-curves.md. Uses the newest training run of each policy name.
     tools/plot_training.py [--db FILE] [--png FILE] [--md FILE]
 """
 import argparse
+import os
 import re
 import sqlite3
 import sys
@@ -38,7 +39,7 @@ def load(db):
     return curves
 
 
-def plot(curves, png):
+def plot(curves, png, db):
     fig, axes = plt.subplots(2, 2, figsize=(11, 7), constrained_layout=True)
     panels = [(3, "average reward Rbar (Fig. 1.3)"), (2, "mean reward per step, per block"),
               (4, "ego collision rate per block"), (7, "mean policy entropy (nats)")]
@@ -51,14 +52,15 @@ def plot(curves, png):
         ax.set_xlabel("training episodes")
         ax.grid(True, alpha=0.3)
     axes.flat[0].legend()
-    fig.suptitle("ecosim training (tools/plot_training.py on policies/training-curves.db)")
+    fig.suptitle(f"ecosim training (tools/plot_training.py on {db})")
     fig.savefig(png, dpi=100)
 
 
-def table(curves, md):
-    out = ["# Learning curves of the shipped policies", "",
-           "Written by `tools/plot_training.py` from `policies/training-curves.db` (table",
-           "`training_blocks`); the plot is `training-curves.png`. One row per tenth of training.", ""]
+def table(curves, md, db, png):
+    title = "the shipped policies" if db == "policies/training-curves.db" else f"the policies of `{db}`"
+    out = [f"# Learning curves of {title}", "",
+           f"Written by `tools/plot_training.py` from `{db}` (table",
+           f"`training_blocks`); the plot is `{os.path.basename(png)}`. One row per tenth of training.", ""]
     for name in ORDER:
         if name not in curves:
             continue
@@ -87,8 +89,8 @@ def main():
     curves = load(a.db)
     if not curves:
         sys.exit(f"{a.db}: no training runs found")
-    plot(curves, a.png)
-    table(curves, a.md)
+    plot(curves, a.png, a.db)
+    table(curves, a.md, a.db, a.png)
     print(f"wrote {a.png} and {a.md} ({', '.join(n for n in ORDER if n in curves)})")
 
 
