@@ -1,25 +1,30 @@
 #!/usr/bin/env bash
 # Sanity figures of the shipped policies: collision rate, lane changes and mean speed over 100
 # episodes at n_c = 25 for each ego (level-0, level-1, level-2, AV w/ e, AV w/o e, FSM) against
-# all-level-0 traffic and in the 15/55/30 mix. Prints a table.
-#   tools/sanity-eval.sh [ECOSIM_BINARY] [POLICY_DIR]
+# all-level-0 traffic and in the 15/55/30 mix. Prints a table; "+-" is the half-width of the
+# normal-approximation 95 % interval of the collision rate.
+#   tools/sanity-eval.sh [ECOSIM_BINARY] [POLICY_DIR] [EPISODES]
 # POLICY_DIR (default policies) holds level1/level2/av_with_e/av_without_e.policy; its level-1 and
-# level-2 policies also drive the mix's cars. Results go to results/sanity-eval.db for the shipped
-# policies, else to results/sanity-eval-<name of POLICY_DIR>.db.
+# level-2 policies also drive the mix's cars. EPISODES (default 100, as the configurations say)
+# per ego and traffic; episode k is the same whatever EPISODES, so 1000 extends the 100. Results
+# go to results/sanity-eval.db for the shipped policies and 100 episodes, else to
+# results/sanity-eval-<name of POLICY_DIR>[-<EPISODES>].db.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ecosim="${1:-build/release/ecosim}"
 dir="${2:-policies}"
 dir="${dir%/}"
+episodes="${3:-100}"
+[[ "$episodes" =~ ^[1-9][0-9]*$ ]] || { echo "sanity-eval: EPISODES: expected a positive integer, found '$episodes'" >&2; exit 2; }
 [ -d "$dir" ] || { echo "sanity-eval: $dir: no such policy directory" >&2; exit 2; }
 scenario=sumo_scenarios/highway3/scenario.sumocfg
 configs=sumo_scenarios/highway3
 out=results/sanity-eval.db
 tmp=""
-if [ "$dir" != policies ]; then
+if [ "$dir" != policies ] || [ "$episodes" != 100 ]; then
   # The same evaluation configurations, with the mix's policies and the output redirected; paths
   # made absolute because a configuration's relative paths are read from its own folder.
-  out="results/sanity-eval-$(basename "$dir").db"
+  out="results/sanity-eval-$(basename "$(cd "$dir" && pwd)")$([ "$episodes" = 100 ] || echo "-$episodes").db"
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp"' EXIT
   top=$(pwd)
@@ -36,7 +41,7 @@ for env in level0 mix; do
   for ego in "${egos[@]}"; do
     [ "$ego" = level0 ] || [ "$ego" = fsm ] || [ -f "$ego" ] || { echo "skipping $ego (not trained)"; continue; }
     "$ecosim" run "$scenario" --config "$configs/eval-vs-$env.yaml" \
-      --ego-policy "$ego" --workers 2 --quiet
+      --ego-policy "$ego" --episodes "$episodes" --workers 2 --quiet
   done
 done
 sqlite3 -header -column "$out" "
@@ -44,6 +49,8 @@ sqlite3 -header -column "$out" "
          replace(replace(e.policy, rtrim(e.policy, replace(e.policy, '/', '')), ''), '.policy', '') AS ego,
          count(*) AS episodes,
          printf('%.1f %%', 100.0 * avg(e.collision_step IS NOT NULL)) AS collision_rate,
+         printf('+- %.1f', 196.0 * sqrt(avg(e.collision_step IS NOT NULL)
+                                       * (1 - avg(e.collision_step IS NOT NULL)) / count(*))) AS ci95,
          printf('%.2f', avg(e.ego_lane_changes)) AS lane_changes,
          printf('%.2f', avg(e.mean_speed_mps)) AS speed_mps,
          printf('%.1f', avg(e.mpge)) AS mpge
