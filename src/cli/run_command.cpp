@@ -180,17 +180,25 @@ bool run_in_workers(const ExperimentConfig& c, const VehicleFile& vehicle,
 }
 
 void print_summary(SqliteDb& db, std::int64_t run_id, const std::filesystem::path& out) {
+  // MPGe is also shown over the episodes without an ego collision: an episode cut short starts
+  // with kinetic energy it never paid for, which inflates its MPGe (docs/training.md).
   SqliteStatement q(
       db,
       "SELECT count(*), 100.0 * avg(collision_step IS NOT NULL), avg(ego_lane_changes), "
-      "avg(mpge), avg(mean_speed_mps), sum(collisions), sum(sumo_only_collisions) "
+      "avg(mpge), avg(mean_speed_mps), sum(collisions), sum(sumo_only_collisions), "
+      "avg(CASE WHEN collision_step IS NULL THEN mpge END) "
       "FROM episodes WHERE run_id = ?1");
   q.bind(1, run_id);
   if (!q.step()) return;
-  std::printf("%10s %16s %19s %8s %12s\n", "episodes", "collision rate", "lane changes / ep",
-              "MPGe", "mean speed");
-  std::printf("%10lld %14.1f %% %19.2f %8.1f %8.2f m/s\n", static_cast<long long>(q.column_int(0)),
-              q.column_double(1), q.column_double(2), q.column_double(3), q.column_double(4));
+  std::printf("%10s %16s %19s %8s %12s %18s\n", "episodes", "collision rate", "lane changes / ep",
+              "MPGe", "mean speed", "MPGe w/o collision");
+  char mpge_clean[32] = "-";  // no episode without an ego collision
+  if (!q.column_is_null(7)) {
+    std::snprintf(mpge_clean, sizeof mpge_clean, "%.1f", q.column_double(7));
+  }
+  std::printf("%10lld %14.1f %% %19.2f %8.1f %8.2f m/s %18s\n",
+              static_cast<long long>(q.column_int(0)), q.column_double(1), q.column_double(2),
+              q.column_double(3), q.column_double(4), mpge_clean);
   std::printf("all collisions: %lld (SUMO reported %lld pairs the geometric rule did not)\n",
               static_cast<long long>(q.column_int(5)), static_cast<long long>(q.column_int(6)));
   std::printf("results: %s (run %lld)\n", out.c_str(), static_cast<long long>(run_id));

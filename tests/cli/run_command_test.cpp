@@ -3,9 +3,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <thread>
 
+#include "results/sqlite_db.hpp"
 #include "support/cli_runner.hpp"
 #include "support/db_dump.hpp"
 #include "support/error_matchers.hpp"
@@ -49,6 +52,7 @@ TEST(RunCommand, EndToEndOnTheShippedScenario) {
   const auto r = test::run_ecosim(args);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("collision rate"));
+  EXPECT_THAT(r.out, HasSubstr("MPGe w/o collision"));
   EXPECT_THAT(r.out, HasSubstr("results: " + db.string() + " (run 1)"));
   EXPECT_THAT(r.err, HasSubstr("episodes: 3/3"));
 
@@ -82,6 +86,35 @@ TEST(RunCommand, EndToEndOnTheShippedScenario) {
                  "SELECT count(*) FROM episodes e WHERE abs(e.reward_r - (SELECT sum(reward_r) "
                  "FROM ego_steps s WHERE s.episode = e.episode)) > 1e-6"),
       0);
+}
+
+// The summary's last column averages MPGe over the episodes without an ego collision only.
+TEST(RunCommand, SummaryShowsMpgeOverCollisionFreeEpisodes) {
+  test::TempDir dir;
+  const auto db = dir.path() / "r.db";
+  auto args = run_args(db, 8);
+  args.pop_back();  // with the summary
+  args.insert(args.end(), {"--ego-policy", "random"});
+  // Short episodes, so that a random ego both collides and survives among them.
+  *(std::find(args.begin(), args.end(), "--episode-steps") + 1) = "15";
+  const auto r = test::run_ecosim(args);
+  ASSERT_EQ(r.code, 0) << r.err;
+
+  auto rdb = SqliteDb::open_read_only(db);
+  SqliteStatement q(rdb,
+                    "SELECT count(collision_step), count(*) - count(collision_step), "
+                    "avg(mpge), avg(CASE WHEN collision_step IS NULL THEN mpge END) FROM episodes");
+  ASSERT_TRUE(q.step());
+  // Both kinds of episode occur, so the two averages differ and the column means something.
+  ASSERT_GT(q.column_int(0), 0);
+  ASSERT_GT(q.column_int(1), 0);
+  char all[32], clean[32];
+  std::snprintf(all, sizeof all, "%.1f", q.column_double(2));
+  std::snprintf(clean, sizeof clean, "%.1f", q.column_double(3));
+  ASSERT_STRNE(all, clean);
+  EXPECT_THAT(r.out, HasSubstr(std::string(" ") + all + " "));
+  EXPECT_THAT(r.out, HasSubstr(std::string(" m/s ")));
+  EXPECT_THAT(r.out, ::testing::ContainsRegex(std::string(" m/s +") + clean + "\n"));
 }
 
 TEST(RunCommand, RerunAddsNothingAndMoreEpisodesContinueTheRun) {
