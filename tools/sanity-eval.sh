@@ -24,12 +24,13 @@ tmp=""
 if [ "$dir" != policies ] || [ "$episodes" != 100 ]; then
   # The same evaluation configurations, with the mix's policies and the output redirected; paths
   # made absolute because a configuration's relative paths are read from its own folder.
-  out="results/sanity-eval-$(basename "$(cd "$dir" && pwd)")$([ "$episodes" = 100 ] || echo "-$episodes").db"
+  absdir=$(cd "$dir" && pwd)
+  out="results/sanity-eval-$(basename "$absdir")$([ "$episodes" = 100 ] || echo "-$episodes").db"
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp"' EXIT
   top=$(pwd)
   for env in level0 mix; do
-    sed -e "s#\.\./\.\./policies/#$top/$dir/#g" -e "s#\.\./\.\./results/sanity-eval.db#$top/$out#" \
+    sed -e "s#\.\./\.\./policies/#$absdir/#g" -e "s#\.\./\.\./results/sanity-eval.db#$top/$out#" \
         -e "s#\.\./\.\./#$top/#g" "$configs/eval-vs-$env.yaml" > "$tmp/eval-vs-$env.yaml"
   done
   configs="$tmp"

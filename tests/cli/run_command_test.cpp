@@ -113,7 +113,6 @@ TEST(RunCommand, SummaryShowsMpgeOverCollisionFreeEpisodes) {
   std::snprintf(clean, sizeof clean, "%.1f", q.column_double(3));
   ASSERT_STRNE(all, clean);
   EXPECT_THAT(r.out, HasSubstr(std::string(" ") + all + " "));
-  EXPECT_THAT(r.out, HasSubstr(std::string(" m/s ")));
   EXPECT_THAT(r.out, ::testing::ContainsRegex(std::string(" m/s +") + clean + "\n"));
 }
 
