@@ -35,7 +35,8 @@ add_executable(ecosim_tests
   policy/fsm_controller_test.cpp
   policy/policy_file_test.cpp
   training/trainer_test.cpp
-  replay/replay_test.cpp)
+  replay/replay_test.cpp
+  golden/golden_results_test.cpp)
 target_include_directories(ecosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(PNG REQUIRED)
 target_link_libraries(ecosim_tests PRIVATE ecosim_cli GTest::gtest_main GTest::gmock PNG::PNG)

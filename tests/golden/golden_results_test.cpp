@@ -1,0 +1,174 @@
+// Golden results: a small fixed `ecosim run` (random and constant-action drivers, so that lane
+// changes and collisions occur; every step recorded), the same scenario with the FSM ego, a short
+// `ecosim train`, and a run of the policy it trained. The tables (minus run ids, timestamps,
+// versions, command lines and the paths of this checkout and of the temp dir) and the trained
+// policy hash to the values below.
+//
+// A refactoring must leave these hashes unchanged. A change that alters results on purpose
+// updates them in the same commit and says why in its message; the failure prints the new values.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "policy/policy_file.hpp"
+#include "results/sqlite_db.hpp"
+#include "support/cli_runner.hpp"
+#include "support/db_dump.hpp"
+#include "support/scenario_builder.hpp"
+#include "support/temp_dir.hpp"
+#include "util/data_dir.hpp"
+
+namespace ecosim {
+namespace {
+
+// Stored hashes (FNV-1a, 64 bits) of the golden outputs.
+constexpr const char* kGoldenEpisodes = "9be631d46af83529";
+constexpr const char* kGoldenSteps = "45b226a9d57270da";
+constexpr const char* kGoldenRuns = "8197863e146bc985";
+constexpr const char* kGoldenTraining = "a203a2373475b9e2";
+constexpr const char* kGoldenPolicy = "1d2bd2a887a02b04";
+
+std::string fnv1a(const std::string& s) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char out[20];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
+// Every occurrence of `from` in `s` replaced by `to`.
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) {
+    s.replace(p, from.size(), to);
+  }
+  return s;
+}
+
+class GoldenResults : public ::testing::Test {
+ protected:
+  // Paths that differ between checkouts and temp dirs become placeholders.
+  std::string normalise(const std::string& s) const {
+    return replace_all(replace_all(s, dir_.path().string(), "<tmp>"), source_root().string(),
+                       "<src>");
+  }
+  static std::filesystem::path source_root() {
+    return test::shipped_scenario().parent_path().parent_path().parent_path();
+  }
+  std::string experiment_head(int seed, int episodes, int steps) const {
+    return "scenario: " + test::shipped_scenario().string() + "\nseed: " + std::to_string(seed) +
+           "\nepisodes: " + std::to_string(episodes) + "\nepisode_steps: " + std::to_string(steps) +
+           "\nego: {vehicle: " + (data_dir() / "vehicles/leaf40/vehicle.yaml").string() + "}\n";
+  }
+  // The runs' rows that must not change: kind, seed, the resolved configuration and the identity
+  // (a rerun finds its run and checkpoint by it), but for runs with a policy file as input, whose
+  // identity holds the file's CRC-32, which depends on the revision that built the trainer.
+  std::string runs_text(const std::filesystem::path& db) const {
+    SqliteDb con = SqliteDb::open_read_only(db);
+    SqliteStatement q(con,
+                      "SELECT kind, seed, config_text, CASE WHEN run_id IN (SELECT run_id FROM "
+                      "run_files WHERE role LIKE 'policy:%') THEN '-' ELSE run_key END "
+                      "FROM runs ORDER BY run_id");
+    std::string out;
+    while (q.step()) {
+      out += q.column_text(0) + "|" + q.column_text(1) + "|" + normalise(q.column_text(2)) + "|" +
+             normalise(q.column_text(3)) + "\n";
+    }
+    SqliteStatement f(con, "SELECT run_id, role, path FROM run_files ORDER BY run_id, role");
+    while (f.step()) {
+      out += f.column_text(0) + "|" + f.column_text(1) + "|" + normalise(f.column_text(2)) + "\n";
+    }
+    return out;
+  }
+  // The policy file's contents but the build's revision; the configuration with paths normalised.
+  std::string policy_text(const std::filesystem::path& file) const {
+    const PolicyFileContents c = read_policy_file(file);
+    const auto& h = c.header;
+    std::string out = std::to_string(h.format_version) + "|" + std::to_string(h.observations) +
+                      "|" + std::to_string(h.actions) + "|" + std::to_string(h.min_visits) + "|" +
+                      std::to_string(h.seed) + "|" + std::to_string(h.episodes) + "|" + h.name +
+                      "|" + normalise(h.training_config) + "\n";
+    for (const auto& s : c.states) {
+      out += std::to_string(s.observation) + "|" + std::to_string(s.visits) + "|";
+      char bits[sizeof s.pi];
+      std::memcpy(bits, s.pi.data(), sizeof bits);
+      out.append(bits, sizeof bits);
+      out += "\n";
+    }
+    return out;
+  }
+
+  test::TempDir dir_;
+};
+
+TEST_F(GoldenResults, RunTrainAndTrainedPolicyHashToTheStoredValues) {
+  const auto db = dir_.path() / "golden.db";
+  // Run 1: random ego, level-1 cars random, level-2 cars always moving left: lane changes and
+  // collisions of every kind of driver.
+  const auto run_cfg = dir_.write(
+      "golden.yaml",
+      experiment_head(5, 4, 60) +
+          "traffic: {cars: [24, 30], mix: {level0: 0.3, level1: 0.4, level2: 0.3}, policies: "
+          "{level0: level0, level1: random, level2: 'constant:move_left'}}\n"
+          "ego: {policy: random, vehicle: " +
+          (data_dir() / "vehicles/leaf40/vehicle.yaml").string() +
+          "}\nrecord: {steps: all, out: golden.db}\n");
+  const std::string scenario = test::shipped_scenario().string();
+  ASSERT_EQ(test::run_ecosim({"run", scenario, "--config", run_cfg.string(), "--quiet"}).code, 0);
+  // Run 2: the FSM ego in the same traffic, on 2 workers.
+  ASSERT_EQ(test::run_ecosim({"run", scenario, "--config", run_cfg.string(), "--ego-policy", "fsm",
+                              "--workers", "2", "--quiet"})
+                .code,
+            0);
+  // A short training against level-0 and random cars.
+  const auto train_cfg = dir_.write(
+      "golden.train.yaml",
+      experiment_head(9, 30, 50) +
+          "traffic: {cars: [10, 20], mix: {level0: 0.5, level1: 0.5, level2: 0}, policies: "
+          "{level1: random}}\nreward: {w5: 0}\nrecord: {steps: none, out: golden.db}\n"
+          "training: {name: golden, observations: 13, min_visits: 2, block_episodes: 10, "
+          "checkpoint_episodes: 10, policy: golden.policy}\n");
+  ASSERT_EQ(test::run_ecosim({"train", train_cfg.string(), "--quiet"}).code, 0);
+  // Run 3: the trained policy as the ego.
+  const auto policy = dir_.path() / "golden.policy";
+  ASSERT_EQ(test::run_ecosim({"run", scenario, "--config", run_cfg.string(), "--ego-policy",
+                              policy.string(), "--episodes", "2", "--quiet"})
+                .code,
+            0);
+
+  // The fixture covers what it must: lane changes, ego and other collisions, FSM modes.
+  EXPECT_GT(test::count_rows(db, "SELECT sum(lane_changes_total) FROM episodes"), 20);
+  EXPECT_GT(test::count_rows(db, "SELECT count(*) FROM episodes WHERE collision_step IS NOT NULL"),
+            1);
+  EXPECT_GT(test::count_rows(db, "SELECT count(*) FROM collisions WHERE vehicle_a > 0"), 0);
+  EXPECT_GT(test::count_rows(db, "SELECT sum(fsm_steps_a + fsm_steps_c) FROM episodes"), 0);
+  EXPECT_EQ(test::count_rows(db, "SELECT count(*) FROM training_blocks"), 3);
+
+  if (const char* keep = std::getenv("ECOSIM_GOLDEN_KEEP")) {  // to see what changed
+    std::filesystem::copy_file(db, keep, std::filesystem::copy_options::overwrite_existing);
+  }
+  const std::string episodes =
+      fnv1a(normalise(test::dump_table(db, "episodes", "run_id, episode")));
+  const std::string steps =
+      fnv1a(test::dump_table(db, "vehicle_steps", "run_id, episode, step, vehicle") +
+            test::dump_table(db, "ego_steps", "run_id, episode, step") +
+            test::dump_table(db, "collisions", "run_id, episode, step, vehicle_a, vehicle_b"));
+  const std::string runs = fnv1a(runs_text(db));
+  const std::string training = fnv1a(test::dump_table(db, "training_blocks", "run_id, block"));
+  const std::string trained = fnv1a(policy_text(policy));
+  EXPECT_EQ(episodes, kGoldenEpisodes);
+  EXPECT_EQ(steps, kGoldenSteps);
+  EXPECT_EQ(runs, kGoldenRuns);
+  EXPECT_EQ(training, kGoldenTraining);
+  EXPECT_EQ(trained, kGoldenPolicy);
+  std::printf("golden hashes: episodes %s steps %s runs %s training %s policy %s\n",
+              episodes.c_str(), steps.c_str(), runs.c_str(), training.c_str(), trained.c_str());
+}
+
+}  // namespace
+}  // namespace ecosim
