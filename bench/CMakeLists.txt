@@ -9,15 +9,15 @@ ecosim_warnings(powertrain_bench)
 # too (imported targets are local to the directory that finds them).
 find_package(SUMO REQUIRED CONFIG HINTS /usr/share/sumo/cmake)
 add_executable(cosim_step_bench cosim_step_bench.cpp)
-target_link_libraries(cosim_step_bench PRIVATE ecosim_experiment ecosim_sumo SUMO::libsumocpp CLI11::CLI11)
+target_link_libraries(cosim_step_bench PRIVATE ecosim_episode ecosim_sumo SUMO::libsumocpp CLI11::CLI11)
 ecosim_warnings(cosim_step_bench)
 
 # Learner update cost on recorded training traces, and training steps/s against co-simulation
 # steps/s; both record or run episodes on SUMO through ecosim_training's configuration loader.
 add_executable(learner_bench learner_bench.cpp)
-target_link_libraries(learner_bench PRIVATE ecosim_training ecosim_experiment ecosim_sumo CLI11::CLI11)
+target_link_libraries(learner_bench PRIVATE ecosim_training ecosim_sumo CLI11::CLI11)
 ecosim_warnings(learner_bench)
 
 add_executable(training_step_bench training_step_bench.cpp)
-target_link_libraries(training_step_bench PRIVATE ecosim_training ecosim_experiment ecosim_sumo CLI11::CLI11)
+target_link_libraries(training_step_bench PRIVATE ecosim_training ecosim_sumo CLI11::CLI11)
 ecosim_warnings(training_step_bench)

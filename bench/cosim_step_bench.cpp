@@ -5,8 +5,8 @@
 //   (a) bare libsumo: SumoTraffic::reset, setSpeed once on every vehicle, then only
 //       libsumo::Simulation::step() for the episode's steps;
 //   (b) bare libsumo, commanded: the same with setSpeed on every vehicle before every step;
-//   (c) ecosim: EpisodeRunner::run (record_steps = none);
-//   (d) ecosim: EpisodeRunner::run (record_steps = all, rows kept in memory, nothing written).
+//   (c) ecosim: EpisodeLoop::run (record_steps = none);
+//   (d) ecosim: EpisodeLoop::run (record_steps = all, rows kept in memory, nothing written).
 // Every arm's time includes the episode reset (SumoTraffic::reset: remove + add 31 vehicles + one
 // insertion step) once per episode; cost per step = arm time / decision steps actually run. Arms
 // alternate, each is repeated, and the median repetition is reported.
@@ -25,11 +25,9 @@
 #include <vector>
 
 #include "bench_support.hpp"
-#include "config/vehicle_file.hpp"
-#include "experiment/episode_runner.hpp"
+#include "episode/episode_loop.hpp"
 #include "experiment/episode_setup.hpp"
 #include "experiment/experiment_config.hpp"
-#include "experiment/policy_factory.hpp"
 #include "sumo/sumo_traffic.hpp"
 
 namespace {
@@ -50,7 +48,7 @@ struct Options {
 
 struct Episode {
   ecosim::EpisodeSpec spec;
-  ecosim::Rng rng;  // the stream that drew `spec`, continued by EpisodeRunner::run
+  ecosim::Rng rng;  // the stream that drew `spec`, continued by EpisodeLoop::run
 };
 
 struct Timing {
@@ -66,28 +64,23 @@ struct EcosimTally {
 };
 
 // The all-level-0 evaluation configuration (as when the figures in docs/performance.md were
-// taken) as `ecosim run` resolves it, with n_c fixed to 30.
-ecosim::ExperimentConfig load_config(const std::filesystem::path& sumocfg) {
-  ecosim::ExperimentConfig c =
-      ecosim::load_experiment_config(sumocfg.parent_path() / "eval-vs-level0.yaml");
-  c.sumocfg = std::filesystem::absolute(sumocfg).lexically_normal();
-  c.cars_min = c.cars_max = kCars;
-  if (c.vehicle.empty()) c.vehicle = ecosim::default_vehicle_path();
-  c.vehicle = std::filesystem::absolute(c.vehicle).lexically_normal();
-  ecosim::validate_experiment_config(c);
-  return c;
+// taken) resolved as `ecosim run` resolves it, with n_c fixed to 30.
+ecosim::Plan load_plan(const std::filesystem::path& sumocfg) {
+  ecosim::PlanRequest r;
+  r.kind = "run";
+  r.config = ecosim::load_run_config(sumocfg, sumocfg.parent_path() / "eval-vs-level0.yaml");
+  r.config_role = "experiment";
+  r.overrides.cars = {kCars, kCars};
+  r.overrides.out = "unused.db";  // nothing is written
+  return ecosim::make_plan(std::move(r));
 }
 
-ecosim::EpisodePolicies make_policies(const ecosim::ExperimentConfig& c) {
-  ecosim::EpisodePolicies p;
-  const std::string f = c.file.string() + ": ";
-  p.ego = ecosim::make_policy(c.ego_policy, ecosim::kAvObservations, f + "ego.policy");
-  for (std::size_t k = 0; k < 3; ++k) {
-    p.level[k] = ecosim::make_policy(c.level_policy[k], ecosim::kLevelKObservations,
-                                     f + "traffic.policies.level" + std::to_string(k));
-  }
-  return p;
-}
+// Keeps nothing; asks for per-step rows in arm (d).
+struct DiscardSink final : ecosim::EpisodeSink {
+  bool record = false;
+  bool wants_steps() const override { return record; }
+  void on_episode(const ecosim::EpisodeResult&) override {}
+};
 
 // (a) and (b): every vehicle at one fixed speed (so same-lane gaps stay as drawn and nothing
 // collides), set once after the reset or, when `every_step`, again before every step.
@@ -118,8 +111,10 @@ Timing run_bare(ecosim::SumoTraffic& traffic, const std::vector<Episode>& episod
 }
 
 // (c) and (d).
-Timing run_ecosim(ecosim::EpisodeRunner& runner, const std::vector<Episode>& episodes, bool record,
+Timing run_ecosim(ecosim::EpisodeLoop& loop, const std::vector<Episode>& episodes, bool record,
                   EcosimTally& tally) {
+  DiscardSink sink;
+  sink.record = record;
   std::vector<ecosim::Rng> rngs;  // copied before the clock starts
   rngs.reserve(episodes.size());
   for (const Episode& e : episodes) rngs.push_back(e.rng);
@@ -127,7 +122,7 @@ Timing run_ecosim(ecosim::EpisodeRunner& runner, const std::vector<Episode>& epi
   tally = {};
   const Clock::time_point t0 = Clock::now();
   for (std::size_t k = 0; k < episodes.size(); ++k) {
-    const ecosim::EpisodeResult r = runner.run(episodes[k].spec, rngs[k], record);
+    const ecosim::EpisodeResult r = loop.run(episodes[k].spec, rngs[k], sink);
     t.steps += r.steps;
     tally.lane_changes += r.lane_changes_total;
     tally.collisions += r.collisions;
@@ -145,11 +140,11 @@ const Timing& median(std::vector<Timing>& v) {
 }
 
 int run(const Options& o) {
-  const ecosim::ExperimentConfig c = load_config(o.scenario);
-  const ecosim::VehicleFile vehicle = ecosim::load_vehicle_file(c.vehicle);
-  const ecosim::EpisodePolicies policies = make_policies(c);
+  const ecosim::Plan plan = load_plan(o.scenario);
+  const ecosim::ExperimentConfig& c = plan.config;
   ecosim::SumoTraffic traffic({c.sumocfg, c.seed});  // libsumo: one per process, shared by all arms
-  ecosim::EpisodeRunner runner(traffic, c, vehicle.params, policies);
+  const std::unique_ptr<ecosim::Driver> ego = ecosim::make_ego_driver(plan);
+  ecosim::EpisodeLoop loop(traffic, plan, *ego);
 
   std::vector<Episode> episodes;
   for (int k = 0; k < o.episodes; ++k) {
@@ -186,8 +181,8 @@ int run(const Options& o) {
     EcosimTally unused;
     if (arm[0]) run_bare(traffic, one, steps, bare_speed, false);
     if (arm[1]) run_bare(traffic, one, steps, bare_speed, true);
-    if (arm[2]) run_ecosim(runner, one, false, unused);
-    if (arm[3]) run_ecosim(runner, one, true, unused);
+    if (arm[2]) run_ecosim(loop, one, false, unused);
+    if (arm[3]) run_ecosim(loop, one, true, unused);
   }
 
   std::vector<Timing> times[4];
@@ -195,8 +190,8 @@ int run(const Options& o) {
   for (int r = 0; r < o.reps; ++r) {
     if (arm[0]) times[0].push_back(run_bare(traffic, episodes, steps, bare_speed, false));
     if (arm[1]) times[1].push_back(run_bare(traffic, episodes, steps, bare_speed, true));
-    if (arm[2]) times[2].push_back(run_ecosim(runner, episodes, false, tally_c));
-    if (arm[3]) times[3].push_back(run_ecosim(runner, episodes, true, tally_d));
+    if (arm[2]) times[2].push_back(run_ecosim(loop, episodes, false, tally_c));
+    if (arm[3]) times[3].push_back(run_ecosim(loop, episodes, true, tally_d));
   }
 
   const char* names[4] = {"(a) bare libsumo, speeds set once",

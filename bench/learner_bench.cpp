@@ -1,13 +1,13 @@
 // Cost of one Jaakkola learner update (JaakkolaLearner::update) on realistic traces, timed apart
 // from SUMO. Two traces are recorded first, each from the first N episodes of a training run on
-// the shipped highway3 scenario (the ego is a LearnerPolicy of a learner trained while recording,
+// the shipped highway3 scenario (the ego is a LearningEgo, trained while recording,
 // so the visit pattern is that of training; every car is level-0, so no trained policy file is
 // needed):
 //   (a) level-k: policies/level1.train.yaml as shipped: 11 observations, reward R1;
 //   (b) AV: policies/av_with_e.train.yaml (13 observations, reward R1 + R2 with w5 = 5) with its
 //       traffic policies overridden to level0 (its level1.policy and level2.policy are not used).
-// Every (observation index, action, reward) and the episode starts are captured through an
-// EgoStepListener. Each trace is then replayed (begin_episode at every episode start, update at
+// Every (observation index, action, reward) and the episode starts are captured by an
+// episode sink. Each trace is then replayed (begin_episode at every episode start, update at
 // every step) into:
 //   fresh:     a new learner (what training does);
 //   +present:  a learner whose table already holds E extra entries (default 100,000) for
@@ -38,14 +38,12 @@
 #include <vector>
 
 #include "bench_support.hpp"
-#include "config/vehicle_file.hpp"
-#include "experiment/episode_runner.hpp"
+#include "episode/episode_loop.hpp"
 #include "experiment/episode_setup.hpp"
-#include "experiment/policy_factory.hpp"
 #include "rl/jaakkola_learner.hpp"
-#include "rl/learner_policy.hpp"
 #include "sumo/sumo_traffic.hpp"
-#include "training/training_config.hpp"
+#include "training/learning_ego.hpp"
+#include "training/trainer.hpp"
 
 namespace {
 using ecosim::bench::seconds_since;
@@ -89,55 +87,47 @@ struct LiveStats {
   std::size_t table = 0;
 };
 
-// Records and learns, as the trainer's listener does.
-class RecordAndLearn final : public ecosim::EgoStepListener {
+// Records every ego decision; the learning ego before it in the sink list learns from it.
+class Recorder final : public ecosim::EpisodeSink {
  public:
-  RecordAndLearn(ecosim::JaakkolaLearner& l, Trace& t) : l_(l), t_(t) {}
-  void on_ego_step(std::uint32_t o, ecosim::Action a, const ecosim::RewardComponents& r) override {
-    t_.steps.push_back({o, a, r.total});
-    l_.update(o, a, r.total);
+  explicit Recorder(Trace& t) : t_(t) {}
+  void on_ego_decision(const ecosim::EgoDecision& d) override {
+    t_.steps.push_back({static_cast<std::uint32_t>(d.observed), d.action, d.reward.total});
+  }
+  void on_episode(const ecosim::EpisodeResult& r) override {
+    if (r.ego_collision_step) ++t_.ego_collisions;
   }
 
  private:
-  ecosim::JaakkolaLearner& l_;
   Trace& t_;
 };
 
 // The first `episodes` episodes of training with configuration `c`, wired as ecosim train wires
-// them (trainer.cpp), on the process's one SUMO.
+// them (trainer.cpp: the plan, a LearningEgo as driver and first sink), on the process's one SUMO.
 Trace record(ecosim::SumoTraffic& traffic, const ecosim::TrainingConfig& c, int episodes,
              const std::string& name) {
-  const ecosim::ExperimentConfig& x = c.experiment;
-  const ecosim::VehicleFile vehicle = ecosim::load_vehicle_file(x.vehicle);
-  ecosim::JaakkolaLearner learner(c.learner);
-  ecosim::EpisodePolicies policies;
-  policies.ego =
-      std::make_shared<ecosim::LearnerPolicy>(learner, "jaakkola:" + c.name, c.observations);
-  for (std::size_t k = 0; k < 3; ++k) {
-    policies.level[k] =
-        ecosim::make_policy(x.level_policy[k], ecosim::kLevelKObservations,
-                            x.file.string() + ": traffic.policies.level" + std::to_string(k));
-  }
-  ecosim::EpisodeRunner runner(traffic, x, vehicle.params, policies);
+  const ecosim::Plan plan = ecosim::make_training_plan(c, {}, "learner_bench");
+  const ecosim::ExperimentConfig& x = plan.config;
+  ecosim::LearningEgo ego(c.learner, c.observations);
+  ecosim::EpisodeLoop loop(traffic, plan, ego);
   Trace t;
   t.name = name;
   t.observations = c.observations;
   t.params = c.learner;
   t.steps.reserve(static_cast<std::size_t>(episodes) * static_cast<std::size_t>(x.episode_steps));
-  RecordAndLearn listen(learner, t);
+  Recorder recorder(t);
+  ecosim::SinkList sinks({&ego, &recorder});
   const Clock::time_point t0 = Clock::now();
   for (int k = 0; k < episodes; ++k) {
     ecosim::Rng rng = ecosim::Rng::for_stream(x.seed, static_cast<std::uint64_t>(k));
     const ecosim::EpisodeSpec spec =
         ecosim::draw_episode(x, traffic.road(), traffic.vehicle_length_m(), k, rng);
-    learner.begin_episode();
     t.episode_start.push_back(t.steps.size());
-    const ecosim::EpisodeResult r = runner.run(spec, rng, false, &listen);
-    if (r.ego_collision_step) ++t.ego_collisions;
+    loop.run(spec, rng, sinks);
   }
   t.record_seconds = seconds_since(t0);
-  t.recorded_table = learner.table().size();
-  t.recorded_reward_sum = learner.reward_sum();
+  t.recorded_table = ego.learner().table().size();
+  t.recorded_reward_sum = ego.learner().reward_sum();
   return t;
 }
 
@@ -286,7 +276,7 @@ int run(const Options& o) {
   std::printf("learner_bench: %s, %s via libsumo\n", level1.experiment.sumocfg.c_str(),
               ecosim::SumoTraffic::version().c_str());
   std::printf(
-      "traces: the first %d training episodes of each configuration (ego = LearnerPolicy of the "
+      "traces: the first %d training episodes of each configuration (ego = LearningEgo of the "
       "learner being trained, all cars level-0); replays timed without SUMO, median of %d reps\n\n",
       o.episodes, o.reps);
   const Trace a =

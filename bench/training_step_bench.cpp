@@ -2,15 +2,16 @@
 // per step / co-simulation cost per step <= 1.3). policies/level1.train.yaml's experiment
 // configuration (highway3, 21-30 cars, all level-0, so no trained policy file is needed); the
 // episodes are drawn once with draw_episode (Rng::for_stream(seed, k), k = 0 .. N-1, as training
-// draws them) and every arm runs the same N episodes through EpisodeRunner::run (record_steps
+// draws them) and every arm runs the same N episodes through EpisodeLoop::run (record_steps
 // none):
 //   (a) co-simulation: the ego is a UniformRandomPolicy (stochastic, as early in training), no
 //       listener;
-//   (b) lookup: the ego is a LearnerPolicy of a learner that is not updated (the warm-up
-//       learner, below), no listener: the policy lookup in the learner's table, no learning;
-//   (c) training: the ego is a LearnerPolicy and a listener calls learner.update at every step,
-//       begin_episode before every episode, the learner persisting across the N episodes (the
-//       trainer's loop, trainer.cpp, without its per-block SQLite rows and checkpoints). Each
+//   (b) lookup: the ego is a LearningEgo whose learner is not updated (the warm-up learner,
+//       below; the ego is not among the sinks): the policy lookup in the table, no learning;
+//   (c) training: the ego is a LearningEgo that is also the first sink, so it updates at every
+//       step and resets its traces at every episode start, the learner persisting across the N
+//       episodes (the trainer's loop, trainer.cpp, without its per-block SQLite rows and
+//       checkpoints). Each
 //       repetition starts from a copy of the warm-up learner.
 // Warm-up (untimed): a training pass over episodes N .. 2N-1, which also gives the learner of (b)
 // and the starting learner of (c). Arms alternate (a, b, c, a, ...), each is repeated, the
@@ -35,14 +36,12 @@
 #include <vector>
 
 #include "bench_support.hpp"
-#include "config/vehicle_file.hpp"
-#include "experiment/episode_runner.hpp"
+#include "episode/episode_loop.hpp"
 #include "experiment/episode_setup.hpp"
-#include "experiment/policy_factory.hpp"
 #include "rl/jaakkola_learner.hpp"
-#include "rl/learner_policy.hpp"
 #include "sumo/sumo_traffic.hpp"
-#include "training/training_config.hpp"
+#include "training/learning_ego.hpp"
+#include "training/trainer.hpp"
 
 namespace {
 using ecosim::bench::seconds_since;
@@ -59,7 +58,7 @@ struct Options {
 
 struct Episode {
   ecosim::EpisodeSpec spec;
-  ecosim::Rng rng;  // the stream that drew `spec`, continued by EpisodeRunner::run
+  ecosim::Rng rng;  // the stream that drew `spec`, continued by EpisodeLoop::run
 };
 
 struct Timing {
@@ -105,14 +104,14 @@ class ResetTimer final : public ecosim::Traffic {
   double seconds_ = 0;
 };
 
-// The trainer's listener, plus a tally of live traces (one addition per step).
-class Learn final : public ecosim::EgoStepListener {
+// After the learning ego's update (it comes first in the sink list): a tally of live traces.
+class LiveTally final : public ecosim::EpisodeSink {
  public:
-  explicit Learn(ecosim::JaakkolaLearner& l) : l_(l) {}
-  void on_ego_step(std::uint32_t o, ecosim::Action a, const ecosim::RewardComponents& r) override {
-    l_.update(o, a, r.total);
-    live_sum_ += static_cast<double>(l_.live_traces());
+  explicit LiveTally(const ecosim::LearningEgo& ego) : ego_(ego) {}
+  void on_ego_decision(const ecosim::EgoDecision&) override {
+    live_sum_ += static_cast<double>(ego_.learner().live_traces());
   }
+  void on_episode(const ecosim::EpisodeResult&) override {}
   double take_live_sum() {
     const double s = live_sum_;
     live_sum_ = 0;
@@ -120,8 +119,12 @@ class Learn final : public ecosim::EgoStepListener {
   }
 
  private:
-  ecosim::JaakkolaLearner& l_;
+  const ecosim::LearningEgo& ego_;
   double live_sum_ = 0;
+};
+
+struct NoSink final : ecosim::EpisodeSink {
+  void on_episode(const ecosim::EpisodeResult&) override {}
 };
 
 std::vector<Episode> draw(const ecosim::ExperimentConfig& x, const ecosim::Traffic& traffic,
@@ -136,10 +139,9 @@ std::vector<Episode> draw(const ecosim::ExperimentConfig& x, const ecosim::Traff
   return out;
 }
 
-// One arm over all episodes; with `learner` set, begin_episode before each episode (training).
-Timing run_arm(ecosim::EpisodeRunner& runner, ResetTimer& timer,
-               const std::vector<Episode>& episodes, ecosim::JaakkolaLearner* learner,
-               Learn* listener) {
+// One arm over all episodes (a learning ego resets its traces at each episode start itself).
+Timing run_arm(ecosim::EpisodeLoop& loop, ResetTimer& timer, const std::vector<Episode>& episodes,
+               ecosim::EpisodeSink& sink, LiveTally* tally) {
   std::vector<ecosim::Rng> rngs;  // copied before the clock starts
   rngs.reserve(episodes.size());
   for (const Episode& e : episodes) rngs.push_back(e.rng);
@@ -147,15 +149,14 @@ Timing run_arm(ecosim::EpisodeRunner& runner, ResetTimer& timer,
   timer.take_seconds();
   const Clock::time_point t0 = Clock::now();
   for (std::size_t k = 0; k < episodes.size(); ++k) {
-    if (learner != nullptr) learner->begin_episode();
-    const ecosim::EpisodeResult r = runner.run(episodes[k].spec, rngs[k], false, listener);
+    const ecosim::EpisodeResult r = loop.run(episodes[k].spec, rngs[k], sink);
     t.steps += r.steps;
     t.ego_collisions += r.ego_collision_step ? 1 : 0;
     t.ego_lane_changes += r.ego_lane_changes;
   }
   t.seconds = seconds_since(t0);
   t.reset_seconds = timer.take_seconds();
-  if (listener != nullptr) t.live_sum = listener->take_live_sum();
+  if (tally != nullptr) t.live_sum = tally->take_live_sum();
   return t;
 }
 
@@ -167,43 +168,29 @@ const Timing& median(std::vector<Timing>& v) {
 
 int run(const Options& o) {
   const ecosim::TrainingConfig c = ecosim::load_training_config(o.config);
-  const ecosim::ExperimentConfig& x = c.experiment;
-  ecosim::validate_experiment_config(x);
-  const ecosim::VehicleFile vehicle = ecosim::load_vehicle_file(x.vehicle);
+  const ecosim::Plan plan = ecosim::make_training_plan(c, {}, "training_step_bench");
+  const ecosim::ExperimentConfig& x = plan.config;
   ecosim::SumoTraffic sumo({x.sumocfg, x.seed});  // libsumo: one per process, for all arms
   ResetTimer traffic(sumo);
 
-  std::array<std::shared_ptr<const ecosim::Policy>, 3> level;
-  for (std::size_t k = 0; k < 3; ++k) {
-    level[k] =
-        ecosim::make_policy(x.level_policy[k], ecosim::kLevelKObservations,
-                            x.file.string() + ": traffic.policies.level" + std::to_string(k));
-  }
-  const auto policies = [&](std::shared_ptr<const ecosim::Policy> ego) {
-    ecosim::EpisodePolicies p;
-    p.ego = std::move(ego);
-    p.level = level;
-    return p;
-  };
-
-  // The learner of (c), trained (untimed) on episodes N .. 2N-1; (b) drives with a frozen copy.
-  ecosim::JaakkolaLearner learner(c.learner);
-  Learn listen(learner);
-  ecosim::EpisodeRunner run_c(traffic, x, vehicle.params,
-                              policies(std::make_shared<ecosim::LearnerPolicy>(
-                                  learner, "jaakkola:" + c.name, c.observations)));
+  // The learner of (c), trained (untimed) on episodes N .. 2N-1; (b) drives with a frozen copy
+  // (a learning ego that is not among the sinks, so it never updates).
+  ecosim::LearningEgo learning(c.learner, c.observations);
+  LiveTally tally(learning);
+  ecosim::SinkList learn({&learning, &tally});
+  NoSink none;
+  ecosim::EpisodeLoop run_c(traffic, plan, learning);
   const std::vector<Episode> warm = draw(x, traffic, o.episodes, o.episodes);
   const Clock::time_point w0 = Clock::now();
-  const Timing warm_t = run_arm(run_c, traffic, warm, &learner, &listen);
+  const Timing warm_t = run_arm(run_c, traffic, warm, learn, &tally);
   const double warm_s = seconds_since(w0);
-  const ecosim::JaakkolaLearner warmed = learner;
-  const ecosim::JaakkolaLearner frozen = learner;
+  const ecosim::JaakkolaLearner warmed = learning.learner();
+  ecosim::LearningEgo frozen(c.learner, c.observations);
+  frozen.learner_for_checkpoint() = warmed;
 
-  ecosim::EpisodeRunner run_a(traffic, x, vehicle.params,
-                              policies(std::make_shared<ecosim::UniformRandomPolicy>()));
-  ecosim::EpisodeRunner run_b(traffic, x, vehicle.params,
-                              policies(std::make_shared<ecosim::LearnerPolicy>(
-                                  frozen, "frozen:" + c.name, c.observations)));
+  ecosim::PolicyDriver random(std::make_shared<ecosim::UniformRandomPolicy>(), true);
+  ecosim::EpisodeLoop run_a(traffic, plan, random);
+  ecosim::EpisodeLoop run_b(traffic, plan, frozen);
 
   const std::vector<Episode> episodes = draw(x, traffic, 0, o.episodes);
   std::printf("training_step_bench: %s (%s), %s via libsumo\n", x.sumocfg.c_str(), x.file.c_str(),
@@ -220,10 +207,10 @@ int run(const Options& o) {
 
   std::vector<Timing> times[3];
   for (int r = 0; r < o.reps; ++r) {
-    times[0].push_back(run_arm(run_a, traffic, episodes, nullptr, nullptr));
-    times[1].push_back(run_arm(run_b, traffic, episodes, nullptr, nullptr));
-    learner = warmed;  // untimed: every repetition of (c) starts from the same learner
-    times[2].push_back(run_arm(run_c, traffic, episodes, &learner, &listen));
+    times[0].push_back(run_arm(run_a, traffic, episodes, none, nullptr));
+    times[1].push_back(run_arm(run_b, traffic, episodes, none, nullptr));
+    learning.learner_for_checkpoint() = warmed;  // untimed: each repetition of (c) starts alike
+    times[2].push_back(run_arm(run_c, traffic, episodes, learn, &tally));
   }
 
   const char* names[3] = {"(a) co-sim, ego uniform random", "(b) co-sim, ego frozen learner",
@@ -256,7 +243,8 @@ int run(const Options& o) {
       "step; reset ms = Traffic::reset per episode; w/o reset = us/step without the resets; "
       "ego coll = episodes ended by an ego collision; live = live traces per update)\n");
   std::printf("\n(c) learner after its last repetition: table %zu observations, t = %llu\n\n",
-              learner.table().size(), static_cast<unsigned long long>(learner.steps()));
+              learning.learner().table().size(),
+              static_cast<unsigned long long>(learning.learner().steps()));
   const double q = med[2] / med[0];
   std::printf(
       "(c)/(a) training / co-simulation     = %.3f   target <= %.2f: %s   (without resets: %.3f)\n",

@@ -1,9 +1,21 @@
-# Libraries in dependency order:
-#   util -> powertrain -> config
-#   util -> traffic -> sumo;  traffic -> driving -> policy -> rl
-#   config, sumo, policy -> experiment -> results -> cli
-#   rl, results, sumo -> training -> cli
-# The powertrain knows nothing of files, SUMO or SQLite; only src/sumo includes libsumo.
+# One static library per folder, added bottom-up; each depends only on libraries above it in
+# this list (docs/architecture.md has the table):
+#   util        errors, CSV, files, RNG, binary I/O, version
+#   powertrain  the BEV model (no files, SUMO, SQLite or YAML)
+#   config      schema-checked YAML, the vehicle file
+#   traffic     the Traffic interface, ring geometry, FakeTraffic
+#   sumo        SumoTraffic over libsumo (the only libsumo user besides jobs' factory)
+#   driving     neighbours, observations, actions, collisions, reward
+#   policy      policies, policy files, drivers (Policy / FSM) behind one interface
+#   rl          the Jaakkola learner
+#   experiment  the experiment configuration, policies by name, episode setup
+#   plan        what a command resolves once: the Plan and make_plan
+#   episode     the one episode loop and its sink interface
+#   results     SQLite: the only library with SQL
+#   training    the learning ego, Algorithm 1, checkpoints (no SUMO: the caller gives the traffic)
+#   jobs        episodes on SUMO over worker processes, Ctrl-C
+#   replay      stored episodes in sumo-gui through libtraci
+#   cli         option parsing and printing, one file per command
 add_subdirectory(util)
 add_subdirectory(powertrain)
 add_subdirectory(config)
@@ -13,7 +25,10 @@ add_subdirectory(driving)
 add_subdirectory(policy)
 add_subdirectory(rl)
 add_subdirectory(experiment)
+add_subdirectory(plan)
+add_subdirectory(episode)
 add_subdirectory(results)
 add_subdirectory(training)
+add_subdirectory(jobs)
 add_subdirectory(replay)
 add_subdirectory(cli)

@@ -27,7 +27,7 @@ add_executable(ecosim_tests
   driving/reward_test.cpp
   policy/policy_test.cpp
   experiment/episode_setup_test.cpp
-  experiment/episode_runner_test.cpp
+  episode/episode_loop_test.cpp
   experiment/experiment_config_test.cpp
   sumo/sumo_traffic_test.cpp
   cli/run_command_test.cpp

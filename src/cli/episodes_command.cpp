@@ -4,8 +4,7 @@
 #include <memory>
 #include <optional>
 
-#include "results/sqlite_db.hpp"
-#include "util/errors.hpp"
+#include "results/episode_listing.hpp"
 
 namespace ecosim {
 namespace {
@@ -21,54 +20,38 @@ struct EpisodesOptions {
 
 int execute(const EpisodesOptions& o) {
   SqliteDb db = SqliteDb::open_read_only(o.db);
-  {
-    SqliteStatement has(db, "SELECT count(*) FROM sqlite_master WHERE name = 'episodes'");
-    if (!has.step() || has.column_int(0) == 0) {
-      throw InputError(o.db + ": no episodes table (not an ecosim results database?)");
-    }
-  }
-  std::string where = "WHERE 1";
-  if (o.run) where += " AND e.run_id = ?1";
-  if (o.collisions) where += " AND e.collision_step IS NOT NULL";
-  if (!o.kind.empty()) where += " AND e.collision_kind = ?2";
-  if (o.recorded) where += " AND e.steps_recorded = 1";
-  SqliteStatement q(db,
-                    "SELECT e.run_id, e.episode, e.policy, e.cars, e.steps, e.collision_kind, "
-                    "e.collision_time_s, e.ego_lane_changes, e.mpge, e.mean_speed_mps, "
-                    "e.soc_start_pct, e.steps_recorded, count(*) OVER () "
-                    "FROM episodes e " +
-                        where + " ORDER BY e.run_id, e.episode LIMIT ?3");
-  if (o.run) q.bind(1, *o.run);
-  if (!o.kind.empty()) q.bind(2, o.kind);
-  q.bind(3, o.limit);
+  EpisodeFilter f;
+  f.run = o.run;
+  f.collisions_only = o.collisions;
+  f.kind = o.kind;
+  f.recorded_only = o.recorded;
+  f.limit = o.limit;
+  const EpisodeListing listing = list_episodes(db, f);
   std::printf("%5s %7s  %-24s %4s %5s  %-18s %4s %7s %6s %6s %5s\n", "run", "episode", "ego policy",
               "cars", "steps", "ego collision", "lc", "MPGe", "m/s", "SOC0", "steps");
-  long long total = 0;
-  int shown = 0;
-  while (q.step()) {
-    std::string policy = q.column_text(2);
+  for (const EpisodeListRow& r : listing.rows) {
+    std::string policy = r.policy;
     if (const auto slash = policy.rfind('/'); slash != std::string::npos)
       policy = policy.substr(slash + 1);
     char collision[40] = "-";
-    if (!q.column_is_null(5)) {
-      std::snprintf(collision, sizeof collision, "%s at %.0f s", q.column_text(5).c_str(),
-                    q.column_double(6));
+    if (r.collision_kind) {
+      std::snprintf(collision, sizeof collision, "%s at %.0f s", r.collision_kind->c_str(),
+                    r.collision_time_s);
     }
     char mpge[16] = "-";  // NULL when E_batt <= 0
-    if (!q.column_is_null(8)) std::snprintf(mpge, sizeof mpge, "%.1f", q.column_double(8));
+    if (r.mpge) std::snprintf(mpge, sizeof mpge, "%.1f", *r.mpge);
     std::printf("%5lld %7lld  %-24.24s %4lld %5lld  %-18s %4lld %7s %6.2f %6.1f %5s\n",
-                static_cast<long long>(q.column_int(0)), static_cast<long long>(q.column_int(1)),
-                policy.c_str(), static_cast<long long>(q.column_int(3)),
-                static_cast<long long>(q.column_int(4)), collision,
-                static_cast<long long>(q.column_int(7)), mpge, q.column_double(9),
-                q.column_double(10), q.column_int(11) ? "yes" : "no");
-    total = q.column_int(12);
-    ++shown;
+                static_cast<long long>(r.run_id), static_cast<long long>(r.episode), policy.c_str(),
+                static_cast<long long>(r.cars), static_cast<long long>(r.steps), collision,
+                static_cast<long long>(r.ego_lane_changes), mpge, r.mean_speed_mps, r.soc_start_pct,
+                r.recorded ? "yes" : "no");
   }
+  const auto shown = static_cast<long long>(listing.rows.size());
   std::printf(
-      "%d of %lld matching episodes shown%s; replay one with: ecosim replay %s --run RUN "
+      "%lld of %lld matching episodes shown%s; replay one with: ecosim replay %s --run RUN "
       "--episode EPISODE\n",
-      shown, total, shown < total ? " (--limit for more)" : "", o.db.c_str());
+      shown, static_cast<long long>(listing.matching),
+      shown < listing.matching ? " (--limit for more)" : "", o.db.c_str());
   return 0;
 }
 

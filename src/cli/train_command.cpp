@@ -5,33 +5,36 @@
 #include <optional>
 
 #include "cli/progress.hpp"
+#include "jobs/run_job.hpp"
 #include "training/trainer.hpp"
 
 namespace ecosim {
 namespace {
 
-struct TrainOptions {
+struct TrainCliOptions {
   std::string config;
   std::optional<int> episodes;
   bool restart = false;
   bool quiet = false;
 };
 
-int execute(const TrainOptions& o, const std::string& command_line) {
-  TrainingConfig c = load_training_config(o.config);
-  if (o.episodes) c.experiment.episodes = *o.episodes;
-  validate_experiment_config(c.experiment);
-  Progress progress("training " + c.name, c.experiment.episodes, !o.quiet);
+int execute(const TrainCliOptions& o, const std::string& command_line) {
+  const TrainingConfig c = load_training_config(o.config);
+  ConfigOverrides overrides;
+  overrides.episodes = o.episodes;
+  const Plan plan = make_training_plan(c, overrides, command_line);
+  const ExperimentConfig& x = plan.config;
+  Progress progress("training " + c.name, x.episodes, !o.quiet);
   TrainingOptions opt;
   opt.restart = o.restart;
-  opt.command_line = command_line;
   opt.progress = [&progress](int done, int) { progress.update(done); };
+  opt.make_traffic = make_sumo_traffic;
   if (!o.quiet) {
     std::fprintf(stderr, "ecosim train: %s, %d episodes (seed %llu), curves in %s\n",
-                 c.name.c_str(), c.experiment.episodes,
-                 static_cast<unsigned long long>(c.experiment.seed), c.experiment.out.c_str());
+                 c.name.c_str(), x.episodes, static_cast<unsigned long long>(x.seed),
+                 x.out.c_str());
   }
-  const TrainingSummary s = train(c, opt);
+  const TrainingSummary s = train(plan, c, opt);
   progress.finish();
   if (!o.quiet) {
     std::printf("policy       %s: %s\n", c.name.c_str(), c.policy_out.c_str());
@@ -43,7 +46,7 @@ int execute(const TrainOptions& o, const std::string& command_line) {
     std::printf("states       %zu visited, %zu kept (visited >= %d times; the rest use level-0)\n",
                 s.states_visited, s.states_kept, c.min_visits);
     std::printf("avg reward   %.4f\n", s.average_reward);
-    std::printf("curves       %s (run %lld, table training_blocks)\n", c.experiment.out.c_str(),
+    std::printf("curves       %s (run %lld, table training_blocks)\n", x.out.c_str(),
                 static_cast<long long>(s.run_id));
   }
   return 0;
@@ -52,7 +55,7 @@ int execute(const TrainOptions& o, const std::string& command_line) {
 }  // namespace
 
 std::function<int()> add_train_command(CLI::App& app, const std::string& command_line) {
-  auto o = std::make_shared<TrainOptions>();
+  auto o = std::make_shared<TrainCliOptions>();
   CLI::App* cmd = app.add_subcommand(
       "train", "Train a policy with the Jaakkola algorithm (Algorithm 1) and write a policy file");
   cmd->footer(

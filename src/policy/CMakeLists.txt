@@ -1,4 +1,4 @@
-add_library(ecosim_policy STATIC policy.cpp level0_policy.cpp tabular_policy.cpp policy_file.cpp
+add_library(ecosim_policy STATIC policy.cpp level0_policy.cpp tabular_policy.cpp policy_file.cpp driver.cpp
                           fsm_controller.cpp)
 target_link_libraries(ecosim_policy PUBLIC ecosim_driving)
 ecosim_warnings(ecosim_policy)

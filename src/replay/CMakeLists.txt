@@ -2,6 +2,6 @@
 # declare the same API in different namespaces and cannot be included in one translation unit;
 # only traci_replay.cpp includes libtraci.
 find_package(SUMO REQUIRED CONFIG HINTS /usr/share/sumo/cmake)
-add_library(ecosim_replay STATIC stored_episode.cpp traci_replay.cpp)
+add_library(ecosim_replay STATIC traci_replay.cpp)
 target_link_libraries(ecosim_replay PUBLIC ecosim_results PRIVATE SUMO::libtracicpp)
 ecosim_warnings(ecosim_replay)

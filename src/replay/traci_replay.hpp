@@ -4,7 +4,7 @@
 // (moveToXY with keepRoute 2), vehicles are coloured by driver level, and the view follows the ego.
 #include <filesystem>
 
-#include "replay/stored_episode.hpp"
+#include "results/stored_episode.hpp"
 
 namespace ecosim {
 

@@ -1,3 +1,8 @@
-add_library(ecosim_results STATIC sqlite_db.cpp results_schema.cpp run_record.cpp cycle_results.cpp episode_results.cpp)
-target_link_libraries(ecosim_results PUBLIC ecosim_experiment SQLite::SQLite3)
+# The results database: the only library that holds SQL. Schema, run rows, episodes and their
+# traces, learning curves, summaries and the queries of `episodes` and `replay`.
+add_library(ecosim_results STATIC sqlite_db.cpp insert_statement.cpp results_schema.cpp
+                                  run_record.cpp cycle_results.cpp episode_results.cpp
+                                  training_blocks.cpp run_summary.cpp episode_listing.cpp
+                                  stored_episode.cpp)
+target_link_libraries(ecosim_results PUBLIC ecosim_episode SQLite::SQLite3)
 ecosim_warnings(ecosim_results)

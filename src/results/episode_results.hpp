@@ -5,8 +5,10 @@
 #include <cstdint>
 #include <set>
 
-#include "experiment/episode_runner.hpp"
-#include "results/run_record.hpp"
+#include "episode/episode_result.hpp"
+#include "experiment/experiment_config.hpp"
+#include "plan/run_record.hpp"
+#include "results/sqlite_db.hpp"
 
 namespace ecosim {
 
@@ -20,6 +22,7 @@ struct RunHandle {
 RunHandle open_run(SqliteDb& db, const RunRecord& run);
 void write_episode(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& config,
                    const EpisodeResult& e, bool steps_recorded);
+std::int64_t stored_episodes(SqliteDb& db, std::int64_t run_id);
 void finish_run(SqliteDb& db, std::int64_t run_id, const std::string& finished_at);
 // finished_at = NULL: a resumed run has work left.
 void mark_run_unfinished(SqliteDb& db, std::int64_t run_id);

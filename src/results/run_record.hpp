@@ -1,31 +1,12 @@
 #pragma once
-// The run row every ecosim command that writes results starts with.
+// The run row every ecosim command that writes results starts with (plan/run_record.hpp holds
+// what it records).
 #include <cstdint>
-#include <optional>
-#include <string>
-#include <vector>
 
-#include "config/vehicle_file.hpp"
+#include "plan/run_record.hpp"
 #include "results/sqlite_db.hpp"
 
 namespace ecosim {
-
-struct RunRecord {
-  std::string kind;
-  std::optional<std::string> run_key;
-  std::string command_line;
-  std::string config_text;
-  std::optional<std::string> sumo_version;
-  std::optional<std::int64_t> seed;
-  std::string started_at;
-  std::optional<std::string> finished_at;
-  std::vector<InputFile> files;
-};
-
-// "role path crc32" of each input, one per line: appended to a run's identity so that a rerun only
-// continues a run whose inputs have the same contents. Roles in `skip` are left out.
-std::string input_fingerprints(const std::vector<InputFile>& files,
-                               const std::vector<std::string>& skip = {});
 
 // Inserts the run and its files; returns the run_id. Call inside a transaction.
 std::int64_t insert_run(SqliteDb& db, const RunRecord& run);

@@ -1,4 +1,4 @@
-# The Jaakkola learner and training; no SQLite, no SUMO (training drives a Traffic).
+# The Jaakkola learner, tabular over observation indices; no SQLite, no SUMO.
 add_library(ecosim_rl STATIC jaakkola_learner.cpp)
 target_link_libraries(ecosim_rl PUBLIC ecosim_policy)
 ecosim_warnings(ecosim_rl)

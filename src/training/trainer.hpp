@@ -1,19 +1,25 @@
 #pragma once
 // Algorithm 1 of the paper: the ego is the only learner, every other car runs its fixed policy;
 // 200-s episodes end early on an ego collision; afterwards states visited fewer than n times are
-// left out of the policy file, so that they get the level-0 policy.
+// left out of the policy file, so that they get the level-0 policy. The episodes run in the one
+// episode loop (src/episode) on whatever Traffic the caller supplies: SUMO for `ecosim train`,
+// FakeTraffic in tests.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 
+#include "plan/plan.hpp"
+#include "traffic/traffic.hpp"
 #include "training/training_config.hpp"
 
 namespace ecosim {
 
 struct TrainingOptions {
-  bool restart = false;  // ignore an existing checkpoint
-  std::string command_line;
+  bool restart = false;                               // ignore an existing checkpoint
   std::function<void(int done, int total)> progress;  // after every episode
+  // Made only if there are episodes to run.
+  std::function<std::unique_ptr<Traffic>(const Plan&)> make_traffic;
 };
 
 struct TrainingSummary {
@@ -29,6 +35,11 @@ struct TrainingSummary {
   bool resumed = false;
 };
 
-TrainingSummary train(const TrainingConfig& config, const TrainingOptions& options);
+// The plan of a training configuration (`episodes` overridden if given).
+Plan make_training_plan(const TrainingConfig& config, const ConfigOverrides& overrides,
+                        const std::string& command_line);
+
+TrainingSummary train(const Plan& plan, const TrainingConfig& config,
+                      const TrainingOptions& options);
 
 }  // namespace ecosim

@@ -1,4 +1,4 @@
-#include "replay/stored_episode.hpp"
+#include "results/stored_episode.hpp"
 
 #include <cstdio>
 

@@ -1,5 +1,5 @@
-// The controller loop on the in-memory fake traffic.
-#include "experiment/episode_runner.hpp"
+// The episode loop on the in-memory fake traffic.
+#include "episode/episode_loop.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,25 +17,42 @@ const BevParams& leaf() {
   return v.params;
 }
 
+// Keeps what the loop reports.
+struct Collect final : EpisodeSink {
+  bool steps = true;
+  std::vector<EgoDecision> decisions;
+  std::vector<EpisodeResult> episodes;
+  bool wants_steps() const override { return steps; }
+  void on_ego_decision(const EgoDecision& d) override { decisions.push_back(d); }
+  void on_episode(const EpisodeResult& r) override { episodes.push_back(r); }
+};
+
 struct Rig {
-  ExperimentConfig config;
+  Plan plan;
   FakeTraffic traffic{test::ring3(), test::kCar};
-  EpisodePolicies policies;
   Rig(const std::string& ego = "level0", const std::string& l1 = "level0") {
-    policies.ego = make_policy(ego, 0, "ego");
-    policies.level = {make_policy("level0", 11, "l0"), make_policy(l1, 11, "l1"),
-                      make_policy("level0", 11, "l2")};
+    plan.vehicle = leaf();
+    if (ego == "fsm") {
+      plan.ego = EgoKind::Fsm;
+    } else {
+      plan.ego_policy = make_policy(ego, 0, "ego");
+    }
+    plan.level_policy = {make_policy("level0", 11, "l0"), make_policy(l1, 11, "l1"),
+                         make_policy("level0", 11, "l2")};
   }
-  EpisodeResult run(const EpisodeSpec& spec, bool record = true) {
-    EpisodeRunner runner(traffic, config, leaf(), policies);
+  ExperimentConfig& config() { return plan.config; }
+  EpisodeResult run(const EpisodeSpec& spec, Collect* sink = nullptr) {
+    Collect own;
+    const auto driver = make_ego_driver(plan);
+    EpisodeLoop loop(traffic, plan, *driver);
     Rng rng(11);
-    return runner.run(spec, rng, record);
+    return loop.run(spec, rng, sink != nullptr ? *sink : own);
   }
   EpisodeResult run_drawn(int k) {
-    Rng rng = Rng::for_stream(config.seed, static_cast<std::uint64_t>(k));
-    const auto spec = draw_episode(config, traffic.road(), test::kCar, k, rng);
-    EpisodeRunner runner(traffic, config, leaf(), policies);
-    return runner.run(spec, rng, true);
+    Collect sink;
+    const auto driver = make_ego_driver(plan);
+    run_episodes(traffic, plan, *driver, {k}, sink);
+    return sink.episodes.at(0);
   }
 };
 
@@ -48,9 +65,9 @@ EpisodeSpec hand_spec(std::vector<Placement> p, std::vector<int> levels) {
   return e;
 }
 
-TEST(EpisodeRunner, LevelZeroTrafficNeverChangesLaneOrSpeedsUp) {
+TEST(EpisodeLoop, LevelZeroTrafficNeverChangesLaneOrSpeedsUp) {
   Rig rig;
-  rig.config.cars_min = rig.config.cars_max = 30;
+  rig.config().cars_min = rig.config().cars_max = 30;
   for (int k = 0; k < 5; ++k) {
     const auto r = rig.run_drawn(k);
     EXPECT_EQ(r.lane_changes_total, 0);
@@ -67,10 +84,10 @@ TEST(EpisodeRunner, LevelZeroTrafficNeverChangesLaneOrSpeedsUp) {
   }
 }
 
-TEST(EpisodeRunner, RecordsEveryVehicleAtEveryStepAndTheEgoPowertrain) {
+TEST(EpisodeLoop, RecordsEveryVehicleAtEveryStepAndTheEgoPowertrain) {
   Rig rig;
-  rig.config.cars_min = rig.config.cars_max = 10;
-  rig.config.episode_steps = 50;
+  rig.config().cars_min = rig.config().cars_max = 10;
+  rig.config().episode_steps = 50;
   const auto r = rig.run_drawn(0);
   ASSERT_EQ(r.steps, 50);
   EXPECT_EQ(r.vehicle_steps.size(), 11u * 51u);
@@ -88,9 +105,9 @@ TEST(EpisodeRunner, RecordsEveryVehicleAtEveryStepAndTheEgoPowertrain) {
   EXPECT_EQ(r.diagnostics.steps, 50);
 }
 
-TEST(EpisodeRunner, EgoSpeedFollowsTheCommandAndStopsAtTheBound) {
+TEST(EpisodeLoop, EgoSpeedFollowsTheCommandAndStopsAtTheBound) {
   Rig rig("constant:hard_accelerate");
-  rig.config.episode_steps = 5;
+  rig.config().episode_steps = 5;
   const auto r = rig.run(hand_spec({{true, 1, 0, 20.0}}, {kEgoLevel}));
   std::vector<double> speeds;
   for (const auto& e : r.ego_steps) speeds.push_back(e.speed_mps);
@@ -102,7 +119,7 @@ TEST(EpisodeRunner, EgoSpeedFollowsTheCommandAndStopsAtTheBound) {
   EXPECT_NEAR(r.distance_m, 22.5 + 26.11 + 3 * 27.22, 1e-9);
 }
 
-TEST(EpisodeRunner, EgoCollisionEndsTheEpisode) {
+TEST(EpisodeLoop, EgoCollisionEndsTheEpisode) {
   Rig rig("constant:hard_accelerate");
   // The ego at 25 m/s, 20 m behind a level-0 car at the lower bound that cannot slow further.
   const auto r = rig.run(hand_spec({{true, 1, 100, 25.0}, {false, 1, 126, 17.22}}, {kEgoLevel, 0}));
@@ -115,9 +132,9 @@ TEST(EpisodeRunner, EgoCollisionEndsTheEpisode) {
   EXPECT_EQ(r.collision_rows[0].a, 0);
 }
 
-TEST(EpisodeRunner, OtherCollidingCarsAreRemovedAndTheEpisodeGoesOn) {
+TEST(EpisodeLoop, OtherCollidingCarsAreRemovedAndTheEpisodeGoesOn) {
   Rig rig("level0", "constant:hard_accelerate");
-  rig.config.episode_steps = 30;
+  rig.config().episode_steps = 30;
   const auto r = rig.run(hand_spec({{true, 0, 400, 20.0},
                                     {false, 1, 100, 25.0},    // level 1: hard accelerates
                                     {false, 1, 126, 17.22}},  // level 0 at the lower bound
@@ -138,9 +155,9 @@ TEST(EpisodeRunner, OtherCollidingCarsAreRemovedAndTheEpisodeGoesOn) {
   }
 }
 
-TEST(EpisodeRunner, APairOnlySumoReportsIsCountedOncePerEpisode) {
+TEST(EpisodeLoop, APairOnlySumoReportsIsCountedOncePerEpisode) {
   Rig rig;
-  rig.config.episode_steps = 20;
+  rig.config().episode_steps = 20;
   // SUMO (here the fake) keeps reporting cars 1 and 2, 200 m apart, at every step.
   rig.traffic.set_reported_collisions({{2, 1}});
   const auto r = rig.run(hand_spec(
@@ -150,13 +167,69 @@ TEST(EpisodeRunner, APairOnlySumoReportsIsCountedOncePerEpisode) {
   EXPECT_TRUE(r.collision_rows.empty());
 }
 
-TEST(EpisodeRunner, LaneChangesAreCountedForTheEgo) {
+TEST(EpisodeLoop, LaneChangesAreCountedForTheEgo) {
   Rig rig("constant:move_left");
-  rig.config.episode_steps = 4;
+  rig.config().episode_steps = 4;
   const auto r = rig.run(hand_spec({{true, 0, 0, 20.0}}, {kEgoLevel}));
   EXPECT_EQ(r.ego_lane_changes, 2);  // 0 -> 1 -> 2, then the left lane masks the move
   EXPECT_EQ(r.ego_steps[1].reward.u, -3);
   EXPECT_EQ(r.ego_steps[2].reward.u, 0);
+}
+
+TEST(EpisodeLoop, TheFsmIsADriverLikeAnyOtherAndItsModesAreCounted) {
+  Rig rig("fsm");
+  rig.config().episode_steps = 20;
+  const auto r = rig.run(hand_spec({{true, 1, 0, 20.0}, {false, 1, 60, 20.0}}, {kEgoLevel, 0}));
+  EXPECT_TRUE(r.fsm);
+  int steps = 0;
+  for (int m : r.fsm_mode_steps) steps += m;
+  EXPECT_EQ(steps, r.steps);
+  Rig policy_rig;
+  EXPECT_FALSE(policy_rig.run(hand_spec({{true, 1, 0, 20.0}}, {kEgoLevel})).fsm);
+}
+
+TEST(EpisodeLoop, EveryEgoDecisionReachesTheSinkWithItsObservationAndReward) {
+  Rig rig("random");
+  rig.config().episode_steps = 12;
+  Collect sink;
+  const auto r =
+      rig.run(hand_spec({{true, 1, 0, 20.0}, {false, 0, 30, 20.0}}, {kEgoLevel, 0}), &sink);
+  ASSERT_EQ(sink.decisions.size(), static_cast<std::size_t>(r.steps));
+  ASSERT_EQ(sink.episodes.size(), 1u);
+  for (std::size_t t = 0; t < sink.decisions.size(); ++t) {
+    EXPECT_GE(sink.decisions[t].observed, 0);
+    EXPECT_LT(sink.decisions[t].observed, static_cast<std::int64_t>(kAvStates));
+    EXPECT_EQ(static_cast<int>(sink.decisions[t].action), r.ego_steps[t].action);
+  }
+}
+
+TEST(EpisodeLoop, StepsAreKeptOnlyIfASinkWantsThem) {
+  Rig rig;
+  Collect sink;
+  sink.steps = false;
+  const auto r = rig.run(hand_spec({{true, 1, 0, 20.0}}, {kEgoLevel}), &sink);
+  EXPECT_TRUE(r.vehicle_steps.empty());
+  EXPECT_TRUE(r.ego_steps.empty());
+  Collect a, b;
+  a.steps = false;
+  SinkList both({&a, &b});
+  EXPECT_TRUE(both.wants_steps());
+}
+
+TEST(EpisodeLoop, RunEpisodesStopsBeforeTheNextEpisodeWhenAsked) {
+  Rig rig;
+  rig.config().episode_steps = 3;
+  Collect sink;
+  std::atomic<bool> stop{true};
+  const auto driver = make_ego_driver(rig.plan);
+  run_episodes(rig.traffic, rig.plan, *driver, {0, 1, 2}, sink, &stop);
+  EXPECT_TRUE(sink.episodes.empty());
+  stop = false;
+  run_episodes(rig.traffic, rig.plan, *driver, {2, 0}, sink, &stop);
+  ASSERT_EQ(sink.episodes.size(), 2u);
+  EXPECT_EQ(sink.episodes[0].spec.index, 2);
+  // Episode k is the same whatever came before it.
+  EXPECT_EQ(sink.episodes[1].reward_sum.total, rig.run_drawn(0).reward_sum.total);
 }
 
 }  // namespace

@@ -1,0 +1,192 @@
+#include "episode/episode_loop.hpp"
+
+#include <algorithm>
+
+#include "driving/neighbours.hpp"
+#include "util/errors.hpp"
+
+namespace ecosim {
+
+EpisodeLoop::EpisodeLoop(Traffic& traffic, const Plan& plan, Driver& ego)
+    : traffic_(traffic), plan_(plan), ego_(ego) {
+  for (std::size_t k = 0; k < 3; ++k) {
+    level_[k] = std::make_unique<PolicyDriver>(plan.level_policy[k], false);
+  }
+}
+
+void EpisodeLoop::record_vehicles(EpisodeResult& out, int step) {
+  for (std::size_t i = 0; i < now_.size(); ++i) {
+    if (!active_[i]) continue;
+    const VehiclePose p = traffic_.pose(static_cast<int>(i));
+    out.vehicle_steps.push_back({step, static_cast<int>(i), p.x, p.y, p.angle, p.edge, now_[i].lane,
+                                 now_[i].s, now_[i].speed,
+                                 step == 0 ? -1 : static_cast<int>(command_[i].action)});
+  }
+}
+
+void EpisodeLoop::start(const EpisodeSpec& spec, EpisodeResult& out, bool record) {
+  const std::size_t n = spec.placements.size();
+  traffic_.reset(spec.placements);
+  now_.assign(n, {});
+  before_.assign(n, {});
+  active_.assign(n, 1);
+  command_.assign(n, {0.0, 0, Action::Maintain});
+  driver_.assign(n, nullptr);
+  for (std::size_t i = 0; i < n; ++i) {
+    driver_[i] = i == 0 ? &ego_ : level_[static_cast<std::size_t>(spec.levels[i])].get();
+    now_[i] = traffic_.state(static_cast<int>(i));
+  }
+  if (record) record_vehicles(out, 0);
+  battery_ = {};
+  battery_.soc_pct = spec.soc_start_pct;
+  sumo_only_.clear();
+  out.fsm = ego_.reports_modes();
+  ego_.begin_episode();
+}
+
+// Every vehicle decides from the same snapshot, then is commanded.
+void EpisodeLoop::command_all(EpisodeResult& out, Rng& rng) {
+  const RingRoad& road = traffic_.road();
+  const Kinematics& kin = plan_.config.kinematics;
+  const ObservationParams& op = plan_.config.observation;
+  for (std::size_t i = 0; i < now_.size(); ++i) {
+    if (!active_[i]) continue;
+    const VehicleState& me = now_[i];
+    const NeighbourScan scan = scan_neighbours(now_, active_, static_cast<int>(i), road,
+                                               traffic_.vehicle_length_m(), op.horizon_m);
+    const ActionMask mask =
+        action_mask(me.speed, me.lane, road.lanes, scan.left_overlap, scan.right_overlap, kin);
+    const DriverView view{scan, me, road.lanes, battery_.soc_pct, mask, kin, op};
+    const DriverCommand& c = command_[i] = driver_[i]->decide(view, rng);
+    if (i == 0 && c.mode >= 0) ++out.fsm_mode_steps[static_cast<std::size_t>(c.mode)];
+    if (c.lane != me.lane) {
+      ++out.lane_changes_total;
+      if (i == 0) ++out.ego_lane_changes;
+    }
+    traffic_.command(static_cast<int>(i), c.speed_mps, c.lane);
+  }
+}
+
+// Collisions by geometry, cross-checked against the simulator's own report.
+bool EpisodeLoop::settle_collisions(int t, EpisodeResult& out) {
+  found_ = detect_collisions(before_, now_, active_, traffic_.road(), traffic_.vehicle_length_m());
+  auto reported = traffic_.reported_collisions();
+  for (auto& [a, b] : reported) {
+    if (a > b) std::swap(a, b);
+  }
+  bool ego_hit = false;
+  for (const Collision& c : found_) {
+    const auto it = std::find(reported.begin(), reported.end(), std::pair{c.a, c.b});
+    const bool by_sumo = it != reported.end();
+    if (by_sumo) reported.erase(it);
+    out.collision_rows.push_back({t, c.a, c.b, c.kind, c.lane, by_sumo});
+    if (c.a == 0) {
+      ego_hit = true;
+      if (!out.ego_collision_step) {
+        out.ego_collision_step = t;
+        out.ego_collision_kind = c.kind;
+      }
+    }
+  }
+  // SUMO repeats a report every step while it still sees the pair colliding: count each pair
+  // once per episode.
+  for (const auto& pair : reported) {
+    if (std::find(sumo_only_.begin(), sumo_only_.end(), pair) == sumo_only_.end()) {
+      sumo_only_.push_back(pair);
+    }
+  }
+  out.collisions += static_cast<int>(found_.size());
+  return ego_hit;
+}
+
+// The ego's powertrain on its commanded speed, and its reward.
+const RewardComponents& EpisodeLoop::ego_energy_and_reward(int t, bool ego_hit, EpisodeResult& out,
+                                                           bool record) {
+  const Kinematics& kin = plan_.config.kinematics;
+  const ObservationParams& op = plan_.config.observation;
+  const DriverCommand& c = command_[0];
+  const BevStepSignals pt =
+      bev_step(plan_.vehicle, battery_, before_[0].speed, c.speed_mps, kin.dt_s, out.diagnostics);
+  const NeighbourScan ego_scan =
+      scan_neighbours(now_, active_, 0, traffic_.road(), traffic_.vehicle_length_m(), op.horizon_m);
+  const RangeCat headway = ego_scan[Neighbour::Front].present
+                               ? range_category(ego_scan[Neighbour::Front].gap_m, op)
+                               : RangeCat::Far;
+  reward_ = compute_reward(
+      ego_hit, c.speed_mps, headway, c.action,
+      {battery_.distance_m, battery_.energy_j, pt.mean_speed_mps, pt.battery_power_w},
+      plan_.config.reward);
+  out.reward_sum += reward_;
+  out.steps = t;
+  if (record) {
+    record_vehicles(out, t);
+    out.ego_steps.push_back({t, static_cast<int>(c.action), c.speed_mps, pt, reward_});
+  }
+  return reward_;
+}
+
+// Other colliding cars leave the simulation.
+void EpisodeLoop::remove_collided() {
+  for (const Collision& c : found_) {
+    for (int v : {c.a, c.b}) {
+      if (active_[static_cast<std::size_t>(v)]) {
+        traffic_.remove(v);
+        active_[static_cast<std::size_t>(v)] = 0;
+      }
+    }
+  }
+}
+
+EpisodeResult EpisodeLoop::run(const EpisodeSpec& spec, Rng& rng, EpisodeSink& sink) {
+  EpisodeResult out;
+  out.spec = spec;
+  const bool record = sink.wants_steps();
+  start(spec, out, record);
+  for (int t = 1; t <= plan_.config.episode_steps; ++t) {
+    command_all(out, rng);
+    traffic_.step();
+    std::swap(before_, now_);
+    for (std::size_t i = 0; i < now_.size(); ++i) {
+      if (active_[i]) now_[i] = traffic_.state(static_cast<int>(i));
+    }
+    const bool ego_hit = settle_collisions(t, out);
+    const RewardComponents& r = ego_energy_and_reward(t, ego_hit, out, record);
+    sink.on_ego_decision({command_[0].observed, command_[0].action, r});
+    if (ego_hit) break;  // an ego collision ends the episode
+    remove_collided();
+  }
+  out.sumo_only_collisions = static_cast<int>(sumo_only_.size());
+  out.soc_end_pct = battery_.soc_pct;
+  out.distance_m = battery_.distance_m;
+  out.energy_j = battery_.energy_j;
+  out.mean_speed_mps =
+      out.steps > 0 ? battery_.distance_m / (out.steps * plan_.config.kinematics.dt_s) : 0.0;
+  sink.on_episode(out);
+  return out;
+}
+
+std::unique_ptr<Driver> make_ego_driver(const Plan& plan) {
+  switch (plan.ego) {
+    case EgoKind::Fsm:
+      return std::make_unique<FsmDriver>();
+    case EgoKind::Policy:
+      return std::make_unique<PolicyDriver>(plan.ego_policy, true);
+    case EgoKind::Learner:
+      break;
+  }
+  throw Error("internal: the learner's ego driver comes from training, not from the plan");
+}
+
+void run_episodes(Traffic& traffic, const Plan& plan, Driver& ego, const std::vector<int>& episodes,
+                  EpisodeSink& sink, const std::atomic<bool>* stop) {
+  EpisodeLoop loop(traffic, plan, ego);
+  const ExperimentConfig& c = plan.config;
+  for (int k : episodes) {
+    if (stop != nullptr && stop->load()) break;
+    Rng rng = Rng::for_stream(c.seed, static_cast<std::uint64_t>(k));
+    const EpisodeSpec spec = draw_episode(c, traffic.road(), traffic.vehicle_length_m(), k, rng);
+    loop.run(spec, rng, sink);
+  }
+}
+
+}  // namespace ecosim

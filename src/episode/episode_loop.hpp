@@ -1,0 +1,58 @@
+#pragma once
+// The one episode loop of ecosim. Every step it reads every vehicle, lets its driver command it
+// from the same snapshot, steps the traffic, detects collisions (and cross-checks the simulator's
+// report), runs the ego's powertrain on its commanded speed and computes the ego's reward; other
+// colliding cars leave, an ego collision ends the episode. `run`, `train` and `eval` all run their
+// episodes here and differ only in their sinks.
+#include <atomic>
+#include <memory>
+#include <vector>
+
+#include "episode/episode_sink.hpp"
+#include "plan/plan.hpp"
+#include "policy/driver.hpp"
+#include "traffic/traffic.hpp"
+
+namespace ecosim {
+
+class EpisodeLoop {
+ public:
+  // `plan` and `ego` must outlive the loop. Level-k cars drive with the plan's level policies.
+  EpisodeLoop(Traffic& traffic, const Plan& plan, Driver& ego);
+
+  // Runs one episode; `rng` continues the stream that drew `spec`. The result also goes to `sink`.
+  EpisodeResult run(const EpisodeSpec& spec, Rng& rng, EpisodeSink& sink);
+
+ private:
+  void start(const EpisodeSpec& spec, EpisodeResult& out, bool record);
+  void command_all(EpisodeResult& out, Rng& rng);
+  bool settle_collisions(int t, EpisodeResult& out);  // true if the ego collided
+  const RewardComponents& ego_energy_and_reward(int t, bool ego_hit, EpisodeResult& out,
+                                                bool record);
+  void remove_collided();
+  void record_vehicles(EpisodeResult& out, int step);
+
+  Traffic& traffic_;
+  const Plan& plan_;
+  Driver& ego_;
+  std::array<std::unique_ptr<Driver>, 3> level_;
+  // Per-vehicle working state, reused across steps and episodes.
+  std::vector<VehicleState> now_, before_;
+  std::vector<char> active_;
+  std::vector<DriverCommand> command_;
+  std::vector<Driver*> driver_;
+  std::vector<Collision> found_;
+  std::vector<std::pair<int, int>> sumo_only_;  // pairs only SUMO reported, this episode
+  BevState battery_;
+  RewardComponents reward_;
+};
+
+// The ego's driver for a plan whose ego is a policy or the FSM (a learner's comes from training).
+std::unique_ptr<Driver> make_ego_driver(const Plan& plan);
+
+// Episodes `episodes` in the order given, each drawn from its own generator (plan seed, k); stops
+// before the next episode once `*stop` is true.
+void run_episodes(Traffic& traffic, const Plan& plan, Driver& ego, const std::vector<int>& episodes,
+                  EpisodeSink& sink, const std::atomic<bool>* stop = nullptr);
+
+}  // namespace ecosim

@@ -1,0 +1,64 @@
+#pragma once
+// What one episode produced: its summary, and when recorded every vehicle at every step and the
+// ego's powertrain and reward at every step; its collisions always.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "driving/collisions.hpp"
+#include "driving/reward.hpp"
+#include "experiment/episode_setup.hpp"
+#include "policy/fsm_controller.hpp"
+#include "powertrain/bev_powertrain.hpp"
+
+namespace ecosim {
+
+struct VehicleStepRow {
+  int step;  // 0 = the start, k = after the k-th decision
+  int vehicle;
+  double x, y, angle;
+  std::string edge;
+  int lane;
+  double s, speed;
+  int action;  // the action that led here; -1 at step 0
+};
+
+struct EgoStepRow {
+  int step;  // 1..steps
+  int action;
+  double speed_mps;  // commanded, reached by SUMO exactly
+  BevStepSignals powertrain;
+  RewardComponents reward;
+};
+
+struct CollisionRow {
+  int step;
+  int a, b;  // vehicle indices, a < b; the ego is 0
+  CollisionKind kind;
+  int lane;
+  bool sumo_reported;
+};
+
+struct EpisodeResult {
+  EpisodeSpec spec;
+  int steps = 0;  // decisions taken (fewer than configured after an ego collision)
+  double soc_end_pct = 0;
+  double distance_m = 0, energy_j = 0;
+  double mean_speed_mps = 0;
+  int ego_lane_changes = 0;
+  int lane_changes_total = 0;  // all vehicles
+  std::optional<int> ego_collision_step;
+  std::optional<CollisionKind> ego_collision_kind;
+  int collisions = 0;
+  int sumo_only_collisions = 0;  // SUMO reported a pair our geometry did not (cross-check)
+  bool fsm = false;              // the ego's driver reported modes (the FSM)
+  std::array<int, kFsmModes> fsm_mode_steps{};  // steps in A, C, L, R, P
+  PowertrainDiagnostics diagnostics;
+  RewardComponents reward_sum;
+  std::vector<VehicleStepRow> vehicle_steps;  // when recorded
+  std::vector<EgoStepRow> ego_steps;          // when recorded
+  std::vector<CollisionRow> collision_rows;   // always
+};
+
+}  // namespace ecosim

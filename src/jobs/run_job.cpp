@@ -1,0 +1,85 @@
+#include "jobs/run_job.hpp"
+
+#include "episode/episode_loop.hpp"
+#include "jobs/worker_pool.hpp"
+#include "results/episode_results.hpp"
+#include "results/results_sink.hpp"
+#include "sumo/sumo_traffic.hpp"
+#include "util/utc_time.hpp"
+
+namespace ecosim {
+namespace {
+
+// Counts finished episodes for the progress display.
+class ProgressSink final : public EpisodeSink {
+ public:
+  explicit ProgressSink(const std::function<void(int)>& progress) : progress_(progress) {}
+  void on_episode(const EpisodeResult&) override {
+    if (progress_) progress_(++done_);
+  }
+
+ private:
+  const std::function<void(int)>& progress_;
+  int done_ = 0;
+};
+
+// One worker's share: its own traffic, database connection and ego driver.
+void run_share(const Plan& plan, std::int64_t run_id, const std::vector<int>& share,
+               const TrafficFactory& make_traffic, const std::function<void(int)>& progress,
+               const std::atomic<bool>* stop) {
+  const std::unique_ptr<Traffic> traffic = make_traffic(plan);
+  SqliteDb db = SqliteDb::open_for_writing(plan.config.out);
+  ResultsSink results(db, run_id, plan);
+  ProgressSink counter(progress);
+  SinkList sinks({&results, &counter});
+  const std::unique_ptr<Driver> ego = make_ego_driver(plan);
+  run_episodes(*traffic, plan, *ego, share, sinks, stop);
+}
+
+}  // namespace
+
+std::unique_ptr<Traffic> make_sumo_traffic(const Plan& plan) {
+  return std::make_unique<SumoTraffic>(SumoOptions{plan.config.sumocfg, plan.config.seed});
+}
+
+RunJob::RunJob(const Plan& plan, std::pair<int, int> shard)
+    : plan_(plan), db_(SqliteDb::open_for_writing(plan.config.out)) {
+  const RunHandle h = open_run(db_, plan.run);
+  run_id_ = h.run_id;
+  resumed_ = h.resumed;
+  stored_before_ = h.episodes_done.size();
+  const auto [i, n] = shard;
+  for (int k = 0; k < plan.config.episodes; ++k) {
+    if (k % n == i && !h.episodes_done.count(k)) todo_.push_back(k);
+  }
+  if (resumed_ && !todo_.empty()) mark_run_unfinished(db_, run_id_);
+}
+
+bool RunJob::execute(int workers, const TrafficFactory& make_traffic,
+                     const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
+  if (workers <= 1 || todo_.size() <= 1) {
+    run_share(plan_, run_id_, todo_, make_traffic, progress, stop);
+    return true;
+  }
+  // The parent shows progress from the database; the workers write to it.
+  const auto poll = [&] {
+    if (progress) {
+      progress(static_cast<int>(stored_episodes(db_, run_id_) -
+                                static_cast<std::int64_t>(stored_before_)));
+    }
+  };
+  return run_in_workers(
+      workers, todo_,
+      [&](const std::vector<int>& share) {
+        run_share(plan_, run_id_, share, make_traffic, nullptr, stop);
+      },
+      poll);
+}
+
+std::int64_t RunJob::finish() {
+  const std::int64_t have = stored_episodes(db_, run_id_);
+  if (have >= plan_.config.episodes) finish_run(db_, run_id_, utc_now_iso8601());
+  return have;
+}
+
+}  // namespace ecosim

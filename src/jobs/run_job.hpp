@@ -1,0 +1,50 @@
+#pragma once
+// The job of `ecosim run`: the plan's episodes (those of this shard not yet stored) on one or more
+// worker processes, each episode into the results database as it finishes.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "plan/plan.hpp"
+#include "results/run_summary.hpp"
+#include "results/sqlite_db.hpp"
+#include "traffic/traffic.hpp"
+
+namespace ecosim {
+
+using TrafficFactory = std::function<std::unique_ptr<Traffic>(const Plan&)>;
+
+// SUMO, in-process through libsumo, on the plan's scenario.
+std::unique_ptr<Traffic> make_sumo_traffic(const Plan& plan);
+
+class RunJob {
+ public:
+  // Opens (or creates) the results database and finds or inserts the run; lists the episodes
+  // k < episodes with k mod n == i (shard i/n) that are not stored yet.
+  RunJob(const Plan& plan, std::pair<int, int> shard);
+
+  std::int64_t run_id() const { return run_id_; }
+  bool resumed() const { return resumed_; }
+  const std::vector<int>& todo() const { return todo_; }
+
+  // Runs the episodes to do on `workers` processes; `progress(n)` is told how many are done.
+  // Stops between episodes once `*stop` is true. Returns false if a worker failed.
+  bool execute(int workers, const TrafficFactory& make_traffic,
+               const std::function<void(int done)>& progress, const std::atomic<bool>* stop);
+  // Marks the run finished if all its episodes are stored; returns how many are.
+  std::int64_t finish();
+  RunSummary summary() { return read_run_summary(db_, run_id_); }
+
+ private:
+  const Plan& plan_;
+  SqliteDb db_;
+  std::int64_t run_id_ = 0;
+  bool resumed_ = false;
+  std::size_t stored_before_ = 0;
+  std::vector<int> todo_;
+};
+
+}  // namespace ecosim

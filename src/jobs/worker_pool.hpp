@@ -1,0 +1,16 @@
+#pragma once
+// Episodes on several processes of this machine: each worker is a fork with its own simulator
+// (libsumo holds one simulation per process) and its own database connection.
+#include <functional>
+#include <vector>
+
+namespace ecosim {
+
+// Splits `todo` over `workers` processes (item j to worker j mod workers) and runs `work` on each
+// share in its process; calls `poll` in the parent about every 250 ms until all have exited.
+// Returns false if a worker failed (its error is printed on stderr, naming the worker).
+bool run_in_workers(int workers, const std::vector<int>& todo,
+                    const std::function<void(const std::vector<int>& share)>& work,
+                    const std::function<void()>& poll);
+
+}  // namespace ecosim

@@ -1,0 +1,139 @@
+#include <cstdio>
+
+#include "experiment/policy_factory.hpp"
+#include "plan/plan.hpp"
+#include "sumo/scenario_files.hpp"
+#include "sumo/sumo_traffic.hpp"
+#include "util/errors.hpp"
+#include "util/text_file.hpp"
+#include "util/utc_time.hpp"
+
+namespace ecosim {
+namespace {
+
+void apply_overrides(const ConfigOverrides& o, ExperimentConfig& c) {
+  if (o.episodes) c.episodes = *o.episodes;
+  if (o.seed) c.seed = *o.seed;
+  if (o.out) c.out = *o.out;
+  if (o.cars) std::tie(c.cars_min, c.cars_max) = *o.cars;
+  if (o.episode_steps) c.episode_steps = *o.episode_steps;
+  if (o.record) c.record_steps = *o.record;
+  if (o.ego_policy) c.ego_policy = *o.ego_policy;
+}
+
+std::vector<InputFile> scenario_inputs(const std::filesystem::path& sumocfg) {
+  std::vector<InputFile> out;
+  int n = 0;
+  for (const auto& f : scenario_files(sumocfg)) {
+    out.push_back({"scenario:" + std::to_string(n++), f, read_text_file(f)});
+  }
+  return out;
+}
+
+// The inputs whose contents the results depend on, the configuration file first. The vehicle comes
+// before the scenario in trainings and after it in runs, as before the plan layer existed, so that
+// the identities of existing runs and checkpoints stay the same.
+std::vector<InputFile> plan_inputs(const PlanRequest& r, const ExperimentConfig& c,
+                                   const VehicleFile& vehicle) {
+  std::vector<InputFile> files{{r.config_role, c.file, read_text_file(c.file)}};
+  std::vector<InputFile> scenario = scenario_inputs(c.sumocfg);
+  const std::vector<InputFile>& first = r.ego_learns ? vehicle.files : scenario;
+  const std::vector<InputFile>& second = r.ego_learns ? scenario : vehicle.files;
+  files.insert(files.end(), first.begin(), first.end());
+  files.insert(files.end(), second.begin(), second.end());
+  if (!r.ego_learns && !is_builtin_policy(c.ego_policy)) {
+    files.push_back(policy_input("policy:ego", c.ego_policy));
+  }
+  for (int k = 0; k < 3; ++k) {
+    const std::string& spec = c.level_policy[static_cast<std::size_t>(k)];
+    if (!is_builtin_policy(spec)) {
+      files.push_back(policy_input("policy:level" + std::to_string(k), spec));
+    }
+  }
+  return files;
+}
+
+}  // namespace
+
+Plan make_plan(PlanRequest r) {
+  Plan p;
+  ExperimentConfig& c = p.config;
+  c = std::move(r.config);
+  apply_overrides(r.overrides, c);
+  if (c.out.empty()) {
+    throw InputError(c.file.string() +
+                     ": record.out: expected a results database (or --out FILE), found none");
+  }
+  validate_experiment_config(c);
+  const auto yaml = r.resolved_yaml ? r.resolved_yaml : resolved_config_yaml;
+
+  const VehicleFile vehicle = load_vehicle_file(c.vehicle);
+  p.vehicle = vehicle.params;
+  const std::string where = c.file.string() + ": ";
+  if (r.ego_learns) {
+    p.ego = EgoKind::Learner;
+  } else if (c.ego_policy == "fsm") {
+    p.ego = EgoKind::Fsm;
+  } else {
+    p.ego_policy = make_policy(c.ego_policy, 0, where + "ego.policy");
+  }
+  for (int k = 0; k < 3; ++k) {
+    p.level_policy[static_cast<std::size_t>(k)] =
+        make_policy(c.level_policy[static_cast<std::size_t>(k)], kLevelKObservations,
+                    where + "traffic.policies.level" + std::to_string(k));
+  }
+
+  RunRecord& run = p.run;
+  run.kind = r.kind;
+  run.command_line = r.command_line;
+  run.config_text = yaml(c);
+  run.files = plan_inputs(r, c, vehicle);
+  ExperimentConfig identity = c;
+  identity.episodes = 0;
+  identity.out.clear();
+  run.run_key = yaml(identity) + input_fingerprints(run.files, {r.config_role});
+  run.sumo_version = SumoTraffic::version();
+  run.seed = static_cast<std::int64_t>(c.seed);
+  run.started_at = utc_now_iso8601();
+  return p;
+}
+
+ExperimentConfig load_run_config(const std::filesystem::path& sumocfg,
+                                 const std::filesystem::path& config_file) {
+  const std::filesystem::path file =
+      config_file.empty() ? sumocfg.parent_path() / "experiment.yaml" : config_file;
+  if (!std::filesystem::exists(file)) {
+    throw InputError(
+        file.string() + ": no experiment configuration" +
+        (config_file.empty() ? " beside " + sumocfg.string() + " (pass --config FILE)" : ""));
+  }
+  ExperimentConfig c = load_experiment_config(file);
+  c.sumocfg = std::filesystem::absolute(sumocfg).lexically_normal();
+  if (c.vehicle.empty()) c.vehicle = default_vehicle_path();
+  c.vehicle = std::filesystem::absolute(c.vehicle).lexically_normal();
+  return c;
+}
+
+std::pair<int, int> parse_cars(const std::string& text) {
+  int lo = 0, hi = 0;
+  char dash = 0;
+  const int n = std::sscanf(text.c_str(), "%d%c%d", &lo, &dash, &hi);
+  if (n == 1) hi = lo;
+  if (!((n == 1) || (n == 3 && dash == '-')) || lo < 0 || hi < lo || hi > 200) {
+    throw InputError("--cars: expected N or MIN-MAX (0..200), found '" + text + "'");
+  }
+  return {lo, hi};
+}
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  int i = 0, n = 1;
+  char slash = 0;
+  if (text.empty()) return {0, 1};
+  if (std::sscanf(text.c_str(), "%d%c%d", &i, &slash, &n) != 3 || slash != '/' || n < 1 || i < 0 ||
+      i >= n) {
+    throw InputError("--shard: expected I/N with 0 <= I < N, found '" + text + "'");
+  }
+  return {i, n};
+}
+
+}  // namespace ecosim

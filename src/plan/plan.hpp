@@ -1,0 +1,77 @@
+#pragma once
+// The plan: everything a command resolves once before it runs an episode (the configuration with
+// its command-line overrides, the vehicle, the drivers' policies, the run record and its identity,
+// the seed), in one value that does not change while the command works. `run`, `train` and the
+// coming `eval` make theirs with make_plan and hand it to the episode loop (src/episode).
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "config/vehicle_file.hpp"
+#include "experiment/experiment_config.hpp"
+#include "plan/run_record.hpp"
+#include "policy/policy.hpp"
+
+namespace ecosim {
+
+// Who drives the ego.
+enum class EgoKind {
+  Policy,   // a Policy (built-in or a policy file) on the 13 AV observations
+  Fsm,      // the FSM benchmark controller
+  Learner,  // the learner being trained (src/training supplies the driver)
+};
+
+struct Plan {
+  ExperimentConfig config;  // resolved: overrides applied, checked
+  BevParams vehicle;        // the ego's powertrain
+  EgoKind ego = EgoKind::Policy;
+  std::shared_ptr<const Policy> ego_policy;                   // for EgoKind::Policy
+  std::array<std::shared_ptr<const Policy>, 3> level_policy;  // by driver level
+  RunRecord run;  // kind, configuration text, inputs, identity, seed
+};
+
+// Command-line values that replace configuration keys.
+struct ConfigOverrides {
+  std::optional<int> episodes;
+  std::optional<std::uint64_t> seed;
+  std::optional<std::filesystem::path> out;
+  std::optional<std::pair<int, int>> cars;  // n_c range
+  std::optional<int> episode_steps;
+  std::optional<RecordSteps> record;
+  std::optional<std::string> ego_policy;
+};
+
+struct PlanRequest {
+  std::string kind;         // "run" or "train": the run row's kind
+  ExperimentConfig config;  // as read from the file
+  std::string config_role;  // the role of that file among the run's inputs
+  ConfigOverrides overrides;
+  bool ego_learns = false;  // train: the ego is the learner
+  // The resolved configuration text stored with the run; default resolved_config_yaml. The
+  // identity is this text of the configuration without `episodes` and `out` (a rerun with more
+  // episodes or into another database continues the run) and the fingerprints of the inputs.
+  std::function<std::string(const ExperimentConfig&)> resolved_yaml;
+  std::string command_line;
+};
+
+// Applies the overrides, checks the configuration, loads the vehicle and every policy, reads the
+// scenario files, and fills the run record. Throws InputError naming the file and key at fault.
+Plan make_plan(PlanRequest request);
+
+// The experiment configuration of `ecosim run SCENARIO`: `config_file` if given, else
+// experiment.yaml beside the .sumocfg; its scenario is SCENARIO (absolute), its vehicle the
+// shipped default unless it names one.
+ExperimentConfig load_run_config(const std::filesystem::path& sumocfg,
+                                 const std::filesystem::path& config_file);
+
+// "25" or "21-30" (0..200): the --cars option.
+std::pair<int, int> parse_cars(const std::string& text);
+// "I/N" with 0 <= I < N: the --shard option; empty text is 0/1.
+std::pair<int, int> parse_shard(const std::string& text);
+
+}  // namespace ecosim

@@ -1,0 +1,22 @@
+#include "plan/run_record.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "util/binary_io.hpp"
+
+namespace ecosim {
+
+std::string input_fingerprints(const std::vector<InputFile>& files,
+                               const std::vector<std::string>& skip) {
+  std::string out = "# inputs (role, path, CRC-32 of the content)\n";
+  for (const auto& f : files) {
+    if (std::find(skip.begin(), skip.end(), f.role) != skip.end()) continue;
+    char crc[16];
+    std::snprintf(crc, sizeof crc, "%08x", crc32_of(f.content.data(), f.content.size()));
+    out += "# " + f.role + " " + f.path.string() + " " + crc + "\n";
+  }
+  return out;
+}
+
+}  // namespace ecosim

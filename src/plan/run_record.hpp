@@ -1,0 +1,30 @@
+#pragma once
+// What a command records about itself before any work: the run row of the results database, with
+// the input files it read and the identity (run_key) by which a rerun finds it again.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/vehicle_file.hpp"
+
+namespace ecosim {
+
+struct RunRecord {
+  std::string kind;  // "cycle", "run", "train"
+  std::optional<std::string> run_key;
+  std::string command_line;
+  std::string config_text;
+  std::optional<std::string> sumo_version;
+  std::optional<std::int64_t> seed;
+  std::string started_at;
+  std::optional<std::string> finished_at;
+  std::vector<InputFile> files;
+};
+
+// "role path crc32" of each input, one per line: appended to a run's identity so that a rerun only
+// continues a run whose inputs have the same contents. Roles in `skip` are left out.
+std::string input_fingerprints(const std::vector<InputFile>& files,
+                               const std::vector<std::string>& skip = {});
+
+}  // namespace ecosim

@@ -1,0 +1,72 @@
+#pragma once
+// What every driver does each step: from what it sees, a command (speed for the coming step, lane
+// at its end, and the action it counts as). Tabular and rule policies and the FSM controller are
+// all drivers; the episode loop knows no other kind.
+#include <cstdint>
+#include <memory>
+
+#include "driving/actions.hpp"
+#include "driving/neighbours.hpp"
+#include "driving/observation.hpp"
+#include "policy/fsm_controller.hpp"
+#include "policy/policy.hpp"
+
+namespace ecosim {
+
+// What a driver sees at the start of a step.
+struct DriverView {
+  const NeighbourScan& scan;
+  const VehicleState& self;
+  int lanes;
+  double soc_pct;   // the ego's battery; unused by level-k drivers
+  ActionMask mask;  // the actions allowed now (spec section 2)
+  const Kinematics& kinematics;
+  const ObservationParams& observation;
+};
+
+struct DriverCommand {
+  double speed_mps;
+  int lane;
+  Action action;               // the action taken, or for the FSM the nearest of the seven
+  int mode = -1;               // the FSM's mode (FsmMode), -1 for other drivers
+  std::int64_t observed = -1;  // the observation index the action was chosen on, -1 if none
+};
+
+class Driver {
+ public:
+  virtual ~Driver() = default;
+  virtual void begin_episode() {}
+  virtual DriverCommand decide(const DriverView& v, Rng& rng) = 0;
+  // True if commands carry a mode (the FSM), whose steps per mode are then stored.
+  virtual bool reports_modes() const { return false; }
+};
+
+// A Policy on the level-k observation (11) or on the AV observation (13, the ego's). Stateless:
+// one instance may drive any number of vehicles.
+class PolicyDriver final : public Driver {
+ public:
+  PolicyDriver(std::shared_ptr<const Policy> policy, bool av_observation)
+      : policy_(std::move(policy)), av_(av_observation) {}
+  DriverCommand decide(const DriverView& v, Rng& rng) override;
+
+ private:
+  std::shared_ptr<const Policy> policy_;
+  bool av_;
+};
+
+// The observation a driver on the AV (or level-k) observation space sees, with the policy's count.
+Observation driver_observation(const DriverView& v, bool av, int count);
+
+// The FSM benchmark controller (spec section 4): continuous acceleration, clamped to the speed
+// bounds; its nearest action is what is recorded and rewarded.
+class FsmDriver final : public Driver {
+ public:
+  void begin_episode() override { fsm_.reset(); }
+  DriverCommand decide(const DriverView& v, Rng& rng) override;
+  bool reports_modes() const override { return true; }
+
+ private:
+  FsmController fsm_;
+};
+
+}  // namespace ecosim
