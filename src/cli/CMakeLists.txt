@@ -1,4 +1,4 @@
-add_library(ecosim_cli STATIC cli_app.cpp cycle_command.cpp run_command.cpp train_command.cpp
+add_library(ecosim_cli STATIC cli_app.cpp command_options.cpp cycle_command.cpp run_command.cpp train_command.cpp
                               episodes_command.cpp replay_command.cpp
                               progress.cpp)
 target_link_libraries(ecosim_cli PUBLIC ecosim_training ecosim_jobs ecosim_replay CLI11::CLI11)

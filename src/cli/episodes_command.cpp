@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 
+#include "cli/command_options.hpp"
 #include "results/episode_listing.hpp"
 
 namespace ecosim {
@@ -59,10 +60,9 @@ int execute(const EpisodesOptions& o) {
 
 std::function<int()> add_episodes_command(CLI::App& app) {
   auto o = std::make_shared<EpisodesOptions>();
-  CLI::App* cmd = app.add_subcommand("episodes", "List the stored episodes of a results database");
-  cmd->add_option("RESULTS", o->db, "Results database (SQLite)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  CLI::App* cmd =
+      add_command(app, "episodes", "List the stored episodes of a results database", "");
+  add_input_file(cmd, "RESULTS", o->db, "Results database (SQLite)");
   cmd->add_option("--run", o->run, "Only this run");
   cmd->add_flag("--collisions", o->collisions, "Only episodes that ended in an ego collision");
   cmd->add_option("--kind", o->kind, "Only ego collisions of this kind")

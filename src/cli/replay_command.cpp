@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/command_options.hpp"
 #include "replay/traci_replay.hpp"
 
 namespace ecosim {
@@ -47,16 +48,13 @@ int execute(ReplayCliOptions o) {
 
 std::function<int()> add_replay_command(CLI::App& app) {
   auto o = std::make_shared<ReplayCliOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "replay",
-      "Replay a stored episode in sumo-gui (or headless in sumo) from a results database");
-  cmd->footer(
+  CLI::App* cmd = add_command(
+      app, "replay",
+      "Replay a stored episode in sumo-gui (or headless in sumo) from a results database",
       "Works offline from the database and the scenario files named in its run row; they "
       "must be unchanged. `ecosim episodes RESULTS.db` lists the episodes. Colours: ego "
       "red, level-0 grey, level-1 yellow, level-2 blue; the view follows the ego.");
-  cmd->add_option("RESULTS", o->db, "Results database (SQLite)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_input_file(cmd, "RESULTS", o->db, "Results database (SQLite)");
   cmd->add_option("--episode", o->episode, "Episode to replay")
       ->required()
       ->check(CLI::NonNegativeNumber);

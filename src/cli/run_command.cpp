@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 
+#include "cli/command_options.hpp"
 #include "cli/progress.hpp"
 #include "jobs/interrupt.hpp"
 #include "jobs/run_job.hpp"
@@ -99,20 +100,17 @@ int execute(const RunOptions& o, const std::string& command_line) {
 
 std::function<int()> add_run_command(CLI::App& app, const std::string& command_line) {
   auto o = std::make_shared<RunOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "run", "Run co-simulation episodes on a SUMO scenario and store them in SQLite");
-  cmd->footer(
+  CLI::App* cmd = add_command(
+      app, "run", "Run co-simulation episodes on a SUMO scenario and store them in SQLite",
       "The experiment configuration (docs/experiment-config.md) is read from experiment.yaml "
       "beside SCENARIO unless --config names another file; options override its keys. Running the "
       "same command again into the same database adds nothing; after an interruption it runs "
       "only the missing episodes.");
-  cmd->add_option("SCENARIO", o->sumocfg, "SUMO configuration (.sumocfg) of a 3-lane ring scenario")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_input_file(cmd, "SCENARIO", o->sumocfg,
+                 "SUMO configuration (.sumocfg) of a 3-lane ring scenario");
   cmd->add_option("--config", o->config,
                   "Experiment YAML (default: experiment.yaml beside SCENARIO)");
-  cmd->add_option("--episodes", o->episodes, "Number of episodes (episodes)")
-      ->check(CLI::PositiveNumber);
+  add_episodes_option(cmd, o->episodes, "Number of episodes (episodes)");
   cmd->add_option("--seed", o->seed, "Run seed (seed); episode k draws from (seed, k)");
   cmd->add_option("--out", o->out, "Results database (record.out)");
   cmd->add_option("--cars", o->cars, "Surrounding cars n_c: N or MIN-MAX (traffic.cars)");
@@ -130,7 +128,7 @@ std::function<int()> add_run_command(CLI::App& app, const std::string& command_l
   cmd->add_option("--shard", o->shard,
                   "Run only episodes k with k mod N == I (I/N), for several machines writing "
                   "separate databases or one shared one");
-  cmd->add_flag("--quiet", o->quiet, "No progress or summary output");
+  add_quiet_flag(cmd, o->quiet);
   return [o, command_line]() { return execute(*o, command_line); };
 }
 

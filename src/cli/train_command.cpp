@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 
+#include "cli/command_options.hpp"
 #include "cli/progress.hpp"
 #include "jobs/run_job.hpp"
 #include "training/trainer.hpp"
@@ -56,20 +57,17 @@ int execute(const TrainCliOptions& o, const std::string& command_line) {
 
 std::function<int()> add_train_command(CLI::App& app, const std::string& command_line) {
   auto o = std::make_shared<TrainCliOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "train", "Train a policy with the Jaakkola algorithm (Algorithm 1) and write a policy file");
-  cmd->footer(
+  CLI::App* cmd = add_command(
+      app, "train",
+      "Train a policy with the Jaakkola algorithm (Algorithm 1) and write a policy file",
       "CONFIG is an experiment configuration with a `training` section (docs/training.md; the "
       "shipped ones are in policies/). A checkpoint is written every training.checkpoint_episodes "
       "episodes; running the same command again resumes from it and gives the same policy as an "
       "uninterrupted run.");
-  cmd->add_option("CONFIG", o->config, "Training configuration YAML")
-      ->required()
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--episodes", o->episodes, "Training episodes (episodes)")
-      ->check(CLI::PositiveNumber);
+  add_input_file(cmd, "CONFIG", o->config, "Training configuration YAML");
+  add_episodes_option(cmd, o->episodes, "Training episodes (episodes)");
   cmd->add_flag("--restart", o->restart, "Ignore an existing checkpoint and train from scratch");
-  cmd->add_flag("--quiet", o->quiet, "No progress or summary output");
+  add_quiet_flag(cmd, o->quiet);
   return [o, command_line]() { return execute(*o, command_line); };
 }
 

@@ -59,7 +59,7 @@ void SqliteDb::exec(const std::string& sql) {
 }
 
 SqliteStatement::SqliteStatement(const SqliteDb& db, const std::string& sql) : db_(db) {
-  if (sqlite3_prepare_v2(db.handle(), sql.c_str(), -1, &stmt_, nullptr) != SQLITE_OK) {
+  if (sqlite3_prepare_v2(db.db_, sql.c_str(), -1, &stmt_, nullptr) != SQLITE_OK) {
     db.fail("cannot prepare '" + sql.substr(0, 80) + "'");
   }
 }

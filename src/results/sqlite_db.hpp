@@ -26,10 +26,10 @@ class SqliteDb {
   void exec(const std::string& sql);
   std::int64_t last_insert_rowid() const { return sqlite3_last_insert_rowid(db_); }
   const std::filesystem::path& path() const { return path_; }
-  sqlite3* handle() const { return db_; }
   [[noreturn]] void fail(const std::string& what) const;
 
  private:
+  friend class SqliteStatement;
   SqliteDb(sqlite3* db, std::filesystem::path path) : db_(db), path_(std::move(path)) {}
   sqlite3* db_;
   std::filesystem::path path_;
@@ -84,7 +84,9 @@ class SqliteStatement {
   std::int64_t column_int(int i) const { return sqlite3_column_int64(stmt_, i); }
   std::string column_text(int i) const;
   bool column_is_null(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
-  sqlite3_stmt* handle() const { return stmt_; }
+  bool column_is_real(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_FLOAT; }
+  int column_count() const { return sqlite3_column_count(stmt_); }
+  std::string column_name(int i) const { return sqlite3_column_name(stmt_, i); }
 
  private:
   const SqliteDb& db_;

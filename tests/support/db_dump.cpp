@@ -12,23 +12,19 @@ std::string dump_table(const std::filesystem::path& path, const std::string& tab
   SqliteStatement q(db, "SELECT * FROM " + table + " ORDER BY " + order_by);
   std::string out;
   while (q.step()) {
-    const int n = sqlite3_column_count(q.handle());
+    const int n = q.column_count();
     for (int c = 0; c < n; ++c) {
-      if (std::string(sqlite3_column_name(q.handle(), c)) == "run_id") continue;
-      switch (sqlite3_column_type(q.handle(), c)) {
-        case SQLITE_FLOAT: {
-          const double d = q.column_double(c);
-          char bits[sizeof d];
-          std::memcpy(bits, &d, sizeof d);
-          out += std::string("f:") + std::to_string(d) + "#";
-          out.append(bits, sizeof bits);
-          break;
-        }
-        case SQLITE_NULL:
-          out += "NULL";
-          break;
-        default:
-          out += q.column_text(c);
+      if (q.column_name(c) == "run_id") continue;
+      if (q.column_is_real(c)) {
+        const double d = q.column_double(c);
+        char bits[sizeof d];
+        std::memcpy(bits, &d, sizeof d);
+        out += std::string("f:") + std::to_string(d) + "#";
+        out.append(bits, sizeof bits);
+      } else if (q.column_is_null(c)) {
+        out += "NULL";
+      } else {
+        out += q.column_text(c);
       }
       out += '|';
     }
