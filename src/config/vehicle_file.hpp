@@ -6,14 +6,9 @@
 #include <vector>
 
 #include "powertrain/bev_params.hpp"
+#include "util/input_file.hpp"
 
 namespace ecosim {
-
-struct InputFile {
-  std::string role;  // "vehicle", "map:motor.max_torque_map", ...
-  std::filesystem::path path;
-  std::string content;
-};
 
 struct VehicleFile {
   BevParams params;

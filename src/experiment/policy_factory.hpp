@@ -5,9 +5,9 @@
 #include <memory>
 #include <string>
 
-#include "config/vehicle_file.hpp"
 #include "config/yaml_reader.hpp"
 #include "policy/policy.hpp"
+#include "util/input_file.hpp"
 
 namespace ecosim {
 

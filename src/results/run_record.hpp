@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "config/vehicle_file.hpp"
 #include "results/sqlite_db.hpp"
+#include "util/input_file.hpp"
 
 namespace ecosim {
 
