@@ -78,14 +78,18 @@ void YamlReader::fail(std::string_view key, const std::string& expected,
 }
 
 void YamlReader::expect_keys(std::initializer_list<std::string_view> allowed) const {
+  expect_keys(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void YamlReader::expect_keys(const std::vector<std::string>& allowed) const {
   if (!node_.IsMap()) fail({}, "a map", describe_yaml_node(node_));
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string k = it->first.Scalar();
     bool known = false;
-    for (auto a : allowed) known = known || a == k;
+    for (const auto& a : allowed) known = known || a == k;
     if (!known) {
       std::string list;
-      for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
       throw InputError(mark_text(*file_, it->first.Mark()) + ": " + dotted(k) +
                        ": expected one of the keys " + list + ", found unknown key '" + k + "'");
     }
@@ -142,6 +146,26 @@ std::int64_t YamlReader::positive_integer(std::string_view key) const {
   if (!v.IsScalar() || !YAML::convert<std::int64_t>::decode(v, i) || i <= 0) {
     fail(key, "a positive integer", describe_yaml_node(v));
   }
+  return i;
+}
+
+std::int64_t YamlReader::whole_number_in(std::string_view key, std::int64_t lo,
+                                         std::int64_t hi) const {
+  const std::string expected =
+      "a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  const YAML::Node v = value(key, expected.c_str());
+  std::int64_t i = 0;
+  double d = 0;
+  if (v.IsScalar() && YAML::convert<std::int64_t>::decode(v, i)) {
+  } else if (v.IsScalar() && YAML::convert<double>::decode(v, d) && std::isfinite(d) &&
+             d == std::floor(d) && std::abs(d) < 9.2e18) {
+    // Whole numbers written as decimals ("25.0", "1e3") were accepted when keys were read as
+    // doubles; they still are.
+    i = static_cast<std::int64_t>(d);
+  } else {
+    fail(key, expected, describe_yaml_node(v));
+  }
+  if (i < lo || i > hi) fail(key, expected, std::to_string(i));
   return i;
 }
 

@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ecosim {
 
@@ -19,9 +20,13 @@ class YamlReader {
   static YamlReader load_file(const std::filesystem::path& path);
   // Parses text; `source` names it in errors.
   static YamlReader load_text(const std::string& text, const std::string& source);
+  YamlReader(const YamlReader&) = default;
+  // Deleted: assigning a YAML::Node overwrites the node it refers to, changing the document.
+  YamlReader& operator=(const YamlReader&) = delete;
 
   // Fails unless this node is a map and each of its keys is in `allowed`.
   void expect_keys(std::initializer_list<std::string_view> allowed) const;
+  void expect_keys(const std::vector<std::string>& allowed) const;
 
   bool has(std::string_view key) const;
   double number(std::string_view key) const;  // required, finite
@@ -30,6 +35,8 @@ class YamlReader {
   double number_in(std::string_view key, double lo, double hi) const;  // lo <= x <= hi
   double number_in_or(std::string_view key, double lo, double hi, double fallback) const;
   std::int64_t positive_integer(std::string_view key) const;
+  // A whole number in [lo, hi] as a 64-bit integer; also written as a whole decimal ("25.0").
+  std::int64_t whole_number_in(std::string_view key, std::int64_t lo, std::int64_t hi) const;
   std::string string(std::string_view key) const;
   std::string string_or(std::string_view key, const std::string& fallback) const;
   // A string naming a file; relative paths are taken relative to the YAML file's directory.
