@@ -40,10 +40,9 @@ struct ExperimentConfig {
   std::filesystem::path out;
 };
 
-// Reads and checks the file; paths inside it are relative to its directory.
-// `training_section`: also accept a top-level `training` map (read by the trainer).
-ExperimentConfig load_experiment_config(const std::filesystem::path& path,
-                                        bool training_section = false);
+// Reads and checks the file (every key: experiment_config_keys.hpp); paths inside it are relative
+// to its directory.
+ExperimentConfig load_experiment_config(const std::filesystem::path& path);
 // Cross-field checks, after command-line overrides; throws InputError.
 void validate_experiment_config(const ExperimentConfig& c);
 // The complete resolved configuration as YAML, every key with its value: stored in the run row,

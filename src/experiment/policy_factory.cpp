@@ -58,11 +58,4 @@ bool is_builtin_policy(const std::string& spec) {
   return spec == "level0" || spec == "random" || spec == "fsm" || spec.rfind("constant:", 0) == 0;
 }
 
-std::string read_policy_spec(const YamlReader& y, std::string_view key,
-                             const std::string& fallback) {
-  if (!y.has(key)) return fallback;
-  const std::string s = y.string(key);
-  return is_builtin_policy(s) ? s : y.file_path(key).string();
-}
-
 }  // namespace ecosim

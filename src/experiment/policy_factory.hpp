@@ -2,10 +2,10 @@
 // Policies by name, as written in an experiment file: "level0", "random", "constant:<action>"
 // (e.g. constant:maintain), or the path of a policy file (docs/policy-file.md), whose unvisited
 // states get the level-0 rule.
+#include <filesystem>
 #include <memory>
 #include <string>
 
-#include "config/yaml_reader.hpp"
 #include "policy/policy.hpp"
 #include "util/input_file.hpp"
 
@@ -23,9 +23,5 @@ InputFile policy_input(const std::string& role, const std::filesystem::path& pat
 
 // True for the built-in names; anything else is a policy file path.
 bool is_builtin_policy(const std::string& spec);
-// A policy key of an experiment file: a built-in name as written, a file path made absolute
-// relative to the file's directory.
-std::string read_policy_spec(const YamlReader& y, std::string_view key,
-                             const std::string& fallback);
 
 }  // namespace ecosim
