@@ -16,6 +16,7 @@ add_executable(ecosim_tests
   powertrain/drive_cycle_test.cpp
   powertrain/cycle_validation_test.cpp
   config/yaml_reader_test.cpp
+  config/key_table_test.cpp
   config/vehicle_file_test.cpp
   results/cycle_results_test.cpp
   cli/cycle_command_test.cpp
@@ -34,6 +35,7 @@ add_executable(ecosim_tests
   rl/jaakkola_learner_test.cpp
   policy/fsm_controller_test.cpp
   policy/policy_file_test.cpp
+  training/training_config_test.cpp
   training/trainer_test.cpp
   replay/replay_test.cpp
   golden/golden_results_test.cpp)
