@@ -17,6 +17,7 @@ add_executable(ecosim_tests
   powertrain/cycle_validation_test.cpp
   config/yaml_reader_test.cpp
   config/key_table_test.cpp
+  config/config_keys_docs_test.cpp
   config/vehicle_file_test.cpp
   results/cycle_results_test.cpp
   cli/cycle_command_test.cpp
