@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "config/vehicle_file.hpp"
+#include "util/input_file.hpp"
 
 namespace ecosim {
 
