@@ -28,6 +28,7 @@
 #include "episode/episode_loop.hpp"
 #include "experiment/episode_setup.hpp"
 #include "experiment/experiment_config.hpp"
+#include "plan/command_inputs.hpp"
 #include "sumo/sumo_traffic.hpp"
 
 namespace {

@@ -8,6 +8,7 @@
 #include "cli/progress.hpp"
 #include "jobs/interrupt.hpp"
 #include "jobs/run_job.hpp"
+#include "plan/command_inputs.hpp"
 #include "plan/plan.hpp"
 #include "util/errors.hpp"
 

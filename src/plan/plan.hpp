@@ -63,15 +63,4 @@ struct PlanRequest {
 // scenario files, and fills the run record. Throws InputError naming the file and key at fault.
 Plan make_plan(PlanRequest request);
 
-// The experiment configuration of `ecosim run SCENARIO`: `config_file` if given, else
-// experiment.yaml beside the .sumocfg; its scenario is SCENARIO (absolute), its vehicle the
-// shipped default unless it names one.
-ExperimentConfig load_run_config(const std::filesystem::path& sumocfg,
-                                 const std::filesystem::path& config_file);
-
-// "25" or "21-30" (0..200): the --cars option.
-std::pair<int, int> parse_cars(const std::string& text);
-// "I/N" with 0 <= I < N: the --shard option; empty text is 0/1.
-std::pair<int, int> parse_shard(const std::string& text);
-
 }  // namespace ecosim
