@@ -15,26 +15,20 @@
 namespace ecosim {
 namespace {
 
-constexpr int kRouteLaps = 40;
-
-std::string vehicle_id(int v) {
-  return v == 0 ? std::string("ego") : "car" + std::to_string(v - 1);
+RingRoad discover_ring(const std::filesystem::path& cfg, int lanes) {
+  return check_ring(describe_network<libtraci::Edge, libtraci::Lane>(), lanes, cfg.string());
 }
 
-RingRoad discover_ring(const std::filesystem::path& cfg) {
-  return check_ring(describe_network<libtraci::Edge, libtraci::Lane>(), 3, cfg.string());
-}
-
-void add_vehicle(const StoredPose& p, const RingRoad& road,
-                 const std::vector<std::string>& routes) {
+void add_vehicle(const StoredPose& p, const RingRoad& road, const std::vector<std::string>& routes,
+                 const SumoScenario& scenario) {
   std::size_t edge = 0;
   while (edge < road.edges.size() && road.edges[edge] != p.edge) ++edge;
   if (edge == road.edges.size())
     throw Error("replay: stored edge '" + p.edge + "' is not on the ring");
   const double pos = std::max(0.0, p.ring_pos_m - road.edge_offset_m[edge]);
   const std::string id = vehicle_id(p.vehicle);
-  libtraci::Vehicle::add(id, routes[edge], p.level < 0 ? "ego" : "car", "now",
-                         std::to_string(p.lane), number_text(pos), "0");
+  libtraci::Vehicle::add(id, routes[edge], p.level < 0 ? scenario.ego_type : scenario.car_type,
+                         "now", std::to_string(p.lane), number_text(pos), "0");
   const int* c = p.level < 0 ? kEgoColour : kLevelColour[std::clamp(p.level, 0, 2)];
   libtraci::Vehicle::setColor(id, libsumo::TraCIColor(c[0], c[1], c[2]));
 }
@@ -44,25 +38,11 @@ void add_vehicle(const StoredPose& p, const RingRoad& road,
 ReplayReport replay_episode(const StoredEpisode& e, const ReplayOptions& o) {
   const int first = std::clamp(o.begin_s, 0, e.steps);
   const int last = o.end_s < 0 ? e.steps : std::clamp(o.end_s, first, e.steps);
-  std::vector<std::string> cmd = {o.headless ? "sumo" : "sumo-gui",
-                                  "-c",
-                                  e.sumocfg.string(),
-                                  "--step-length",
-                                  "1",
-                                  "--collision.action",
-                                  "none",
-                                  "--time-to-teleport",
-                                  "-1",
-                                  "--no-step-log",
-                                  "true",
-                                  "--no-warnings",
-                                  "true"};
-  if (!o.headless) {
-    cmd.insert(cmd.end(), {"--start", "true", "--quit-on-end", "true", "--delay",
-                           std::to_string(o.delay_ms), "--window-size", "1280,900"});
-    if (!o.gui_settings.empty())
-      cmd.insert(cmd.end(), {"--gui-settings-file", o.gui_settings.string()});
-  }
+  const std::vector<std::string> cmd = sumo_command_line({.use = SumoUse::kReplay,
+                                                          .sumocfg = e.sumocfg,
+                                                          .gui = !o.headless,
+                                                          .gui_delay_ms = o.delay_ms,
+                                                          .gui_settings = o.gui_settings});
   // The sumo binaries validate their XML against the schemas under SUMO_HOME (libsumo does not).
   setenv("SUMO_HOME", "/usr/share/sumo", 0);
   try {
@@ -72,17 +52,15 @@ ReplayReport replay_episode(const StoredEpisode& e, const ReplayOptions& o) {
   }
   ReplayReport report;
   try {
-    const RingRoad road = discover_ring(e.sumocfg);
+    const RingRoad road = discover_ring(e.sumocfg, o.scenario.lanes);
     std::vector<std::string> routes;
     for (std::size_t k = 0; k < road.edges.size(); ++k) {
-      std::vector<std::string> edges;
-      for (std::size_t j = 0; j < road.edges.size() * kRouteLaps; ++j) {
-        edges.push_back(road.edges[(k + j) % road.edges.size()]);
-      }
-      routes.push_back("replay_from_" + road.edges[k]);
-      libtraci::Route::add(routes.back(), edges);
+      routes.push_back(ring_route_id(road, k));
+      libtraci::Route::add(routes.back(), ring_route_edges(road, k));
     }
-    for (const auto& p : e.poses[static_cast<std::size_t>(first)]) add_vehicle(p, road, routes);
+    for (const auto& p : e.poses[static_cast<std::size_t>(first)]) {
+      add_vehicle(p, road, routes, o.scenario);
+    }
     libtraci::Simulation::step();
     for (const auto& p : e.poses[static_cast<std::size_t>(first)]) {
       libtraci::Vehicle::setSpeedMode(vehicle_id(p.vehicle), 0);

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "replay/stored_episode.hpp"
+#include "traffic/sumo_scenario.hpp"
 
 namespace ecosim {
 
@@ -17,7 +18,8 @@ struct ReplayOptions {
   int every = 10;
   double zoom = 300;                   // sumo-gui zoom in percent, around the ego
   std::filesystem::path gui_settings;  // sumo-gui view settings (the scenario's replay-view.xml)
-  bool verify = false;  // read every vehicle back after each step and compare with the record
+  bool verify = false;      // read every vehicle back after each step and compare with the record
+  SumoScenario scenario{};  // lanes and vehicle types, as the run used them
 };
 
 struct ReplayReport {

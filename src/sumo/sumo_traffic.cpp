@@ -14,44 +14,11 @@ namespace {
 
 bool g_running = false;  // libsumo: one simulation per process
 
-// Laps a route covers: 200 s at 27.22 m/s is 5.4 km; far more than any episode drives.
-constexpr int kRouteLaps = 40;
-
 [[noreturn]] void sumo_failed(const std::string& what, const std::exception& e) {
   throw Error("SUMO: " + what + ": " + e.what());
 }
 
 }  // namespace
-
-std::vector<std::string> sumo_command_line(const std::string& binary, const SumoOptions& o) {
-  return {binary,
-          "-c",
-          o.sumocfg.string(),
-          "--step-length",
-          "1",
-          "--step-method.ballistic",
-          "true",
-          "--collision.action",
-          "warn",
-          "--collision.mingap-factor",
-          "0",
-          "--collision.check-junctions",
-          "true",
-          "--time-to-teleport",
-          "-1",
-          "--lanechange.duration",
-          "0",
-          "--emergencydecel.warning-threshold",
-          "1000",
-          "--no-step-log",
-          "true",
-          "--no-warnings",
-          "true",
-          "--duration-log.disable",
-          "true",
-          "--seed",
-          std::to_string(o.seed % 2147483647u)};
-}
 
 std::string SumoTraffic::version() {
   // The Debian 1.15 build reports its version without a running simulation.
@@ -64,36 +31,33 @@ SumoTraffic::SumoTraffic(const SumoOptions& options) : options_(options) {
     throw InputError(options.sumocfg.string() + ": no such SUMO configuration file");
   }
   try {
-    libsumo::Simulation::start(sumo_command_line("sumo", options));
+    libsumo::Simulation::start(sumo_command_line(
+        {.use = SumoUse::kCosimulation, .sumocfg = options.sumocfg, .seed = options.seed}));
   } catch (const std::exception& e) {
     throw InputError(options.sumocfg.string() + ": SUMO could not load the scenario: " + e.what());
   }
   g_running = true;
   try {
-    road_ = check_ring(describe_network<libsumo::Edge, libsumo::Lane>(), options.lanes,
+    const SumoScenario& scenario = options.scenario;
+    road_ = check_ring(describe_network<libsumo::Edge, libsumo::Lane>(), scenario.lanes,
                        options.sumocfg.string());
     const auto types = libsumo::VehicleType::getIDList();
-    for (const auto& t : {options.car_type, options.ego_type}) {
+    for (const auto& t : {scenario.car_type, scenario.ego_type}) {
       if (std::find(types.begin(), types.end(), t) == types.end()) {
         throw InputError(options.sumocfg.string() + ": expected a vehicle type '" + t +
                          "' in the route files, found none");
       }
     }
-    length_ = libsumo::VehicleType::getLength(options.car_type);
-    const double ego_length = libsumo::VehicleType::getLength(options.ego_type);
+    length_ = libsumo::VehicleType::getLength(scenario.car_type);
+    const double ego_length = libsumo::VehicleType::getLength(scenario.ego_type);
     if (std::abs(ego_length - length_) > 1e-9) {
-      throw InputError(options.sumocfg.string() + ": expected vehicle types '" + options.car_type +
-                       "' and '" + options.ego_type + "' of equal length, found " +
+      throw InputError(options.sumocfg.string() + ": expected vehicle types '" + scenario.car_type +
+                       "' and '" + scenario.ego_type + "' of equal length, found " +
                        number_text(length_) + " m and " + number_text(ego_length) + " m");
     }
-    // Routes that start on each edge and go round the ring.
-    const std::size_t m = road_.edges.size();
-    for (std::size_t e = 0; e < m; ++e) {
-      std::vector<std::string> edges_in_order;
-      for (std::size_t k = 0; k < m * kRouteLaps; ++k)
-        edges_in_order.push_back(road_.edges[(e + k) % m]);
-      routes_.push_back("ecosim_from_" + road_.edges[e]);
-      libsumo::Route::add(routes_.back(), edges_in_order);
+    for (std::size_t e = 0; e < road_.edges.size(); ++e) {
+      routes_.push_back(ring_route_id(road_, e));
+      libsumo::Route::add(routes_.back(), ring_route_edges(road_, e));
     }
   } catch (...) {
     libsumo::Simulation::close();
@@ -116,14 +80,13 @@ void SumoTraffic::reset(const std::vector<Placement>& vehicles) {
     for (const auto& id : libsumo::Simulation::getPendingVehicles()) libsumo::Vehicle::remove(id);
     ids_.clear();
     last_lane_.clear();
-    int car = 0;
     for (const auto& p : vehicles) {
-      ids_.push_back(p.ego ? std::string("ego") : "car" + std::to_string(car++));
+      ids_.push_back(ecosim::vehicle_id(static_cast<int>(ids_.size())));  // not the member
       const auto [edge, pos] = road_.locate(p.s);
       // Inserted at rest (insertion checks would delay a fast car; SUMO probe), then given its
       // speed at once with setPreviousSpeed.
       libsumo::Vehicle::add(ids_.back(), routes_[edge],
-                            p.ego ? options_.ego_type : options_.car_type, "now",
+                            p.ego ? options_.scenario.ego_type : options_.scenario.car_type, "now",
                             std::to_string(p.lane), number_text(pos), "0");
       last_lane_.push_back(p.lane);
     }
@@ -212,10 +175,8 @@ void SumoTraffic::remove(int vehicle) {
 }
 
 int SumoTraffic::index_of(const std::string& id) const {
-  for (std::size_t i = 0; i < ids_.size(); ++i) {
-    if (ids_[i] == id) return static_cast<int>(i);
-  }
-  return -1;
+  const int i = vehicle_index(id);
+  return i < static_cast<int>(ids_.size()) ? i : -1;
 }
 
 std::vector<std::pair<int, int>> SumoTraffic::reported_collisions() {

@@ -6,21 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "traffic/sumo_scenario.hpp"
 #include "traffic/traffic.hpp"
 
 namespace ecosim {
 
 struct SumoOptions {
   std::filesystem::path sumocfg;
-  std::uint64_t seed = 0;  // SUMO's --seed; fully commanded runs do not depend on it
-  std::string car_type = "car";
-  std::string ego_type = "ego";
-  int lanes = 3;
+  std::uint64_t seed = 0;   // SUMO's --seed; fully commanded runs do not depend on it
+  SumoScenario scenario{};  // lanes and vehicle types the scenario must have
 };
-
-// The options ecosim always passes, after the user's .sumocfg (spec section 1, SUMO probe):
-// 1 s ballistic steps, physical-overlap collisions reported but not acted on, no teleports.
-std::vector<std::string> sumo_command_line(const std::string& binary, const SumoOptions& o);
 
 class SumoTraffic final : public Traffic {
  public:

@@ -1,0 +1,72 @@
+#include "traffic/sumo_scenario.hpp"
+
+#include <charconv>
+
+namespace ecosim {
+namespace {
+constexpr std::string_view kEgoId = "ego";
+constexpr std::string_view kCarPrefix = "car";
+}  // namespace
+
+std::string vehicle_id(int index) {
+  return index == 0 ? std::string(kEgoId) : std::string(kCarPrefix) + std::to_string(index - 1);
+}
+
+int vehicle_index(std::string_view id) {
+  if (id == kEgoId) return 0;
+  if (!id.starts_with(kCarPrefix)) return -1;
+  const std::string_view digits = id.substr(kCarPrefix.size());
+  int car = -1;
+  const auto [end, err] = std::from_chars(digits.data(), digits.data() + digits.size(), car);
+  if (err != std::errc() || end != digits.data() + digits.size() || car < 0) return -1;
+  // "car07" or "car+1" are not ids ecosim gives.
+  if (digits != std::to_string(car)) return -1;
+  return car + 1;
+}
+
+std::string ring_route_id(const RingRoad& road, std::size_t edge) {
+  return "ecosim_from_" + road.edges[edge];
+}
+
+std::vector<std::string> ring_route_edges(const RingRoad& road, std::size_t edge) {
+  const std::size_t m = road.edges.size();
+  std::vector<std::string> edges;
+  edges.reserve(m * kRouteLaps);
+  for (std::size_t k = 0; k < m * kRouteLaps; ++k) edges.push_back(road.edges[(edge + k) % m]);
+  return edges;
+}
+
+std::vector<std::string> sumo_command_line(const SumoLaunch& launch) {
+  const bool replay = launch.use == SumoUse::kReplay;
+  // Both uses: 1 s steps, no teleports (SUMO would move a vehicle ecosim placed), quiet output.
+  std::vector<std::string> cmd = {replay && launch.gui ? "sumo-gui" : "sumo",
+                                  "-c",
+                                  launch.sumocfg.string(),
+                                  "--step-length",
+                                  "1",
+                                  "--time-to-teleport",
+                                  "-1",
+                                  "--no-step-log",
+                                  "true",
+                                  "--no-warnings",
+                                  "true"};
+  if (!replay) {
+    cmd.insert(cmd.end(), {"--step-method.ballistic", "true", "--collision.action", "warn",
+                           "--collision.mingap-factor", "0", "--collision.check-junctions", "true",
+                           "--lanechange.duration", "0", "--emergencydecel.warning-threshold",
+                           "1000", "--duration-log.disable", "true", "--seed",
+                           std::to_string(launch.seed % 2147483647u)});
+    return cmd;
+  }
+  cmd.insert(cmd.end(), {"--collision.action", "none"});
+  if (launch.gui) {
+    cmd.insert(cmd.end(), {"--start", "true", "--quit-on-end", "true", "--delay",
+                           std::to_string(launch.gui_delay_ms), "--window-size", "1280,900"});
+    if (!launch.gui_settings.empty()) {
+      cmd.insert(cmd.end(), {"--gui-settings-file", launch.gui_settings.string()});
+    }
+  }
+  return cmd;
+}
+
+}  // namespace ecosim
