@@ -1,19 +1,115 @@
 #include "driving/neighbours.hpp"
 
+#include <algorithm>
 #include <limits>
+#include <span>
 
 namespace ecosim {
+namespace {
+
+constexpr double kNone = std::numeric_limits<double>::infinity();
+
+// The nearest car in each slot: its centre-to-centre distance ahead (>= 0) or behind (> 0), kNone
+// when there is none, and its index.
+struct Slots {
+  std::array<double, kNeighbourCount> best;
+  std::array<int, kNeighbourCount> who{};
+  Slots() { best.fill(kNone); }
+};
+
+std::size_t slot_index(Neighbour k) { return static_cast<std::size_t>(k); }
+
+// Turns the nearest cars into gaps and rates; shared by both scans so that their arithmetic is the
+// same.
+void fill_scan(const Slots& slots, const std::vector<VehicleState>& states, const VehicleState& me,
+               double L, double horizon_m, NeighbourScan& out) {
+  for (int k = 0; k < kNeighbourCount; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    if (slots.best[i] == kNone) continue;
+    const double gap = slots.best[i] - L;
+    if (gap > horizon_m) continue;
+    const VehicleState& o = states[static_cast<std::size_t>(slots.who[i])];
+    const bool is_rear =
+        k == static_cast<int>(Neighbour::RearLeft) || k == static_cast<int>(Neighbour::RearRight);
+    out.n[i] = {true, gap, is_rear ? me.speed - o.speed : o.speed - me.speed};
+  }
+}
+
+// Keeps (d, j) if it is nearer than the slot's car, or as near with a lower index (the reference
+// scan visits vehicles in index order and keeps the first of equal distances).
+void keep_nearest(double& best, int& who, double d, int j) {
+  if (d < best || (d == best && j < who)) {
+    best = d;
+    who = j;
+  }
+}
+
+struct LaneNearest {
+  double ahead = kNone;  // as in scan_neighbours: wrap_ring(o.s - me.s), in [0, C)
+  int front = -1;
+  double behind = kNone;  // C - ahead, for ahead > 0
+  int rear = -1;
+};
+
+// The nearest vehicles ahead and behind `self` in one lane. `lane` holds the lane's active vehicles
+// sorted by ring position. Walking the lane cyclically from the first vehicle at or after me.s,
+// ahead = wrap_ring(o.s - me.s) does not decrease, except that a vehicle a rounding error behind
+// me.s can wrap to exactly 0 at the very end. So the nearest in front is the first entry (with
+// the entries equal to it), or one of those wrapped to 0 at the end; the nearest behind is the
+// last entry with ahead > 0 (with the entries before it that give the same C - ahead).
+LaneNearest nearest_in_lane(std::span<const int> lane, const std::vector<VehicleState>& states,
+                            int self, double me_s, double C) {
+  LaneNearest r;
+  const std::size_t n = lane.size();
+  if (n == 0) return r;
+  const auto first_at_or_after =
+      std::lower_bound(lane.begin(), lane.end(), me_s,
+                       [&](int j, double s) { return states[static_cast<std::size_t>(j)].s < s; });
+  const auto p = static_cast<std::size_t>(first_at_or_after - lane.begin());
+  const auto cyclic = [&](std::size_t k) { return lane[(p + k) % n]; };
+  const auto ahead_of = [&](int j) {
+    return wrap_ring(states[static_cast<std::size_t>(j)].s - me_s, C);
+  };
+  // In front: the run of entries equal to the first, from the start.
+  for (std::size_t k = 0; k < n; ++k) {
+    const int j = cyclic(k);
+    if (j == self) continue;
+    const double d = ahead_of(j);
+    if (r.front >= 0 && d != r.ahead) break;
+    keep_nearest(r.ahead, r.front, d, j);
+  }
+  // ... or an entry that wrapped to 0, from the end.
+  for (std::size_t k = n; k-- > 0;) {
+    const int j = cyclic(k);
+    if (j == self) continue;
+    const double d = ahead_of(j);
+    if (d != 0) break;
+    keep_nearest(r.ahead, r.front, d, j);
+  }
+  // Behind: from the end, past the entries at ahead 0 (which are never behind).
+  for (std::size_t k = n; k-- > 0;) {
+    const int j = cyclic(k);
+    if (j == self) continue;
+    const double d = ahead_of(j);
+    if (d == 0) {
+      if (r.rear >= 0) break;
+      continue;
+    }
+    const double b = C - d;
+    if (r.rear >= 0 && b != r.behind) break;
+    keep_nearest(r.behind, r.rear, b, j);
+  }
+  return r;
+}
+
+}  // namespace
 
 NeighbourScan scan_neighbours(const std::vector<VehicleState>& states,
                               const std::vector<char>& active, int self, const RingRoad& road,
                               double L, double horizon_m) {
   const double C = road.circumference_m;
   const VehicleState& me = states[static_cast<std::size_t>(self)];
-  constexpr double kNone = std::numeric_limits<double>::infinity();
-  // Centre-to-centre distance ahead (>= 0) and behind (> 0) of the nearest car in each slot.
-  std::array<double, kNeighbourCount> best;
-  best.fill(kNone);
-  std::array<int, kNeighbourCount> who{};
+  Slots slots;
   NeighbourScan out;
   for (std::size_t j = 0; j < states.size(); ++j) {
     if (!active[j] || static_cast<int>(j) == self) continue;
@@ -24,10 +120,10 @@ NeighbourScan scan_neighbours(const std::vector<VehicleState>& states,
     const double ahead = wrap_ring(o.s - me.s, C);  // [0, C)
     const double behind = ahead > 0 ? C - ahead : kNone;
     auto consider = [&](Neighbour slot, double d) {
-      const auto k = static_cast<std::size_t>(slot);
-      if (d < best[k]) {
-        best[k] = d;
-        who[k] = static_cast<int>(j);
+      const auto k = slot_index(slot);
+      if (d < slots.best[k]) {
+        slots.best[k] = d;
+        slots.who[k] = static_cast<int>(j);
       }
     };
     if (side == 0) {
@@ -38,17 +134,76 @@ NeighbourScan scan_neighbours(const std::vector<VehicleState>& states,
       consider(side > 0 ? Neighbour::RearLeft : Neighbour::RearRight, behind);
     }
   }
-  for (int k = 0; k < kNeighbourCount; ++k) {
-    const auto i = static_cast<std::size_t>(k);
-    if (best[i] == kNone) continue;
-    const double gap = best[i] - L;
-    if (gap > horizon_m) continue;
-    const VehicleState& o = states[static_cast<std::size_t>(who[i])];
-    const bool is_rear =
-        k == static_cast<int>(Neighbour::RearLeft) || k == static_cast<int>(Neighbour::RearRight);
-    out.n[i] = {true, gap, is_rear ? me.speed - o.speed : o.speed - me.speed};
-  }
+  fill_scan(slots, states, me, L, horizon_m, out);
   return out;
+}
+
+void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vector<char>& active,
+                         const RingRoad& road, double L, double horizon_m,
+                         std::vector<NeighbourScan>& out) {
+  const double C = road.circumference_m;
+  out.assign(states.size(), NeighbourScan{});
+  // Active vehicles sorted by lane, then ring position, then index.
+  std::vector<int> order;
+  order.reserve(states.size());
+  bool on_ring = true;
+  for (std::size_t j = 0; j < states.size(); ++j) {
+    if (!active[j]) continue;
+    order.push_back(static_cast<int>(j));
+    const double s = states[j].s;
+    on_ring = on_ring && s >= 0 && s < C;  // false for NaN too
+  }
+  if (!on_ring) {
+    // The cyclic order of nearest_in_lane holds only for positions in [0, C).
+    for (int i : order)
+      out[static_cast<std::size_t>(i)] = scan_neighbours(states, active, i, road, L, horizon_m);
+    return;
+  }
+  const auto& at = [&](int j) -> const VehicleState& {
+    return states[static_cast<std::size_t>(j)];
+  };
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    if (at(a).lane != at(b).lane) return at(a).lane < at(b).lane;
+    if (at(a).s != at(b).s) return at(a).s < at(b).s;
+    return a < b;
+  });
+  // Each lane's run in `order`; few lanes, so a linear list.
+  struct LaneRun {
+    int lane;
+    std::size_t begin, end;
+  };
+  std::vector<LaneRun> runs;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const int lane = at(order[k]).lane;
+    if (runs.empty() || runs.back().lane != lane) runs.push_back({lane, k, k});
+    runs.back().end = k + 1;
+  }
+  const auto lane_vehicles = [&](int lane) {
+    for (const LaneRun& r : runs) {
+      if (r.lane == lane) return std::span<const int>(order.data() + r.begin, r.end - r.begin);
+    }
+    return std::span<const int>();
+  };
+  for (int i : order) {
+    const VehicleState& me = at(i);
+    Slots slots;
+    NeighbourScan& scan = out[static_cast<std::size_t>(i)];
+    const LaneNearest own = nearest_in_lane(lane_vehicles(me.lane), states, i, me.s, C);
+    slots.best[slot_index(Neighbour::Front)] = own.ahead;
+    slots.who[slot_index(Neighbour::Front)] = own.front;
+    for (const int side : {+1, -1}) {
+      const LaneNearest n = nearest_in_lane(lane_vehicles(me.lane + side), states, i, me.s, C);
+      // Some car of the lane overlaps exactly when the nearest ahead or behind does.
+      if (n.ahead < L || n.behind < L) (side > 0 ? scan.left_overlap : scan.right_overlap) = true;
+      const Neighbour front = side > 0 ? Neighbour::FrontLeft : Neighbour::FrontRight;
+      const Neighbour rear = side > 0 ? Neighbour::RearLeft : Neighbour::RearRight;
+      slots.best[slot_index(front)] = n.ahead;
+      slots.who[slot_index(front)] = n.front;
+      slots.best[slot_index(rear)] = n.behind;
+      slots.who[slot_index(rear)] = n.rear;
+    }
+    fill_scan(slots, states, me, L, horizon_m, scan);
+  }
 }
 
 }  // namespace ecosim

@@ -27,8 +27,17 @@ struct NeighbourScan {
 
 // Neighbours of vehicle `self` among `states`, considering only those with active[j] true.
 // Vehicles farther than horizon_m (bumper to bumper) are not present. O(number of vehicles).
+// Of several vehicles at the same distance, the one with the lowest index is the neighbour.
 NeighbourScan scan_neighbours(const std::vector<VehicleState>& states,
                               const std::vector<char>& active, int self, const RingRoad& road,
                               double vehicle_length_m, double horizon_m);
+
+// The scans of all vehicles at once: out[i] is bit for bit scan_neighbours(states, active, i, ...)
+// for every i with active[i], and an empty NeighbourScan for the others; out is resized to
+// states.size(). Sorts each lane's vehicles by ring position once, so that a vehicle's neighbours
+// are the entries next to it: O(n log n) for all n vehicles against O(n^2) for n scans.
+void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vector<char>& active,
+                         const RingRoad& road, double vehicle_length_m, double horizon_m,
+                         std::vector<NeighbourScan>& out);
 
 }  // namespace ecosim

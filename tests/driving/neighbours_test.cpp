@@ -2,7 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+
 #include "support/ring_states.hpp"
+#include "util/rng.hpp"
 
 namespace ecosim {
 namespace {
@@ -102,6 +109,125 @@ TEST(Neighbours, InactiveVehiclesAndLanesTwoAwayAreIgnored) {
   s.add(110, 2, 22);  // two lanes away: not a neighbour
   const auto n = scan(s, me);
   for (const auto& k : n.n) EXPECT_FALSE(k.present);
+}
+
+// scan_all_neighbours against the reference, bit for bit.
+std::string bits(double x) { return std::to_string(std::bit_cast<std::uint64_t>(x)); }
+
+void expect_same_scan(const NeighbourScan& want, const NeighbourScan& got,
+                      const std::string& where) {
+  for (std::size_t k = 0; k < want.n.size(); ++k) {
+    EXPECT_EQ(want.n[k].present, got.n[k].present) << where << " slot " << k;
+    EXPECT_EQ(bits(want.n[k].gap_m), bits(got.n[k].gap_m)) << where << " slot " << k;
+    EXPECT_EQ(bits(want.n[k].rate_mps), bits(got.n[k].rate_mps)) << where << " slot " << k;
+  }
+  EXPECT_EQ(want.left_overlap, got.left_overlap) << where;
+  EXPECT_EQ(want.right_overlap, got.right_overlap) << where;
+}
+
+void expect_all_scans_match(const test::Snapshot& s, const RingRoad& road, double L, double horizon,
+                            const std::string& where) {
+  std::vector<NeighbourScan> all;
+  scan_all_neighbours(s.states, s.active, road, L, horizon, all);
+  ASSERT_EQ(all.size(), s.states.size()) << where;
+  for (std::size_t i = 0; i < s.states.size(); ++i) {
+    const std::string at = where + ", vehicle " + std::to_string(i);
+    if (!s.active[i]) {
+      expect_same_scan(NeighbourScan{}, all[i], at + " (inactive)");
+      continue;
+    }
+    expect_same_scan(scan_neighbours(s.states, s.active, static_cast<int>(i), road, L, horizon),
+                     all[i], at);
+  }
+}
+
+// A ring position drawn to make the hard cases common: exact ties on a coarse grid, cars one car
+// length or one ulp apart, both ends of [0, C), and positions a rounding error from 0 (o.s - me.s
+// + C rounds to C there, which wrap_ring maps to 0).
+double tricky_position(Rng& rng, double C, const std::vector<VehicleState>& others) {
+  switch (rng.below(8)) {
+    case 0:
+      return static_cast<double>(rng.below(8)) * C / 8;  // coarse grid: ties
+    case 1:
+      if (!others.empty()) return others[rng.below(others.size())].s;  // exactly level
+      return 0.0;
+    case 2: {
+      if (others.empty()) return 0.0;
+      const double s = others[rng.below(others.size())].s;
+      const double t = rng.below(2) ? std::nextafter(s, C) : std::nextafter(s, 0.0);
+      return t < C ? t : s;
+    }
+    case 3: {
+      const double edge[] = {0.0,      std::numeric_limits<double>::denorm_min(),
+                             1e-300,   1e-17,
+                             1e-15,    std::nextafter(C, 0.0),
+                             C - 1e-13};
+      return edge[rng.below(std::size(edge))];
+    }
+    case 4:
+      if (!others.empty()) {  // about one car length from another car, either side
+        const double s = others[rng.below(others.size())].s + (rng.below(2) ? 6.0 : -6.0) +
+                         (static_cast<double>(rng.below(3)) - 1) * 1e-9;
+        return wrap_ring(s, C);
+      }
+      return 0.0;
+    default:
+      return rng.uniform() * C;
+  }
+}
+
+TEST(AllNeighbours, MatchTheReferenceScanOnRandomTraffic) {
+  Rng rng(20261219);
+  const double rings[] = {500.0, 123.456, 1000.0 / 3.0, 7.0};
+  for (int config = 0; config < 3000; ++config) {
+    const double C = rings[rng.below(std::size(rings))];
+    const int lanes = 1 + static_cast<int>(rng.below(4));
+    const RingRoad road = make_test_ring(C, lanes);
+    const double L = rng.below(4) == 0 ? 0.0 : 6.0;
+    const double horizons[] = {100.0, 0.0, 30.0, std::numeric_limits<double>::infinity()};
+    const double horizon = horizons[rng.below(std::size(horizons))];
+    test::Snapshot s;
+    const int n = 1 + static_cast<int>(rng.below(40));
+    for (int k = 0; k < n; ++k) {
+      // Now and then a lane off the road or two lanes away, which must be ignored alike.
+      const int lane = static_cast<int>(rng.below(static_cast<std::uint64_t>(lanes + 2))) - 1;
+      const double speed = static_cast<double>(rng.below(5)) * 2.5 + rng.uniform();
+      s.add(tricky_position(rng, C, s.states), lane, speed);
+      if (rng.below(6) == 0) s.active.back() = 0;
+    }
+    expect_all_scans_match(s, road, L, horizon, "configuration " + std::to_string(config));
+    if (HasFailure()) return;
+  }
+}
+
+TEST(AllNeighbours, MatchTheReferenceOnTiesAndOverlaps) {
+  // Three cars level in one lane, two level beside them, one overlapping behind on the right.
+  test::Snapshot s;
+  for (int k = 0; k < 3; ++k) s.add(100, 1, 20 + k);
+  s.add(100, 2, 22);
+  s.add(100, 2, 23);
+  s.add(96, 0, 21);
+  s.add(498, 1, 22);  // behind across s = 0 from the car at 2
+  s.add(2, 1, 22);
+  expect_all_scans_match(s, test::ring3(), kCar, 100, "ties");
+  const auto all = [&] {
+    std::vector<NeighbourScan> out;
+    scan_all_neighbours(s.states, s.active, test::ring3(), kCar, 100, out);
+    return out;
+  }();
+  // Of the two level cars, the first (lowest index) is the front-left neighbour.
+  EXPECT_DOUBLE_EQ(all[0][Neighbour::FrontLeft].rate_mps, 2.0);
+  EXPECT_TRUE(all[0].left_overlap);
+  EXPECT_TRUE(all[0].right_overlap);
+}
+
+TEST(AllNeighbours, PositionsOffTheRingFallBackToTheReference) {
+  test::Snapshot s;
+  s.add(500, 0, 22);  // s == C: not a wrapped ring coordinate
+  s.add(-3, 0, 22);
+  s.add(10, 1, 22);
+  s.add(std::nan(""), 1, 22);
+  expect_all_scans_match(s, test::ring3(), kCar, 100, "off the ring");
 }
 
 }  // namespace
