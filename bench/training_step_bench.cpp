@@ -87,6 +87,10 @@ class ResetTimer final : public ecosim::Traffic {
     seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   ecosim::VehicleState state(int vehicle) override { return t_.state(vehicle); }
+  void read_states(const std::vector<char>& active,
+                   std::vector<ecosim::VehicleState>& out) override {
+    t_.read_states(active, out);
+  }
   ecosim::VehiclePose pose(int vehicle) override { return t_.pose(vehicle); }
   void command(int vehicle, double speed, int lane) override { t_.command(vehicle, speed, lane); }
   void step() override { t_.step(); }

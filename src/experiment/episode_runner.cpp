@@ -51,13 +51,14 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, Rng& rng, bool record,
   if (fsm != nullptr) fsm->reset();
   std::uint32_t ego_observation = 0;
   std::vector<std::pair<int, int>> sumo_only;  // pairs only SUMO reported, this episode
+  std::vector<NeighbourScan> scans;            // of every vehicle, this step
   for (int t = 1; t <= config_.episode_steps; ++t) {
     // Observe, choose and command, every vehicle from the same snapshot.
+    scan_all_neighbours(now_, active_, road, L, op.horizon_m, scans);
     for (std::size_t i = 0; i < n; ++i) {
       if (!active_[i]) continue;
       const VehicleState& me = now_[i];
-      const NeighbourScan scan =
-          scan_neighbours(now_, active_, static_cast<int>(i), road, L, op.horizon_m);
+      const NeighbourScan& scan = scans[i];
       const ActionMask mask =
           action_mask(me.speed, me.lane, road.lanes, scan.left_overlap, scan.right_overlap, kin);
       int lane = me.lane;
@@ -86,9 +87,7 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, Rng& rng, bool record,
     }
     traffic_.step();
     std::swap(before_, now_);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (active_[i]) now_[i] = traffic_.state(static_cast<int>(i));
-    }
+    traffic_.read_states(active_, now_);
 
     // Collisions by geometry, cross-checked against the simulator's own report.
     const auto found = detect_collisions(before_, now_, active_, road, L);

@@ -80,6 +80,7 @@ void SumoTraffic::reset(const std::vector<Placement>& vehicles) {
     for (const auto& id : libsumo::Simulation::getPendingVehicles()) libsumo::Vehicle::remove(id);
     ids_.clear();
     last_lane_.clear();
+    lane_seen_.assign(vehicles.size(), {});
     for (const auto& p : vehicles) {
       ids_.push_back(ecosim::vehicle_id(static_cast<int>(ids_.size())));  // not the member
       const auto [edge, pos] = road_.locate(p.s);
@@ -129,6 +130,33 @@ VehicleState SumoTraffic::state(int vehicle) {
     return s;
   } catch (const libsumo::TraCIException& e) {
     sumo_failed("reading vehicle '" + id + "'", e);
+  }
+}
+
+void SumoTraffic::read_states(const std::vector<char>& active, std::vector<VehicleState>& out) {
+  if (out.size() < active.size()) out.resize(active.size());
+  for (std::size_t i = 0; i < active.size(); ++i) {
+    if (!active[i]) continue;
+    const std::string& id = ids_[i];
+    try {
+      // Each getter looks the vehicle up by its id; getRoadID and getLaneIndex are only needed
+      // when the vehicle is on another lane than at its last read.
+      LaneSeen& seen = lane_seen_[i];
+      std::string lane_id = libsumo::Vehicle::getLaneID(id);
+      if (lane_id != seen.lane_id || lane_id.empty()) {
+        seen.edge_offset_m = edge_offset(libsumo::Vehicle::getRoadID(id));
+        seen.index = libsumo::Vehicle::getLaneIndex(id);
+        seen.lane_id = std::move(lane_id);
+      }
+      VehicleState& s = out[i];
+      s.s = wrap_ring(seen.edge_offset_m + libsumo::Vehicle::getLanePosition(id),
+                      road_.circumference_m);
+      s.lane = seen.index;
+      s.speed = libsumo::Vehicle::getSpeed(id);
+      last_lane_[i] = s.lane;
+    } catch (const libsumo::TraCIException& e) {
+      sumo_failed("reading vehicle '" + id + "'", e);
+    }
   }
 }
 

@@ -31,6 +31,9 @@ class SumoTraffic final : public Traffic {
   double vehicle_length_m() const override { return length_; }
   void reset(const std::vector<Placement>& vehicles) override;
   VehicleState state(int vehicle) override;
+  // The same values as state(i), with three libsumo getters a vehicle instead of four: the edge
+  // and lane index are properties of the lane, read once per lane a vehicle enters.
+  void read_states(const std::vector<char>& active, std::vector<VehicleState>& out) override;
   VehiclePose pose(int vehicle) override;
   void command(int vehicle, double speed, int lane) override;
   void step() override;
@@ -51,6 +54,13 @@ class SumoTraffic final : public Traffic {
   std::vector<std::string> routes_;  // per edge: a route starting there and going round
   std::vector<std::string> ids_;
   std::vector<int> last_lane_;
+  // Per vehicle: the lane it was last read on, that lane's ring offset and index (read_states).
+  struct LaneSeen {
+    std::string lane_id;
+    double edge_offset_m = 0;
+    int index = 0;
+  };
+  std::vector<LaneSeen> lane_seen_;
 };
 
 }  // namespace ecosim

@@ -39,6 +39,15 @@ class Traffic {
   // Removes every vehicle and starts an episode with these vehicles at these places and speeds.
   virtual void reset(const std::vector<Placement>& vehicles) = 0;
   virtual VehicleState state(int vehicle) = 0;
+  // out[i] = state(i) for every vehicle with active[i]; the other entries of out are left as they
+  // are (out is first resized to active.size() if smaller). One call a step, so that a simulator
+  // can read all vehicles in the cheapest way it has.
+  virtual void read_states(const std::vector<char>& active, std::vector<VehicleState>& out) {
+    if (out.size() < active.size()) out.resize(active.size());
+    for (std::size_t i = 0; i < active.size(); ++i) {
+      if (active[i]) out[i] = state(static_cast<int>(i));
+    }
+  }
   virtual VehiclePose pose(int vehicle) = 0;
   // Speed for the coming step and the lane to be in at its end (the current lane or a neighbour).
   virtual void command(int vehicle, double speed, int lane) = 0;
