@@ -1,4 +1,4 @@
-// Cost of one co-simulation step (target: ecosim / bare libsumo <= 1.25) on the shipped highway3
+// Cost of one co-simulation step (target: ecosim / bare libsumo <= 1.10) on the shipped highway3
 // scenario with eval-vs-level0.yaml (every driver on the level-0 rule), 31 vehicles (the ego and 30
 // cars), in one process and one SUMO. Four arms, each over the same pre-drawn episodes (placements
 // from draw_episode):
@@ -7,11 +7,12 @@
 //   (b) bare libsumo, commanded: the same with setSpeed on every vehicle before every step;
 //   (c) ecosim: EpisodeRunner::run (record_steps = none);
 //   (d) ecosim: EpisodeRunner::run (record_steps = all, rows kept in memory, nothing written).
+// and (e), apart: the ways of reading every vehicle's state after a step (state_reads.hpp).
 // Every arm's time includes the episode reset (SumoTraffic::reset: remove + add 31 vehicles + one
 // insertion step) once per episode; cost per step = arm time / decision steps actually run. Arms
 // alternate, each is repeated, and the median repetition is reported.
 // Run (from the repository top): build/release/bench/cosim_step_bench
-//   options: --episodes N (default 50), --reps N (default 3), --arms abcd (subset, for profiling),
+//   options: --episodes N (default 50), --reps N (default 3), --arms abcde (subset, for profiling),
 //            --scenario FILE.sumocfg (default sumo_scenarios/highway3/scenario.sumocfg)
 #include <libsumo/libsumo.h>
 
@@ -30,6 +31,7 @@
 #include "experiment/episode_setup.hpp"
 #include "experiment/experiment_config.hpp"
 #include "experiment/policy_factory.hpp"
+#include "state_reads.hpp"
 #include "sumo/sumo_traffic.hpp"
 
 namespace {
@@ -39,13 +41,13 @@ using ecosim::bench::Clock;
 
 constexpr int kCars = 30;
 constexpr int kVehicles = kCars + 1;
-constexpr double kTargetRatio = 1.25;
+constexpr double kTargetRatio = 1.10;  // issue 8
 
 struct Options {
   std::filesystem::path scenario = "sumo_scenarios/highway3/scenario.sumocfg";
   int episodes = 50;
   int reps = 3;
-  std::string arms = "abcd";
+  std::string arms = "abcde";
 };
 
 struct Episode {
@@ -249,6 +251,11 @@ int run(const Options& o) {
     std::printf("(b)/(a) commanded / bare             = %.3f\n", med[1] / med[0]);
   if (arm[2] && arm[3])
     std::printf("(d)/(c) record all / record none     = %.3f\n", med[3] / med[2]);
+  if (o.arms.find('e') != std::string::npos) {
+    std::vector<std::vector<ecosim::Placement>> placements;
+    for (const Episode& e : episodes) placements.push_back(e.spec.placements);
+    ecosim::bench::compare_state_reads(traffic, placements, steps, bare_speed, o.reps);
+  }
   return 0;
 }
 
@@ -262,10 +269,10 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--reps", o.reps, "Repetitions of each arm (default 3)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--arms", o.arms, "Arms to run, among a, b, c, d (default abcd)")
+  app.add_option("--arms", o.arms, "Arms to run, among a, b, c, d, e (default abcde)")
       ->check([](const std::string& v) {
-        return v.empty() || v.find_first_not_of("abcd") != std::string::npos
-                   ? std::string("expected letters among a, b, c, d")
+        return v.empty() || v.find_first_not_of("abcde") != std::string::npos
+                   ? std::string("expected letters among a, b, c, d, e")
                    : std::string();
       });
   app.add_option("--scenario", o.scenario, "SUMO configuration (default: the shipped highway3)");
