@@ -49,11 +49,13 @@ void EpisodeLoop::command_all(EpisodeResult& out, Rng& rng) {
   const RingRoad& road = traffic_.road();
   const Kinematics& kin = plan_.config.kinematics;
   const ObservationParams& op = plan_.config.observation;
+  // One sorted pass per lane for every vehicle's neighbours (states do not change while drivers
+  // decide: commands take effect in the step).
+  scan_all_neighbours(now_, active_, road, traffic_.vehicle_length_m(), op.horizon_m, scans_);
   for (std::size_t i = 0; i < now_.size(); ++i) {
     if (!active_[i]) continue;
     const VehicleState& me = now_[i];
-    const NeighbourScan scan = scan_neighbours(now_, active_, static_cast<int>(i), road,
-                                               traffic_.vehicle_length_m(), op.horizon_m);
+    const NeighbourScan& scan = scans_[i];
     const ActionMask mask =
         action_mask(me.speed, me.lane, road.lanes, scan.left_overlap, scan.right_overlap, kin);
     const DriverView view{scan, me, road.lanes, battery_.soc_pct, mask, kin, op};
@@ -146,9 +148,7 @@ EpisodeResult EpisodeLoop::run(const EpisodeSpec& spec, Rng& rng, EpisodeSink& s
     command_all(out, rng);
     traffic_.step();
     std::swap(before_, now_);
-    for (std::size_t i = 0; i < now_.size(); ++i) {
-      if (active_[i]) now_[i] = traffic_.state(static_cast<int>(i));
-    }
+    traffic_.read_states(active_, now_);
     const bool ego_hit = settle_collisions(t, out);
     const RewardComponents& r = ego_energy_and_reward(t, ego_hit, out, record);
     sink.on_ego_decision({command_[0].observed, command_[0].action, r});

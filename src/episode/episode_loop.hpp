@@ -41,6 +41,7 @@ class EpisodeLoop {
   std::vector<char> active_;
   std::vector<DriverCommand> command_;
   std::vector<Driver*> driver_;
+  std::vector<NeighbourScan> scans_;  // of every vehicle, this step
   std::vector<Collision> found_;
   std::vector<std::pair<int, int>> sumo_only_;  // pairs only SUMO reported, this episode
   BevState battery_;

@@ -6,21 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "traffic/sumo_scenario.hpp"
 #include "traffic/traffic.hpp"
 
 namespace ecosim {
 
 struct SumoOptions {
   std::filesystem::path sumocfg;
-  std::uint64_t seed = 0;  // SUMO's --seed; fully commanded runs do not depend on it
-  std::string car_type = "car";
-  std::string ego_type = "ego";
-  int lanes = 3;
+  std::uint64_t seed = 0;   // SUMO's --seed; fully commanded runs do not depend on it
+  SumoScenario scenario{};  // lanes and vehicle types the scenario must have
 };
-
-// The options ecosim always passes, after the user's .sumocfg (spec section 1, SUMO probe):
-// 1 s ballistic steps, physical-overlap collisions reported but not acted on, no teleports.
-std::vector<std::string> sumo_command_line(const std::string& binary, const SumoOptions& o);
 
 class SumoTraffic final : public Traffic {
  public:
@@ -36,6 +31,9 @@ class SumoTraffic final : public Traffic {
   double vehicle_length_m() const override { return length_; }
   void reset(const std::vector<Placement>& vehicles) override;
   VehicleState state(int vehicle) override;
+  // The same values as state(i), with three libsumo getters a vehicle instead of four: the edge
+  // and lane index are properties of the lane, read once per lane a vehicle enters.
+  void read_states(const std::vector<char>& active, std::vector<VehicleState>& out) override;
   VehiclePose pose(int vehicle) override;
   void command(int vehicle, double speed, int lane) override;
   void step() override;
@@ -56,6 +54,13 @@ class SumoTraffic final : public Traffic {
   std::vector<std::string> routes_;  // per edge: a route starting there and going round
   std::vector<std::string> ids_;
   std::vector<int> last_lane_;
+  // Per vehicle: the lane it was last read on, that lane's ring offset and index (read_states).
+  struct LaneSeen {
+    std::string lane_id;
+    double edge_offset_m = 0;
+    int index = 0;
+  };
+  std::vector<LaneSeen> lane_seen_;
 };
 
 }  // namespace ecosim
