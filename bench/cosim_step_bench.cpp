@@ -237,8 +237,18 @@ int run(const Options& o) {
   std::printf("\n");
   if (arm[0] && arm[2]) {
     const double q = med[2] / med[0];
+    // The median of the ratios within each repetition, whose arms ran next to each other: on a
+    // shared machine whose speed drifts between repetitions this is the steadier figure.
+    std::vector<double> paired;
+    for (std::size_t r = 0; r < times[0].size(); ++r) {
+      paired.push_back(times[2][r].us_per_step() / times[0][r].us_per_step());
+    }
+    std::sort(paired.begin(), paired.end());
+    const double p = paired[paired.size() / 2];
     std::printf("(c)/(a) ecosim / bare libsumo        = %.3f   target <= %.2f: %s\n", q,
                 kTargetRatio, q <= kTargetRatio ? "PASS" : "FAIL");
+    std::printf("(c)/(a) median of per-repetition ratios = %.3f   target <= %.2f: %s\n", p,
+                kTargetRatio, p <= kTargetRatio ? "PASS" : "FAIL");
   }
   if (arm[1] && arm[2]) {
     std::printf("(c)/(b) ecosim / commanded libsumo   = %.3f\n", med[2] / med[1]);

@@ -1,6 +1,7 @@
 #include "driving/collisions.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace ecosim {
 
@@ -34,6 +35,15 @@ int shared_lane(const VehicleState& b1, const VehicleState& a1, const VehicleSta
   return -1;
 }
 
+// The lanes a vehicle occupied during the step as bits; all bits for a lane index that does not
+// fit, so that such a pair gets the full check.
+std::uint64_t lane_bits(const VehicleState& before, const VehicleState& after) {
+  const auto bit = [](int lane) {
+    return lane >= 0 && lane < 64 ? std::uint64_t{1} << lane : ~std::uint64_t{0};
+  };
+  return bit(before.lane) | bit(after.lane);
+}
+
 }  // namespace
 
 std::vector<Collision> detect_collisions(const std::vector<VehicleState>& before,
@@ -43,12 +53,16 @@ std::vector<Collision> detect_collisions(const std::vector<VehicleState>& before
   const double C = road.circumference_m;
   std::vector<Collision> out;
   const int n = static_cast<int>(after.size());
+  // A quick test before shared_lane: pairs that never shared a lane are most pairs.
+  std::vector<std::uint64_t> bits(after.size());
+  for (std::size_t i = 0; i < after.size(); ++i) bits[i] = lane_bits(before[i], after[i]);
   for (int i = 0; i < n; ++i) {
     if (!active[static_cast<std::size_t>(i)]) continue;
     const VehicleState& bi = before[static_cast<std::size_t>(i)];
     const VehicleState& ai = after[static_cast<std::size_t>(i)];
     for (int j = i + 1; j < n; ++j) {
       if (!active[static_cast<std::size_t>(j)]) continue;
+      if ((bits[static_cast<std::size_t>(i)] & bits[static_cast<std::size_t>(j)]) == 0) continue;
       const VehicleState& bj = before[static_cast<std::size_t>(j)];
       const VehicleState& aj = after[static_cast<std::size_t>(j)];
       const int lane = shared_lane(bi, ai, bj, aj);

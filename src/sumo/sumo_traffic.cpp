@@ -80,6 +80,7 @@ void SumoTraffic::reset(const std::vector<Placement>& vehicles) {
     for (const auto& id : libsumo::Simulation::getPendingVehicles()) libsumo::Vehicle::remove(id);
     ids_.clear();
     last_lane_.clear();
+    last_speed_.clear();
     lane_seen_.assign(vehicles.size(), {});
     for (const auto& p : vehicles) {
       ids_.push_back(ecosim::vehicle_id(static_cast<int>(ids_.size())));  // not the member
@@ -104,6 +105,7 @@ void SumoTraffic::reset(const std::vector<Placement>& vehicles) {
       libsumo::Vehicle::setLaneChangeMode(id, 0);
       libsumo::Vehicle::setPreviousSpeed(id, vehicles[i].speed);
       libsumo::Vehicle::setSpeed(id, vehicles[i].speed);
+      last_speed_.push_back(vehicles[i].speed);
     }
   } catch (const libsumo::TraCIException& e) {
     sumo_failed("episode reset", e);
@@ -177,7 +179,14 @@ void SumoTraffic::command(int vehicle, double speed, int lane) {
     throw Error("SUMO: lane " + std::to_string(lane) + " does not exist for vehicle '" + id + "'");
   }
   try {
-    libsumo::Vehicle::setSpeed(id, speed);
+    // A speed set with setSpeed holds until it is set again (libsumo puts it on the vehicle's
+    // speed timeline up to the end of time), so sending an unchanged speed again changes nothing
+    // in SUMO; skipping it saves a lookup of the vehicle by its id.
+    double& last = last_speed_[static_cast<std::size_t>(vehicle)];
+    if (speed != last) {
+      libsumo::Vehicle::setSpeed(id, speed);
+      last = speed;
+    }
     if (lane != last_lane_[static_cast<std::size_t>(vehicle)]) {
       libsumo::Vehicle::changeLane(id, lane, 1.0);  // lands within the step (probe)
     }

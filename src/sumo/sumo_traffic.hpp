@@ -54,6 +54,7 @@ class SumoTraffic final : public Traffic {
   std::vector<std::string> routes_;  // per edge: a route starting there and going round
   std::vector<std::string> ids_;
   std::vector<int> last_lane_;
+  std::vector<double> last_speed_;  // the speed last sent with setSpeed
   // Per vehicle: the lane it was last read on, that lane's ring offset and index (read_states).
   struct LaneSeen {
     std::string lane_id;

@@ -4,9 +4,8 @@
 
 namespace ecosim {
 
-double wrap_ring(double s, double c) {
-  // Nearly every call is within one lap of [0, c): avoid fmod there (it is on the per-pair path).
-  if (s >= 0 && s < c) return s;
+double wrap_ring_outside(double s, double c) {
+  // Most of the rest is within one more lap: avoid fmod there.
   if (s < 0 && s >= -c) {
     s += c;
     return s >= c ? 0.0 : s;
@@ -15,12 +14,6 @@ double wrap_ring(double s, double c) {
   double r = std::fmod(s, c);
   if (r < 0) r += c;
   return r >= c ? 0.0 : r;  // fmod of a value just below 0 can round to c
-}
-
-double ring_delta(double a, double b, double c) {
-  double d = wrap_ring(b - a, c);
-  if (d > 0.5 * c) d -= c;
-  return d;
 }
 
 std::pair<std::size_t, double> RingRoad::locate(double s) const {

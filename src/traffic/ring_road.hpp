@@ -18,9 +18,18 @@ struct RingRoad {
   std::pair<std::size_t, double> locate(double s) const;
 };
 
-// s modulo c, in [0, c).
-double wrap_ring(double s, double c);
+// s modulo c, for s outside [0, c).
+double wrap_ring_outside(double s, double c);
+// s modulo c, in [0, c). Inline: it is on the per-pair paths of the neighbour scan and the
+// collision check, and nearly every value is already within [0, c).
+inline double wrap_ring(double s, double c) {
+  return s >= 0 && s < c ? s : wrap_ring_outside(s, c);
+}
 // The shortest signed distance from a to b along the ring, in (-c/2, c/2].
-double ring_delta(double a, double b, double c);
+inline double ring_delta(double a, double b, double c) {
+  double d = wrap_ring(b - a, c);
+  if (d > 0.5 * c) d -= c;
+  return d;
+}
 
 }  // namespace ecosim
