@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 namespace ecosim::bench {
 
@@ -12,6 +13,15 @@ using Clock = std::chrono::steady_clock;
 
 inline double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// --episodes N and --reps N, their defaults the values `episodes` and `reps` hold.
+inline void add_repetition_options(CLI::App& app, int& episodes, int& reps) {
+  app.add_option("--episodes", episodes,
+                 "Episodes per arm and repetition (default " + std::to_string(episodes) + ")")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--reps", reps, "Repetitions of each arm (default " + std::to_string(reps) + ")")
+      ->check(CLI::PositiveNumber);
 }
 
 // Parses the options added to `app` (exits with CLI11's message and code on --help or an error),

@@ -271,10 +271,7 @@ int main(int argc, char** argv) {
   Options o;
   CLI::App app{"Cost of a co-simulation step against bare libsumo (docs/performance.md)",
                "cosim_step_bench"};
-  app.add_option("--episodes", o.episodes, "Episodes per arm and repetition (default 50)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--reps", o.reps, "Repetitions of each arm (default 3)")
-      ->check(CLI::PositiveNumber);
+  ecosim::bench::add_repetition_options(app, o.episodes, o.reps);
   app.add_option("--arms", o.arms, "Arms to run, among a, b, c, d, e (default abcde)")
       ->check([](const std::string& v) {
         return v.empty() || v.find_first_not_of("abcde") != std::string::npos

@@ -268,10 +268,7 @@ int main(int argc, char** argv) {
   Options o;
   CLI::App app{"Training steps/s against co-simulation steps/s (docs/performance.md)",
                "training_step_bench"};
-  app.add_option("--episodes", o.episodes, "Episodes per arm and repetition (default 1000)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--reps", o.reps, "Repetitions of each arm (default 5)")
-      ->check(CLI::PositiveNumber);
+  ecosim::bench::add_repetition_options(app, o.episodes, o.reps);
   app.add_option("--config", o.config,
                  "Training configuration (default policies/level1.train.yaml)");
   return ecosim::bench::run_tool(app, argc, argv, [&] { return run(o); });

@@ -122,7 +122,8 @@ const RewardComponents& EpisodeLoop::ego_energy_and_reward(int t, bool ego_hit, 
   out.steps = t;
   if (record) {
     record_vehicles(out, t);
-    out.ego_steps.push_back({t, static_cast<int>(c.action), c.speed_mps, pt, reward_});
+    out.ego_steps.push_back({t, static_cast<int>(c.action), c.speed_mps, c.observed, c.source,
+                             c.probability, pt, reward_});
   }
   return reward_;
 }

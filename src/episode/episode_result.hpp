@@ -2,6 +2,7 @@
 // What one episode produced: its summary, and when recorded every vehicle at every step and the
 // ego's powertrain and reward at every step; its collisions always.
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "driving/reward.hpp"
 #include "experiment/episode_setup.hpp"
 #include "policy/fsm_controller.hpp"
+#include "policy/policy.hpp"
 #include "powertrain/bev_powertrain.hpp"
 
 namespace ecosim {
@@ -27,7 +29,10 @@ struct VehicleStepRow {
 struct EgoStepRow {
   int step;  // 1..steps
   int action;
-  double speed_mps;  // commanded, reached by SUMO exactly
+  double speed_mps;          // commanded, reached by SUMO exactly
+  std::int64_t observation;  // the one the action was chosen on, -1 if the driver has none
+  PolicySource source;       // a tabular policy's row or its fallback
+  double probability;        // of the action; NaN if not known
   BevStepSignals powertrain;
   RewardComponents reward;
 };

@@ -14,9 +14,15 @@ Observation driver_observation(const DriverView& v, bool av, int count) {
 
 DriverCommand PolicyDriver::decide(const DriverView& v, Rng& rng) {
   const Observation obs = driver_observation(v, av_, policy_->observation_count());
-  const Action a = policy_->act(obs, v.mask, rng);
-  return {commanded_speed(v.self.speed, a, v.kinematics), commanded_lane(v.self.lane, a), a, -1,
-          static_cast<std::int64_t>(obs.index())};
+  const PolicyChoice c = policy_->choose(obs, v.mask, rng);
+  const Action a = c.action;
+  return {commanded_speed(v.self.speed, a, v.kinematics),
+          commanded_lane(v.self.lane, a),
+          a,
+          -1,
+          static_cast<std::int64_t>(obs.index()),
+          c.probability,
+          c.source};
 }
 
 DriverCommand FsmDriver::decide(const DriverView& v, Rng&) {

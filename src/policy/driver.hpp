@@ -3,6 +3,7 @@
 // at its end, and the action it counts as). Tabular and rule policies and the FSM controller are
 // all drivers; the episode loop knows no other kind.
 #include <cstdint>
+#include <limits>
 #include <memory>
 
 #include "driving/actions.hpp"
@@ -30,6 +31,8 @@ struct DriverCommand {
   Action action;               // the action taken, or for the FSM the nearest of the seven
   int mode = -1;               // the FSM's mode (FsmMode), -1 for other drivers
   std::int64_t observed = -1;  // the observation index the action was chosen on, -1 if none
+  double probability = std::numeric_limits<double>::quiet_NaN();  // of the action; NaN: none
+  PolicySource source = PolicySource::None;
 };
 
 class Driver {

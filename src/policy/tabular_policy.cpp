@@ -16,6 +16,17 @@ Action TabularPolicy::act(const Observation& obs, ActionMask mask, Rng& rng) con
   return sample_masked(it->second.data(), mask, rng);
 }
 
+PolicyChoice TabularPolicy::choose(const Observation& obs, ActionMask mask, Rng& rng) const {
+  const auto it = rows_.find(obs.index());
+  if (it == rows_.end()) {
+    PolicyChoice c = fallback_->choose(obs, mask, rng);
+    c.source = PolicySource::Fallback;
+    return c;
+  }
+  const Action a = sample_masked(it->second.data(), mask, rng);
+  return {a, masked_probability(it->second.data(), mask, a), PolicySource::Kept};
+}
+
 void TabularPolicy::set_row(std::uint32_t observation_index, const Row& p) {
   double total = 0;
   for (float x : p) {

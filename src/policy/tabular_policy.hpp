@@ -18,6 +18,7 @@ class TabularPolicy final : public Policy {
   std::string name() const override { return name_; }
   int observation_count() const override { return observations_; }
   Action act(const Observation& obs, ActionMask mask, Rng& rng) const override;
+  PolicyChoice choose(const Observation& obs, ActionMask mask, Rng& rng) const override;
 
   void set_row(std::uint32_t observation_index, const Row& probabilities);
   const Row* row(std::uint32_t observation_index) const;

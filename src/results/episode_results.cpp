@@ -1,5 +1,7 @@
 #include "results/episode_results.hpp"
 
+#include <cmath>
+
 #include "results/insert_statement.hpp"
 #include "results/results_schema.hpp"
 #include "results/run_record.hpp"
@@ -121,7 +123,8 @@ void insert_ego_steps(SqliteDb& db, std::int64_t run_id, const EpisodeResult& e)
       db, "ego_steps",
       with_rewards({"run_id", "episode", "step", "action", "speed_mps", "mg_speed_radps",
                     "wheel_torque_nm", "mg_torque_nm", "friction_brake_torque_nm", "mg_power_w",
-                    "battery_current_a", "battery_power_w", "soc_pct", "energy_j", "distance_m"}));
+                    "battery_current_a", "battery_power_w", "soc_pct", "energy_j", "distance_m",
+                    "observation", "policy_source", "action_probability"}));
   for (const EgoStepRow& r : e.ego_steps) {
     const BevStepSignals& p = r.powertrain;
     es.set("run_id", run_id).set("episode", e.spec.index).set("step", r.step);
@@ -132,6 +135,18 @@ void insert_ego_steps(SqliteDb& db, std::int64_t run_id, const EpisodeResult& e)
     es.set("mg_power_w", p.mg_power_w).set("battery_current_a", p.battery_current_a);
     es.set("battery_power_w", p.battery_power_w).set("soc_pct", p.soc_pct);
     es.set("energy_j", p.energy_j).set("distance_m", p.distance_m);
+    if (r.observation >= 0) {
+      es.set("observation", r.observation);
+    } else {
+      es.set_null("observation");
+    }
+    if (r.source == PolicySource::None) {
+      es.set_null("policy_source");
+    } else {
+      es.set("policy_source", r.source == PolicySource::Kept ? "kept" : "fallback");
+    }
+    es.set("action_probability",
+           std::isnan(r.probability) ? std::optional<double>() : std::optional(r.probability));
     const auto reward = r.reward.values();
     for (std::size_t i = 0; i < reward.size(); ++i) es.set(kRewardColumns[i], reward[i]);
     es.insert();

@@ -147,6 +147,18 @@ CREATE TABLE training_blocks (
 ) WITHOUT ROWID;
 )sql";
 
+// Version 2: learning curves that say what the ego meets (entropy weighted by visits, the share of
+// visits in kept states); per ego step, the observation it chose on, whether its policy had a row
+// there ("kept") or fell back to level-0 ("fallback"), and the probability of the action taken.
+// NULL in rows written before version 2 and where a driver has no such thing (the FSM).
+constexpr const char* kSchemaV2 = R"sql(
+ALTER TABLE training_blocks ADD COLUMN visit_entropy REAL;
+ALTER TABLE training_blocks ADD COLUMN kept_visit_share REAL;
+ALTER TABLE ego_steps ADD COLUMN observation INTEGER;
+ALTER TABLE ego_steps ADD COLUMN policy_source TEXT;
+ALTER TABLE ego_steps ADD COLUMN action_probability REAL;
+)sql";
+
 int user_version(SqliteDb& db) {
   SqliteStatement s(db, "PRAGMA user_version");
   return s.step() ? static_cast<int>(s.column_int(0)) : 0;
@@ -163,6 +175,7 @@ void ensure_results_schema(SqliteDb& db) {
                 "); use a newer ecosim");
   }
   if (v < 1) db.exec(kSchemaV1);
+  if (v < 2) db.exec(kSchemaV2);
   db.exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
   tx.commit();
 }

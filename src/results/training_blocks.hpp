@@ -13,7 +13,9 @@ struct TrainingBlockRow {
   double mean_reward = 0;     // per step, within the block
   double average_reward = 0;  // the learner's Rbar
   double collision_rate = 0, mean_lane_changes = 0, mean_speed_mps = 0;  // per episode
-  double entropy = 0;
+  double entropy = 0;           // of pi(o, .), mean over the observations seen
+  double visit_entropy = 0;     // the same weighted by visits
+  double kept_visit_share = 0;  // visits to observations kept in the policy file (K >= n)
   std::int64_t states_visited = 0;
 };
 

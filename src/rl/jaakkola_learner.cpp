@@ -1,19 +1,72 @@
 #include "rl/jaakkola_learner.hpp"
 
+#include <cmath>
+
 namespace ecosim {
 namespace {
 
-const std::array<float, kActionCount> kUniform = [] {
-  std::array<float, kActionCount> u{};
-  u.fill(1.0f / kActionCount);
-  return u;
-}();
+// n pending policy steps (1.29) towards one greedy action: pi <- (1 - eps)^n pi + (1 - (1 - eps)^n)
+// e_greedy, which is what n single steps give, to round-off.
+void apply_pending(std::array<float, kActionCount>& pi, std::uint64_t n, int greedy, double eps) {
+  if (n == 0 || greedy < 0) return;
+  const double keep = std::pow(1.0 - eps, static_cast<double>(n));
+  for (int a = 0; a < kActionCount; ++a) {
+    auto& p = pi[static_cast<std::size_t>(a)];
+    p = static_cast<float>(keep * p + (a == greedy ? 1.0 - keep : 0.0));
+  }
+}
+
+// One policy step (1.29), in float as pi is stored.
+void step_towards(std::array<float, kActionCount>& pi, int greedy, double epsilon) {
+  if (greedy < 0) return;
+  const auto eps = static_cast<float>(epsilon);
+  for (int a = 0; a < kActionCount; ++a) {
+    float& p = pi[static_cast<std::size_t>(a)];
+    p = (1.0f - eps) * p + (a == greedy ? eps : 0.0f);
+  }
+}
 
 }  // namespace
 
-const std::array<float, kActionCount>& JaakkolaLearner::policy(std::uint32_t o) const {
+int JaakkolaLearner::greedy_action(const Entry& e) const {
+  // argmax of Q - V equals argmax of Q: V(o) does not depend on a.
+  int best = -1;
+  for (int a = 0; a < kActionCount; ++a) {
+    const auto i = static_cast<std::size_t>(a);
+    if (p_.greedy_set == GreedySet::Tried && e.k_a[i] == 0) continue;
+    if (best < 0 || e.q[i] > e.q[static_cast<std::size_t>(best)]) best = a;
+  }
+  return best;
+}
+
+std::array<float, kActionCount> JaakkolaLearner::policy(std::uint32_t o) const {
   const auto it = table_.find(o);
-  return it == table_.end() ? kUniform : it->second.pi;
+  if (p_.policy_step == PolicyStep::Visited) return it == table_.end() ? Entry().pi : it->second.pi;
+  // Every observation is stepped every step, the never-seen ones too (from a fresh entry).
+  const Entry fresh = [this] {
+    Entry e;
+    e.greedy = static_cast<std::int8_t>(greedy_action(e));
+    return e;
+  }();
+  const Entry& e = it == table_.end() ? fresh : it->second;
+  std::array<float, kActionCount> pi = e.pi;
+  apply_pending(pi, t_ - e.t_pi, e.greedy, p_.epsilon);
+  return pi;
+}
+
+double JaakkolaLearner::value(std::uint32_t o) const {
+  const auto it = table_.find(o);
+  if (it == table_.end()) return 0;
+  const Entry& e = it->second;
+  return p_.rbar_correction ? e.v - e.m * (average_reward() - e.rbar_at) : e.v;
+}
+
+double JaakkolaLearner::action_value(std::uint32_t o, Action a) const {
+  const auto it = table_.find(o);
+  if (it == table_.end()) return 0;
+  const Entry& e = it->second;
+  const auto i = static_cast<std::size_t>(a);
+  return p_.rbar_correction ? e.q[i] - e.m_a[i] * (average_reward() - e.rbar_at) : e.q[i];
 }
 
 double JaakkolaLearner::gamma(std::uint64_t t) const {
@@ -31,14 +84,43 @@ void JaakkolaLearner::begin_episode() {
   live_.clear();
 }
 
+void JaakkolaLearner::bring_up_to_date(Entry& e, double rbar) {
+  if (p_.rbar_correction) {
+    const double d = rbar - e.rbar_at;
+    if (d != 0) {
+      e.v -= e.m * d;
+      for (std::size_t a = 0; a < e.q.size(); ++a) e.q[a] -= e.m_a[a] * d;
+    }
+    e.rbar_at = rbar;
+  }
+  if (p_.policy_step == PolicyStep::All) {
+    apply_pending(e.pi, t_ - 1 - e.t_pi, e.greedy, p_.epsilon);  // steps before this one
+    e.t_pi = t_ - 1;
+  }
+}
+
+void JaakkolaLearner::step_policy(Entry& e) {
+  const int g = greedy_action(e);
+  step_towards(e.pi, g, p_.epsilon);
+  e.t_pi = t_;
+  e.greedy = static_cast<std::int8_t>(g);
+}
+
 void JaakkolaLearner::update(std::uint32_t o_t, Action action, double reward) {
   ++t_;
   reward_sum_ += reward;
-  const double delta = reward - average_reward();  // R_t - Rbar, Rbar over R_1 .. R_t
+  const double rbar = average_reward();  // Rbar over R_1 .. R_t
+  const double delta = reward - rbar;
   const double g = gamma(t_);
   const auto a_t = static_cast<std::size_t>(action);
 
-  Entry& visited = table_[o_t];
+  const auto [slot, fresh] = table_.try_emplace(o_t);
+  Entry& visited = slot->second;
+  if (fresh) {
+    // Stepped every step since t = 0 like every observation (PolicyStep::All), from uniform.
+    visited.greedy = static_cast<std::int8_t>(greedy_action(visited));
+    visited.rbar_at = rbar;
+  }
   ++visited.k;
   ++visited.k_a[a_t];
   if (!visited.live) {
@@ -46,18 +128,23 @@ void JaakkolaLearner::update(std::uint32_t o_t, Action action, double reward) {
     live_.push_back(o_t);
   }
 
+  touched_.clear();
   std::size_t keep = 0;
   for (std::size_t i = 0; i < live_.size(); ++i) {
     const std::uint32_t o = live_[i];
     Entry& e = o == o_t ? visited : table_.find(o)->second;
+    bring_up_to_date(e, rbar);
+    if (p_.policy_step == PolicyStep::All) touched_.push_back(&e);
     bool any = false;
     if (o == o_t) {  // chi = 1
       const double w = 1.0 / static_cast<double>(e.k);
       e.beta = (1.0 - w) * g * e.beta + w;     // (1.25)
       e.v = (1.0 - w) * e.v + e.beta * delta;  // (1.26)
-    } else {                                   // chi = 0
+      e.m = (1.0 - w) * e.m + e.beta;
+    } else {  // chi = 0
       e.beta *= g;
       e.v += e.beta * delta;
+      e.m += e.beta;
     }
     // Relative to the visit count: beta is about 1/K right after a visit, so a fixed threshold
     // would drop the trace of every observation visited more than 1/threshold times at once.
@@ -73,9 +160,11 @@ void JaakkolaLearner::update(std::uint32_t o_t, Action action, double reward) {
         const double w = 1.0 / static_cast<double>(e.k_a[a]);
         e.beta_a[a] = (1.0 - w) * g * e.beta_a[a] + w;      // (1.27)
         e.q[a] = (1.0 - w) * e.q[a] + e.beta_a[a] * delta;  // (1.28)
+        e.m_a[a] = (1.0 - w) * e.m_a[a] + e.beta_a[a];
       } else {
         e.beta_a[a] *= g;
         e.q[a] += e.beta_a[a] * delta;
+        e.m_a[a] += e.beta_a[a];
       }
       if (e.beta_a[a] * static_cast<double>(e.k_a[a]) < p_.trace_threshold) {
         e.beta_a[a] = 0;
@@ -91,19 +180,12 @@ void JaakkolaLearner::update(std::uint32_t o_t, Action action, double reward) {
   }
   live_.resize(keep);
 
-  // (1.29)-(1.30) at the visited observation: move pi towards the greedy action.
-  int best = -1;
-  for (int a = 0; a < kActionCount; ++a) {
-    if (visited.k_a[static_cast<std::size_t>(a)] == 0) continue;
-    if (best < 0 ||
-        visited.q[static_cast<std::size_t>(a)] > visited.q[static_cast<std::size_t>(best)])
-      best = a;
-  }
-  // argmax of Q - V equals argmax of Q: V(o) does not depend on a.
-  const auto eps = static_cast<float>(p_.epsilon);
-  for (int a = 0; a < kActionCount; ++a) {
-    float& p = visited.pi[static_cast<std::size_t>(a)];
-    p = (1.0f - eps) * p + (a == best ? eps : 0.0f);
+  // (1.29)-(1.30): move pi towards the greedy action, at the visited observation or at every
+  // observation whose values changed (the others' pending steps are applied when next touched).
+  if (p_.policy_step == PolicyStep::Visited) {
+    step_towards(visited.pi, greedy_action(visited), p_.epsilon);
+  } else {
+    for (Entry* e : touched_) step_policy(*e);
   }
 }
 

@@ -9,7 +9,8 @@
 namespace ecosim {
 namespace {
 constexpr char kMagic[8] = {'E', 'C', 'O', 'S', 'I', 'M', 'C', 'K'};
-constexpr std::uint32_t kVersion = 1;
+// Version 2 adds the Rbar-correction masses and the lazy policy-step state of every entry.
+constexpr std::uint32_t kVersion = 2;
 }  // namespace
 
 void write_checkpoint(const std::filesystem::path& path, const std::string& identity,
@@ -34,6 +35,11 @@ void write_checkpoint(const std::filesystem::path& path, const std::string& iden
     for (double q : e.q) w.put(q);
     for (std::uint64_t k : e.k_a) w.put(k);
     for (float p : e.pi) w.put(p);
+    w.put(e.m);
+    w.put(e.rbar_at);
+    for (double m : e.m_a) w.put(m);
+    w.put(e.t_pi);
+    w.put(e.greedy);
   }
   w.write_with_checksum(path);
 }
@@ -43,7 +49,10 @@ std::optional<std::uint64_t> read_checkpoint(const std::filesystem::path& path,
                                              JaakkolaLearner& learner) {
   if (!std::filesystem::exists(path)) return std::nullopt;
   ByteReader r(path, "checkpoint", kMagic);
-  if (r.get<std::uint32_t>("the version") != kVersion) r.fail("unknown checkpoint version");
+  if (const auto v = r.get<std::uint32_t>("the version"); v != kVersion) {
+    r.fail("checkpoint version " + std::to_string(v) + ", this ecosim reads version " +
+           std::to_string(kVersion) + "; pass --restart to train from scratch");
+  }
   if (r.get_string("the configuration") != identity) {
     r.fail(
         "the checkpoint was made by another training configuration; remove it or pass "
@@ -63,6 +72,11 @@ std::optional<std::uint64_t> read_checkpoint(const std::filesystem::path& path,
     for (double& q : e.q) q = r.get<double>("Q");
     for (std::uint64_t& k : e.k_a) k = r.get<std::uint64_t>("K(o, a)");
     for (float& p : e.pi) p = r.get<float>("pi");
+    e.m = r.get<double>("M");
+    e.rbar_at = r.get<double>("the Rbar of V and Q");
+    for (double& m : e.m_a) m = r.get<double>("M(o, a)");
+    e.t_pi = r.get<std::uint64_t>("the policy step");
+    e.greedy = r.get<std::int8_t>("the greedy action");
     table.emplace(o, e);
   }
   r.expect_end();

@@ -17,20 +17,44 @@
 namespace ecosim {
 namespace {
 
+// Entropy of pi(o, .) in nats, with every pending policy step applied.
+double entropy_at(const JaakkolaLearner& l, std::uint32_t o) {
+  double h = 0;
+  for (float p : l.policy(o)) {
+    if (p > 0) h -= p * std::log(static_cast<double>(p));
+  }
+  return h;
+}
+
+struct PolicyShape {
+  double mean_entropy = 0;      // over the observations seen
+  double visit_entropy = 0;     // weighted by visits: what the ego meets
+  double kept_visit_share = 0;  // of all visits, those to observations kept in the policy file
+};
+
 // Summed in observation order, so that a resumed run writes the same numbers.
-double mean_entropy(const JaakkolaLearner& l) {
-  if (l.table().empty()) return 0;
+PolicyShape policy_shape(const JaakkolaLearner& l, int min_visits) {
+  PolicyShape s;
+  if (l.table().empty()) return s;
   std::vector<std::uint32_t> keys;
   keys.reserve(l.table().size());
   for (const auto& [o, e] : l.table()) keys.push_back(o);
   std::sort(keys.begin(), keys.end());
-  double sum = 0;
+  double sum = 0, weighted = 0, visits = 0, kept = 0;
   for (std::uint32_t o : keys) {
-    for (float p : l.table().at(o).pi) {
-      if (p > 0) sum -= p * std::log(static_cast<double>(p));
-    }
+    const auto k = static_cast<double>(l.table().at(o).k);
+    const double h = entropy_at(l, o);
+    sum += h;
+    weighted += k * h;
+    visits += k;
+    if (k >= min_visits) kept += k;
   }
-  return sum / static_cast<double>(keys.size());
+  s.mean_entropy = sum / static_cast<double>(keys.size());
+  if (visits > 0) {
+    s.visit_entropy = weighted / visits;
+    s.kept_visit_share = kept / visits;
+  }
+  return s;
 }
 
 // After every episode: the learning-curve block, the checkpoint, the progress.
@@ -75,7 +99,10 @@ void TrainingMonitor::write_block(int finished) {
   row.collision_rate = block_.collisions / n;
   row.mean_lane_changes = block_.lane_changes / n;
   row.mean_speed_mps = block_.speed / n;
-  row.entropy = mean_entropy(l);
+  const PolicyShape shape = policy_shape(l, c_.min_visits);
+  row.entropy = shape.mean_entropy;
+  row.visit_entropy = shape.visit_entropy;
+  row.kept_visit_share = shape.kept_visit_share;
   row.states_visited = static_cast<std::int64_t>(l.table().size());
   write_training_block(db_, run_id_, row);
   block_ = {};
@@ -111,7 +138,9 @@ PolicyFileContents policy_contents(const TrainingConfig& c, const Plan& plan,
   h.ecosim_revision = std::string(git_revision());
   h.training_config = plan.run.config_text;
   for (const auto& [o, e] : l.table()) {
-    if (e.k >= static_cast<std::uint64_t>(c.min_visits)) out.states.push_back({o, e.k, e.pi});
+    if (e.k >= static_cast<std::uint64_t>(c.min_visits)) {
+      out.states.push_back({o, e.k, l.policy(o)});
+    }
   }
   std::sort(out.states.begin(), out.states.end(),
             [](const PolicyFileState& a, const PolicyFileState& b) {

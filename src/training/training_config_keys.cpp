@@ -33,6 +33,17 @@ void add_training_keys(Table& t) {
            "steps until 1 - gamma_t has halved");
   t.number("training.learner.trace_threshold", 0, 1, ECOSIM_FIELD(learner.trace_threshold),
            "traces with beta K below this are cut");
+  t.choice<bool>("training.learner.rbar_correction", {{"off", false}, {"on", true}},
+                 ECOSIM_FIELD(learner.rbar_correction),
+                 "correct V and Q for changes of Rbar (Jaakkola et al.), exactly and lazily");
+  t.choice<PolicyStep>("training.learner.policy_step",
+                       {{"visited", PolicyStep::Visited}, {"all", PolicyStep::All}},
+                       ECOSIM_FIELD(learner.policy_step),
+                       "where (1.29) is applied each step: the visited observation or all");
+  t.choice<GreedySet>("training.learner.greedy_set",
+                      {{"tried", GreedySet::Tried}, {"all", GreedySet::All}},
+                      ECOSIM_FIELD(learner.greedy_set),
+                      "the actions (1.30) takes the argmax over: tried in o, or all seven");
 }
 
 void add_training_checks(Table& t) {

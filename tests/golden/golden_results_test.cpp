@@ -26,10 +26,10 @@ namespace {
 
 // Stored hashes (FNV-1a, 64 bits) of the golden outputs.
 constexpr const char* kGoldenEpisodes = "9be631d46af83529";
-constexpr const char* kGoldenSteps = "45b226a9d57270da";
-constexpr const char* kGoldenRuns = "8197863e146bc985";
-constexpr const char* kGoldenTraining = "a203a2373475b9e2";
-constexpr const char* kGoldenPolicy = "1d2bd2a887a02b04";
+constexpr const char* kGoldenSteps = "78216e542a7abe70";
+constexpr const char* kGoldenRuns = "a0a6a4908b45b5ff";
+constexpr const char* kGoldenTraining = "a67f44b6b224228d";
+constexpr const char* kGoldenPolicy = "a9501a89ce23dca3";
 
 std::string fnv1a(const std::string& s) {
   std::uint64_t h = 14695981039346656037ull;
