@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The learner-settings study of docs/training.md: full-length level-1 trainings (policies/
+# level1.train.yaml, 50,000 episodes) under each learner setting and training seed, two at a time,
+# each into its own curves database and log under policies/study/. The objective is the final
+# average reward Rbar (training_blocks.average_reward of the last block), never evaluation results.
+#   tools/learner-study.sh [SETTING...]     (default: every setting below)
+# Settings: name and the training.learner keys it sets (the rest as in level1.train.yaml).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ecosim="${ECOSIM:-build/release/ecosim}"
+declare -A settings=(
+  [S0]="{rbar_correction: off, policy_step: visited, greedy_set: tried}"
+  [S1]="{rbar_correction: on, policy_step: visited, greedy_set: tried}"
+  [S2]="{rbar_correction: on, policy_step: all, greedy_set: tried}"
+  [S3]="{rbar_correction: on, policy_step: all, greedy_set: all}"
+)
+seeds=(101 202 303)
+names=("$@")
+((${#names[@]})) || names=(S1 S3 S2 S0)
+out=policies/study
+mkdir -p "$out"
+jobs_file=$(mktemp)
+for s in "${names[@]}"; do
+  [[ -n "${settings[$s]:-}" ]] || { echo "learner-study: unknown setting $s" >&2; exit 2; }
+  for seed in "${seeds[@]}"; do
+    cfg="$out/level1-$s-seed$seed.train.yaml"
+    # The shipped configuration with the seed, the learner setting and the outputs replaced.
+    sed -e "s|^scenario: \.\./|scenario: ../../|" \
+        -e "s|^  vehicle: \.\./|  vehicle: ../../|" \
+        -e "s|^seed: .*|seed: $seed|" \
+        -e "s|^  out: .*|  out: level1-$s-seed$seed.db|" \
+        -e "s|^  policy: .*|  policy: level1-$s-seed$seed.policy\n  learner: ${settings[$s]}|" \
+        policies/level1.train.yaml > "$cfg"
+    echo "$cfg" >> "$jobs_file"
+  done
+done
+# Two trainings at a time (2 cores); each logs to its .log beside its configuration.
+xargs -P 2 -I{} sh -c "'$ecosim' train {} > \"\$(dirname {})/\$(basename {} .train.yaml).log\" 2>&1" < "$jobs_file"
+rm -f "$jobs_file"
+for db in "$out"/level1-*.db; do
+  printf '%s ' "$(basename "$db" .db)"
+  sqlite3 "$db" "SELECT episodes_end, average_reward FROM training_blocks ORDER BY block DESC LIMIT 1"
+done
