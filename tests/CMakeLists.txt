@@ -34,6 +34,7 @@ add_executable(ecosim_tests
   sumo/sumo_traffic_test.cpp
   cli/run_command_test.cpp
   rl/jaakkola_learner_test.cpp
+  rl/jaakkola_dense_test.cpp
   policy/fsm_controller_test.cpp
   policy/policy_file_test.cpp
   training/training_config_test.cpp
