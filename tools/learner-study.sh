@@ -4,15 +4,17 @@
 # each into its own curves database and log under policies/study/. The objective is the final
 # average reward Rbar (training_blocks.average_reward of the last block), never evaluation results.
 #   tools/learner-study.sh [SETTING...]     (default: every setting below)
-# Settings: name and the training.learner keys it sets (the rest as in level1.train.yaml).
+# Settings: name and the training.learner keys it sets (the rest as in level1.train.yaml). Only
+# exact combinations: the policy step at every observation is exact only without the Rbar
+# correction (tests/rl/jaakkola_dense_test.cpp), so it is not combined with it here.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ecosim="${ECOSIM:-build/release/ecosim}"
 declare -A settings=(
   [S0]="{rbar_correction: off, policy_step: visited, greedy_set: tried}"
   [S1]="{rbar_correction: on, policy_step: visited, greedy_set: tried}"
-  [S2]="{rbar_correction: on, policy_step: all, greedy_set: tried}"
-  [S3]="{rbar_correction: on, policy_step: all, greedy_set: all}"
+  [S2]="{rbar_correction: off, policy_step: all, greedy_set: tried}"
+  [S3]="{rbar_correction: on, policy_step: visited, greedy_set: all}"
 )
 seeds=(101 202 303)
 names=("$@")
