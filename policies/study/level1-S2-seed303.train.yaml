@@ -25,4 +25,4 @@ training:
   block_episodes: 500
   checkpoint_episodes: 1000
   policy: level1-S2-seed303.policy
-  learner: {rbar_correction: on, policy_step: all, greedy_set: tried}
+  learner: {rbar_correction: off, policy_step: all, greedy_set: tried}
