@@ -30,11 +30,14 @@ def load(db):
         if m:
             runs[m.group(1)] = (run_id, cmd, started, finished)
     curves = {}
+    # Databases of results schema 1 have no visit-weighted entropy nor kept share: NULL there.
+    cols = {r[1] for r in con.execute("PRAGMA table_info(training_blocks)")}
+    extra = ("visit_entropy, kept_visit_share" if "visit_entropy" in cols else "NULL, NULL")
     for name, (run_id, cmd, started, finished) in runs.items():
         rows = con.execute(
             "SELECT episodes_end, steps_total, mean_reward, average_reward, collision_rate, "
-            "mean_lane_changes, mean_speed_mps, entropy, states_visited FROM training_blocks "
-            "WHERE run_id = ? ORDER BY block", (run_id,)).fetchall()
+            "mean_lane_changes, mean_speed_mps, entropy, states_visited, " + extra +
+            " FROM training_blocks WHERE run_id = ? ORDER BY block", (run_id,)).fetchall()
         curves[name] = dict(rows=rows, cmd=cmd, started=started, finished=finished)
     return curves
 
@@ -42,12 +45,20 @@ def load(db):
 def plot(curves, png, db):
     fig, axes = plt.subplots(2, 2, figsize=(11, 7), constrained_layout=True)
     panels = [(3, "average reward Rbar (Fig. 1.3)"), (2, "mean reward per step, per block"),
-              (4, "ego collision rate per block"), (7, "mean policy entropy (nats)")]
+              (4, "ego collision rate per block"),
+              (9, "policy entropy (nats): weighted by visits; dashed: mean over observations")]
     for ax, (col, title) in zip(axes.flat, panels):
         for name in ORDER:
             if name in curves:
                 rows = curves[name]["rows"]
-                ax.plot([r[0] for r in rows], [r[col] for r in rows], label=LABEL[name])
+                ys = [r[col] for r in rows]
+                if col == 9:  # the mean over observations misleads alone (rare ones count as much)
+                    line = ax.plot([r[0] for r in rows], [r[7] for r in rows], "--", alpha=0.6)
+                    if all(y is None for y in ys):
+                        continue
+                    ax.plot([r[0] for r in rows], ys, label=LABEL[name], color=line[0].get_color())
+                else:
+                    ax.plot([r[0] for r in rows], ys, label=LABEL[name])
         ax.set_title(title)
         ax.set_xlabel("training episodes")
         ax.grid(True, alpha=0.3)
@@ -67,14 +78,16 @@ def table(curves, md, db, png):
         c = curves[name]
         rows = c["rows"]
         out += [f"## {LABEL[name]}", "", f"Command: `{c['cmd']}` (started {c['started']}, finished {c['finished']})", "",
-                "| episodes | learner steps | Rbar | mean reward / step (block) | collision rate (block) | lane changes / ep | speed m/s | entropy | observations seen |",
-                "|---|---|---|---|---|---|---|---|---|"]
+                "| episodes | learner steps | Rbar | mean reward / step (block) | collision rate (block) | lane changes / ep | speed m/s | entropy (mean over observations) | entropy (by visits) | visits in kept states | observations seen |",
+                "|---|---|---|---|---|---|---|---|---|---|---|"]
         step = max(1, len(rows) // 10)
         picked = rows[step - 1::step]
         if rows and picked[-1] != rows[-1]:
             picked.append(rows[-1])
         for r in picked:
-            out.append(f"| {r[0]} | {r[1]} | {r[3]:.3f} | {r[2]:.3f} | {100 * r[4]:.1f} % | {r[5]:.2f} | {r[6]:.2f} | {r[7]:.3f} | {r[8]} |")
+            ve = "-" if r[9] is None else f"{r[9]:.3f}"
+            kept = "-" if r[10] is None else f"{100 * r[10]:.1f} %"
+            out.append(f"| {r[0]} | {r[1]} | {r[3]:.3f} | {r[2]:.3f} | {100 * r[4]:.1f} % | {r[5]:.2f} | {r[6]:.2f} | {r[7]:.3f} | {ve} | {kept} | {r[8]} |")
         out.append("")
     with open(md, "w") as f:
         f.write("\n".join(out))
