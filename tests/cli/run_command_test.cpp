@@ -116,6 +116,39 @@ TEST(RunCommand, SummaryShowsMpgeOverCollisionFreeEpisodes) {
   EXPECT_THAT(r.out, ::testing::ContainsRegex(std::string(" m/s +") + clean + "\n"));
 }
 
+TEST(RunCommand, EgoStepsRecordTheObservationItsSourceAndTheActionsProbability) {
+  test::TempDir dir;
+  const auto db = dir.path() / "r.db";
+  // The shipped level-1 policy as the ego: it has rows for some observations, level-0 elsewhere.
+  const auto policy = test::shipped_scenario().parent_path().parent_path().parent_path() /
+                      "policies" / "level1.policy";
+  auto args = run_args(db, 4);
+  args.insert(args.end() - 1, {"--ego-policy", policy.string()});
+  ASSERT_EQ(test::run_ecosim(args).code, 0);
+  const auto steps = count_rows(db, "SELECT count(*) FROM ego_steps");
+  ASSERT_GT(steps, 0);
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM ego_steps WHERE observation BETWEEN 0 AND 177146 AND "
+                       "policy_source IN ('kept', 'fallback') AND action_probability > 0 AND "
+                       "action_probability <= 1"),
+            steps);
+  EXPECT_GT(count_rows(db, "SELECT count(*) FROM ego_steps WHERE policy_source = 'kept'"), 0);
+  // Level-0 (the fallback) is deterministic.
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM ego_steps WHERE policy_source = 'fallback' AND "
+                       "action_probability <> 1"),
+            0);
+  // The FSM has no observation, source or probability.
+  args = run_args(db, 1);
+  args.insert(args.end() - 1, {"--ego-policy", "fsm"});
+  ASSERT_EQ(test::run_ecosim(args).code, 0);
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM ego_steps s JOIN episodes e USING (run_id, episode) "
+                       "WHERE e.policy = 'fsm' AND (s.observation IS NOT NULL OR s.policy_source "
+                       "IS NOT NULL OR s.action_probability IS NOT NULL)"),
+            0);
+}
+
 TEST(RunCommand, RerunAddsNothingAndMoreEpisodesContinueTheRun) {
   test::TempDir dir;
   const auto db = dir.path() / "r.db";
