@@ -61,6 +61,27 @@ def decode(index, count):
     return ", ".join(words)
 
 
+def braking_cannot_avoid(con, run, ep, step, other, circumference=500.0, length=6.0,
+                         hard=5.0, floor=17.22):
+    """For a rear-end: True if even hard braking from the ego's speed at the step's start (down to
+    the speed floor, as the kinematics allow) covers more than the gap plus what the car ahead
+    actually drove in that step: no speed command could have avoided it then."""
+    rows = {(v, st): (s, sp, lane) for v, st, s, sp, lane in con.execute(
+        "SELECT vehicle, step, ring_pos_m, speed_mps, lane FROM vehicle_steps WHERE run_id = ? "
+        "AND episode = ? AND step IN (?, ?) AND vehicle IN (0, ?)", (run, ep, step - 1, step, other))}
+    try:
+        e0, o0, o1 = rows[(0, step - 1)], rows[(other, step - 1)], rows[(other, step)]
+    except KeyError:
+        return None
+    ahead = (o0[0] - e0[0]) % circumference
+    if ahead > circumference / 2:  # the other car was behind: not the ego's rear-end
+        return None
+    gap = ahead - length
+    other_travel = (o1[0] - o0[0]) % circumference
+    ego_min_travel = (e0[1] + max(e0[1] - hard, floor)) / 2
+    return gap + other_travel - ego_min_travel < 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("db")
@@ -105,6 +126,7 @@ def main():
     probs = collections.defaultdict(list)
     greedy_taken = collections.Counter()
     by_action = collections.Counter()
+    unavoidable = collections.Counter()  # rear-ends by action: braking could not have avoided
     print(f"\n{'episode':>7} {'kind':<12} {'step':>4} {'action':<16} {'source':<8} {'p(action)':>9} "
           f"{'most probable there':<20} other car   observation")
     listed = 0
@@ -117,6 +139,9 @@ def main():
         greedy = ACTIONS[max(range(7), key=lambda k: row[1][k])] if row else "level-0 rule"
         summary[(kind, source)] += 1
         by_action[(kind, ACTIONS[action])] += 1
+        if kind == "rear_end" and other is not None:
+            if braking_cannot_avoid(con, run, ep, step, other):
+                unavoidable[ACTIONS[action]] += 1
         if prob is not None:
             probs[source].append(prob)
         if row and ACTIONS[action] == greedy:
@@ -134,6 +159,11 @@ def main():
     print("\nby kind and fatal action:")
     for (kind, act), k in sorted(by_action.items(), key=lambda x: -x[1]):
         print(f"  {kind:<12} {act:<16} {k:>5}")
+    rear = sum(k for (kind, _), k in by_action.items() if kind == "rear_end")
+    print(f"\nrear-ends no speed command could have avoided at their step (hard braking to the "
+          f"17.22 m/s floor still covers more than the gap plus the car ahead's travel): "
+          f"{sum(unavoidable.values())} of {rear}; by the action taken: "
+          + ", ".join(f"{a} {k}" for a, k in unavoidable.most_common()))
     for source, ps in sorted(probs.items()):
         ps = sorted(ps)
         print(f"\n{source}: {len(ps)} fatal actions; probability of the action taken: median "
