@@ -1,3 +1,5 @@
+# The command line: one file per command (options, printing, exit codes), shared options, progress.
+# Each command parses its options and calls the plan, jobs, training or results layers.
 add_library(ecosim_cli STATIC cli_app.cpp command_options.cpp cycle_command.cpp run_command.cpp train_command.cpp
                               episodes_command.cpp replay_command.cpp
                               progress.cpp)
