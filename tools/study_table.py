@@ -1,0 +1,62 @@
+#!/usr/bin/python3
+"""The table of the learner-settings study (tools/learner-study.sh): for each setting and seed,
+the final average reward Rbar (the objective), and, for information only, the last block's
+collision rate, the visit-weighted entropy and the share of visits in kept states; then per
+setting the mean and standard deviation of the final Rbar over the seeds that finished.
+The shipped level-1 training (policies/training-curves.db) is setting S0, seed 101.
+
+  tools/study_table.py [STUDY_DIR]    (default policies/study)
+"""
+import glob
+import os
+import re
+import sqlite3
+import statistics
+import sys
+
+SETTINGS = {
+    "S0": "off / visited / tried (shipped)",
+    "S1": "on / visited / tried",
+    "S2": "off / all / tried",
+    "S3": "on / visited / all",
+}
+
+
+def last_block(db, where="1"):
+    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    cols = {r[1] for r in con.execute("PRAGMA table_info(training_blocks)")}
+    extra = "visit_entropy, kept_visit_share" if "visit_entropy" in cols else "NULL, NULL"
+    return con.execute(f"SELECT episodes_end, average_reward, collision_rate, {extra} FROM "
+                       f"training_blocks WHERE {where} ORDER BY run_id, block DESC LIMIT 1").fetchone()
+
+
+def main():
+    d = sys.argv[1] if len(sys.argv) > 1 else "policies/study"
+    rows = []
+    shipped = last_block("policies/training-curves.db", "run_id = (SELECT run_id FROM runs WHERE "
+                         "command_line LIKE '%level1.train.yaml%' ORDER BY run_id LIMIT 1)")
+    if shipped:
+        rows.append(("S0", 101, shipped, "policies/training-curves.db"))
+    for db in sorted(glob.glob(os.path.join(d, "level1-S*-seed*.db"))):
+        m = re.search(r"level1-(S\d)-seed(\d+)\.db$", db)
+        r = last_block(db)
+        if m and r:
+            rows.append((m.group(1), int(m.group(2)), r, db))
+    print("| setting (correction / policy step / greedy set) | seed | episodes | final Rbar | "
+          "collision rate, last block | entropy by visits | visits in kept states |")
+    print("|---|---|---|---|---|---|---|")
+    for s, seed, (ep, rbar, coll, ve, kept), db in sorted(rows, key=lambda x: (x[0], x[1])):
+        ve_t = "-" if ve is None else f"{ve:.3f}"
+        kept_t = "-" if kept is None else f"{100 * kept:.1f} %"
+        print(f"| {s}: {SETTINGS[s]} | {seed} | {ep} | {rbar:.2f} | {100 * coll:.1f} % | {ve_t} | {kept_t} |")
+    print("\n| setting | seeds finished (50,000 episodes) | mean final Rbar | sd |")
+    print("|---|---|---|---|")
+    for s in SETTINGS:
+        vals = [r[1] for x, _, r, _ in rows if x == s and r[0] == 50000]
+        if vals:
+            sd = statistics.stdev(vals) if len(vals) > 1 else float("nan")
+            print(f"| {s} | {len(vals)} | {statistics.mean(vals):.2f} | {sd:.2f} |")
+
+
+if __name__ == "__main__":
+    main()
