@@ -4,8 +4,8 @@
 // episodes are drawn once with draw_episode (Rng::for_stream(seed, k), k = 0 .. N-1, as training
 // draws them) and every arm runs the same N episodes through EpisodeLoop::run (record_steps
 // none):
-//   (a) co-simulation: the ego is a UniformRandomPolicy (stochastic, as early in training), no
-//       listener;
+//   (a) co-simulation: the ego a PolicyDriver of a UniformRandomPolicy (stochastic, as early in
+//       training), no learning;
 //   (b) lookup: the ego is a LearningEgo whose learner is not updated (the warm-up learner,
 //       below; the ego is not among the sinks): the policy lookup in the table, no learning;
 //   (c) training: the ego is a LearningEgo that is also the first sink, so it updates at every
