@@ -1,6 +1,7 @@
 #include "policy/driver.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace ecosim {
 
@@ -14,7 +15,11 @@ Observation driver_observation(const DriverView& v, bool av, int count) {
 
 DriverCommand PolicyDriver::decide(const DriverView& v, Rng& rng) {
   const Observation obs = driver_observation(v, av_, policy_->observation_count());
-  const PolicyChoice c = policy_->choose(obs, v.mask, rng);
+  // Only the ego's choices are recorded: traffic cars skip the probability (the per-step loop
+  // runs this for every car), drawing exactly what choose() would.
+  const PolicyChoice c =
+      av_ ? policy_->choose(obs, v.mask, rng)
+          : PolicyChoice{policy_->act(obs, v.mask, rng), std::numeric_limits<double>::quiet_NaN()};
   const Action a = c.action;
   return {commanded_speed(v.self.speed, a, v.kinematics),
           commanded_lane(v.self.lane, a),

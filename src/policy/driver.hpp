@@ -31,7 +31,8 @@ struct DriverCommand {
   Action action;               // the action taken, or for the FSM the nearest of the seven
   int mode = -1;               // the FSM's mode (FsmMode), -1 for other drivers
   std::int64_t observed = -1;  // the observation index the action was chosen on, -1 if none
-  double probability = std::numeric_limits<double>::quiet_NaN();  // of the action; NaN: none
+  // Of the action; NaN: none (the FSM, and level-k traffic, whose choices are not recorded).
+  double probability = std::numeric_limits<double>::quiet_NaN();
   PolicySource source = PolicySource::None;
 };
 

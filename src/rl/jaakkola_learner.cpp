@@ -5,6 +5,8 @@
 namespace ecosim {
 namespace {
 
+const std::array<float, kActionCount> kUniform = JaakkolaLearner::Entry().pi;
+
 // n pending policy steps (1.29) towards one greedy action: pi <- (1 - eps)^n pi + (1 - (1 - eps)^n)
 // e_greedy, which is what n single steps give, to round-off.
 void apply_pending(std::array<float, kActionCount>& pi, std::uint64_t n, int greedy, double eps) {
@@ -41,7 +43,7 @@ int JaakkolaLearner::greedy_action(const Entry& e) const {
 
 std::array<float, kActionCount> JaakkolaLearner::policy(std::uint32_t o) const {
   const auto it = table_.find(o);
-  if (p_.policy_step == PolicyStep::Visited) return it == table_.end() ? Entry().pi : it->second.pi;
+  if (p_.policy_step == PolicyStep::Visited) return it == table_.end() ? kUniform : it->second.pi;
   // Every observation is stepped every step, the never-seen ones too (from a fresh entry).
   const Entry fresh = [this] {
     Entry e;
