@@ -4,7 +4,7 @@
 # each into its own curves database and log under policies/study/. The objective is the final
 # average reward Rbar (training_blocks.average_reward of the last block), never evaluation results.
 #   tools/learner-study.sh [SETTING...]     (default: every setting below)
-# Settings: name and the training.learner keys it sets (the rest as in level1.train.yaml). Only
+# Settings: name and the training.learner keys it sets (E0/E1: S0/S1 with eps = 0.2) (the rest as in level1.train.yaml). Only
 # exact combinations: the policy step at every observation is exact only without the Rbar
 # correction (tests/rl/jaakkola_dense_test.cpp), so it is not combined with it here.
 set -euo pipefail
@@ -15,6 +15,8 @@ declare -A settings=(
   [S1]="{rbar_correction: on, policy_step: visited, greedy_set: tried}"
   [S2]="{rbar_correction: off, policy_step: all, greedy_set: tried}"
   [S3]="{rbar_correction: on, policy_step: visited, greedy_set: all}"
+  [E0]="{rbar_correction: off, policy_step: visited, greedy_set: tried, epsilon: 0.2}"
+  [E1]="{rbar_correction: on, policy_step: visited, greedy_set: tried, epsilon: 0.2}"
 )
 seeds=(101 202 303)
 names=("$@")
@@ -36,6 +38,8 @@ for s in "${names[@]}"; do
     echo "$cfg" >> "$jobs_file"
   done
 done
+# CONFIGS_ONLY=1 writes the configurations and stops (for tools/train-queue.sh).
+[[ "${CONFIGS_ONLY:-0}" == 1 ]] && { cat "$jobs_file"; rm -f "$jobs_file"; exit 0; }
 # Two trainings at a time (2 cores); each logs to its .log beside its configuration.
 xargs -P 2 -I{} sh -c "'$ecosim' train {} > \"\$(dirname {})/\$(basename {} .train.yaml).log\" 2>&1" < "$jobs_file"
 rm -f "$jobs_file"
