@@ -3,7 +3,8 @@
 the final average reward Rbar (the objective), and, for information only, the last block's
 collision rate, the visit-weighted entropy and the share of visits in kept states; then per
 setting the mean and standard deviation of the final Rbar over the seeds that finished.
-The shipped level-1 training (policies/training-curves.db) is setting S0, seed 101.
+The shipped level-1 training (policies/training-curves.db) is setting S0, seed 101; the level-1
+training of policies/eps-0.2 (policies/eps-0.2/training-curves.db) is setting E0, seed 101.
 
   tools/study_table.py [STUDY_DIR]    (default policies/study)
 """
@@ -19,6 +20,8 @@ SETTINGS = {
     "S1": "on / visited / tried",
     "S2": "off / all / tried",
     "S3": "on / visited / all",
+    "E0": "off / visited / tried, eps 0.2",
+    "E1": "on / visited / tried, eps 0.2",
 }
 
 
@@ -37,15 +40,22 @@ def main():
                          "command_line LIKE '%level1.train.yaml%' ORDER BY run_id LIMIT 1)")
     if shipped:
         rows.append(("S0", 101, shipped, "policies/training-curves.db"))
-    for db in sorted(glob.glob(os.path.join(d, "level1-S*-seed*.db"))):
-        m = re.search(r"level1-(S\d)-seed(\d+)\.db$", db)
+    eps02 = "policies/eps-0.2/training-curves.db"
+    if os.path.exists(eps02):
+        r = last_block(eps02, "run_id = (SELECT run_id FROM runs WHERE command_line LIKE "
+                       "'%level1.train.yaml%' ORDER BY run_id LIMIT 1)")
+        if r:
+            rows.append(("E0", 101, r, eps02))
+    for db in sorted(glob.glob(os.path.join(d, "level1-[SE]*-seed*.db"))):
+        m = re.search(r"level1-([SE]\d)-seed(\d+)\.db$", db)
         r = last_block(db)
         if m and r:
             rows.append((m.group(1), int(m.group(2)), r, db))
     print("| setting (correction / policy step / greedy set) | seed | episodes | final Rbar | "
           "collision rate, last block | entropy by visits | visits in kept states |")
     print("|---|---|---|---|---|---|---|")
-    for s, seed, (ep, rbar, coll, ve, kept), db in sorted(rows, key=lambda x: (x[0], x[1])):
+    order = list(SETTINGS)
+    for s, seed, (ep, rbar, coll, ve, kept), db in sorted(rows, key=lambda x: (order.index(x[0]), x[1])):
         ve_t = "-" if ve is None else f"{ve:.3f}"
         kept_t = "-" if kept is None else f"{100 * kept:.1f} %"
         print(f"| {s}: {SETTINGS[s]} | {seed} | {ep} | {rbar:.2f} | {100 * coll:.1f} % | {ve_t} | {kept_t} |")
