@@ -4,7 +4,8 @@
 # each into its own curves database and log under policies/study/. The objective is the final
 # average reward Rbar (training_blocks.average_reward of the last block), never evaluation results.
 #   tools/learner-study.sh [SETTING...]     (default: every setting below)
-# Settings: name and the training.learner keys it sets (E0/E1: S0/S1 with eps = 0.2) (the rest as in level1.train.yaml). Only
+# Settings: name and the training.learner keys it sets (E0/E1: S0/S1 with eps = 0.2;
+# G0/G1: E0/E1 with gamma_tau_steps = 1e5) (the rest as in level1.train.yaml). Only
 # exact combinations: the policy step at every observation is exact only without the Rbar
 # correction (tests/rl/jaakkola_dense_test.cpp), so it is not combined with it here.
 set -euo pipefail
@@ -17,6 +18,8 @@ declare -A settings=(
   [S3]="{rbar_correction: on, policy_step: visited, greedy_set: all}"
   [E0]="{rbar_correction: off, policy_step: visited, greedy_set: tried, epsilon: 0.2}"
   [E1]="{rbar_correction: on, policy_step: visited, greedy_set: tried, epsilon: 0.2}"
+  [G0]="{rbar_correction: off, policy_step: visited, greedy_set: tried, epsilon: 0.2, gamma_tau_steps: 1e5}"
+  [G1]="{rbar_correction: on, policy_step: visited, greedy_set: tried, epsilon: 0.2, gamma_tau_steps: 1e5}"
 )
 seeds=(101 202 303)
 names=("$@")

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Sanity figures of the shipped policies: collision rate, lane changes and mean speed over 100
 # episodes at n_c = 25 for each ego (level-0, level-1, level-2, AV w/ e, AV w/o e, FSM) against
-# all-level-0 traffic and in the 15/55/30 mix. Prints a table; "+-" is the half-width of the
-# normal-approximation 95 % interval of the collision rate.
+# all-level-0 traffic and in the 15/55/30 mix. Prints a table with Wilson's 95 % interval of each
+# collision rate.
 #   tools/sanity-eval.sh [ECOSIM_BINARY] [POLICY_DIR] [EPISODES]
 # POLICY_DIR (default policies) holds level1/level2/av_with_e/av_without_e.policy; its level-1 and
 # level-2 policies also drive the mix's cars. EPISODES (default 100, as the configurations say)
@@ -50,9 +50,15 @@ sqlite3 -header -column "$out" "
          replace(replace(e.policy, rtrim(e.policy, replace(e.policy, '/', '')), ''), '.policy', '') AS ego,
          count(*) AS episodes,
          printf('%.1f %%', 100.0 * avg(e.collision_step IS NOT NULL)) AS collision_rate,
-         printf('+- %.1f', 196.0 * sqrt(avg(e.collision_step IS NOT NULL)
-                                       * (1 - avg(e.collision_step IS NOT NULL)) / count(*))) AS ci95,
+         printf('[%.1f, %.1f]', 100 * (w.centre - w.half), 100 * (w.centre + w.half)) AS wilson95,
          printf('%.2f', avg(e.ego_lane_changes)) AS lane_changes,
          printf('%.2f', avg(e.mean_speed_mps)) AS speed_mps,
          printf('%.1f', avg(e.mpge)) AS mpge
-  FROM episodes e GROUP BY e.run_id ORDER BY traffic DESC, e.run_id"
+  FROM episodes e JOIN (
+    -- Wilson's 95 % interval of each run's ego collision rate (z = 1.96).
+    SELECT run_id,
+           (p + 1.9208 / n) / (1 + 3.8416 / n) AS centre,
+           1.96 * sqrt(p * (1 - p) / n + 0.9604 / (n * n)) / (1 + 3.8416 / n) AS half
+    FROM (SELECT run_id, avg(collision_step IS NOT NULL) AS p, count(*) * 1.0 AS n
+          FROM episodes GROUP BY run_id)) w USING (run_id)
+  GROUP BY e.run_id ORDER BY traffic DESC, e.run_id"

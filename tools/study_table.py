@@ -22,6 +22,8 @@ SETTINGS = {
     "S3": "on / visited / all",
     "E0": "off / visited / tried, eps 0.2",
     "E1": "on / visited / tried, eps 0.2",
+    "G0": "off / visited / tried, eps 0.2, tau 1e5",
+    "G1": "on / visited / tried, eps 0.2, tau 1e5",
 }
 
 
@@ -46,8 +48,8 @@ def main():
                        "'%level1.train.yaml%' ORDER BY run_id LIMIT 1)")
         if r:
             rows.append(("E0", 101, r, eps02))
-    for db in sorted(glob.glob(os.path.join(d, "level1-[SE]*-seed*.db"))):
-        m = re.search(r"level1-([SE]\d)-seed(\d+)\.db$", db)
+    for db in sorted(glob.glob(os.path.join(d, "level1-[SEG]*-seed*.db"))):
+        m = re.search(r"level1-([SEG]\d)-seed(\d+)\.db$", db)
         r = last_block(db)
         if m and r:
             rows.append((m.group(1), int(m.group(2)), r, db))

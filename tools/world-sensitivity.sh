@@ -12,7 +12,8 @@
 #    LEARNER='{epsilon: 0.2}') under each threshold variant, then it and the level-0 ego evaluated
 #    as in A in the same world. The shipped values are variant "base", trained the same way.
 # Outputs in OUT (default results/world-sensitivity/): networks, configurations, policies, logs,
-# databases; the table at the end. ECOSIM selects the binary (default build/release/ecosim).
+# databases; the table at the end. ECOSIM selects the binary (default build/release/ecosim); PARTS
+# (default AB) which parts run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ecosim="${ECOSIM:-build/release/ecosim}"
@@ -23,7 +24,7 @@ train_episodes="${TRAIN_EPISODES:-10000}"
 [ -f "$policy" ] || { echo "world-sensitivity: $policy: no such policy file" >&2; exit 2; }
 top=$(pwd)
 out="${OUT:-$top/results/world-sensitivity}"
-mkdir -p "$out"
+mkdir -p "$out" && out=$(cd "$out" && pwd)
 eval_cfg="$top/sumo_scenarios/highway3/eval-vs-level0.yaml"
 
 # evaluate NAME SUMOCFG CARS EGO [OBSERVATION_YAML]: one run into $out/NAME.db (idempotent: a
@@ -37,11 +38,12 @@ evaluate() {
     --episodes "$episodes" --workers 2 --quiet
 }
 
+parts="${PARTS:-AB}"
 # A. Ring length.
-for length in 500 750 1000; do
+[[ "$parts" == *A* ]] && for length in 500 750 1000; do
   [ -f "$out/ring$length/ring.net.xml" ] || tools/make_ring.py "$length" "$out/ring$length" > /dev/null
 done
-for spec in 500:25 750:25 750:37 1000:25 1000:50; do
+[[ "$parts" == *A* ]] && for spec in 500:25 750:25 750:37 1000:25 1000:50; do
   length=${spec%:*} cars=${spec#*:}
   evaluate "A-ring$length-cars$cars-policy" "$out/ring$length/scenario.sumocfg" "$cars" "$top/$policy"
   evaluate "A-ring$length-cars$cars-level0" "$out/ring$length/scenario.sumocfg" "$cars" level0
@@ -54,7 +56,7 @@ declare -A variants=(
   [close30]="{close_m: 30, nominal_m: 60, rate_mps: 0.5}"
   [rate1.5]="{close_m: 20, nominal_m: 40, rate_mps: 1.5}"
 )
-for v in base close10 close30 rate1.5; do
+[[ "$parts" == *B* ]] && for v in base close10 close30 rate1.5; do
   obs=${variants[$v]}
   cfg="$out/B-$v.train.yaml"
   sed -e "s#^scenario: \.\./#scenario: $top/#" -e "s#^  vehicle: \.\./#  vehicle: $top/#" \
@@ -72,6 +74,7 @@ done
 echo "| run | episodes | ego collisions | rate | Wilson 95 % | mean speed m/s | lane changes / episode |"
 echo "|---|---|---|---|---|---|---|"
 for db in "$out"/A-*.db "$out"/B-*-policy.db "$out"/B-*-level0.db; do
+  [ -f "$db" ] || continue
   sqlite3 -separator ' ' "$db" "SELECT count(*), sum(collision_step IS NOT NULL), avg(mean_speed_mps), avg(ego_lane_changes) FROM episodes" |
   while read -r n k speed lc; do
     /usr/bin/python3 - "$(basename "$db" .db)" "$n" "$k" "$speed" "$lc" <<'EOF'
