@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The table of the learner-settings study (tools/learner-study.sh): for each setting and seed,
-the final average reward Rbar (the objective), and, for information only, the last block's
-collision rate, the visit-weighted entropy and the share of visits in kept states; then per
+the final average reward Rbar (the objective), and, for information only, the last block's mean
+reward per step (what the policy of the end of training earns) and collision rate, the visit-weighted entropy and the share of visits in kept states; then per
 setting the mean and standard deviation of the final Rbar over the seeds that finished.
 The shipped level-1 training (policies/training-curves.db) is setting S0, seed 101; the level-1
 training of policies/eps-0.2 (policies/eps-0.2/training-curves.db) is setting E0, seed 101.
@@ -31,7 +31,7 @@ def last_block(db, where="1"):
     con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
     cols = {r[1] for r in con.execute("PRAGMA table_info(training_blocks)")}
     extra = "visit_entropy, kept_visit_share" if "visit_entropy" in cols else "NULL, NULL"
-    return con.execute(f"SELECT episodes_end, average_reward, collision_rate, {extra} FROM "
+    return con.execute(f"SELECT episodes_end, average_reward, mean_reward, collision_rate, {extra} FROM "
                        f"training_blocks WHERE {where} ORDER BY run_id, block DESC LIMIT 1").fetchone()
 
 
@@ -54,20 +54,25 @@ def main():
         if m and r:
             rows.append((m.group(1), int(m.group(2)), r, db))
     print("| setting (correction / policy step / greedy set) | seed | episodes | final Rbar | "
-          "collision rate, last block | entropy by visits | visits in kept states |")
-    print("|---|---|---|---|---|---|---|")
+          "mean R, last block | collision rate, last block | entropy by visits | visits in kept states |")
+    print("|---|---|---|---|---|---|---|---|")
     order = list(SETTINGS)
-    for s, seed, (ep, rbar, coll, ve, kept), db in sorted(rows, key=lambda x: (order.index(x[0]), x[1])):
+    for s, seed, (ep, rbar, last_r, coll, ve, kept), db in sorted(
+            rows, key=lambda x: (order.index(x[0]), x[1])):
         ve_t = "-" if ve is None else f"{ve:.3f}"
         kept_t = "-" if kept is None else f"{100 * kept:.1f} %"
-        print(f"| {s}: {SETTINGS[s]} | {seed} | {ep} | {rbar:.2f} | {100 * coll:.1f} % | {ve_t} | {kept_t} |")
-    print("\n| setting | seeds finished (50,000 episodes) | mean final Rbar | sd |")
-    print("|---|---|---|---|")
+        print(f"| {s}: {SETTINGS[s]} | {seed} | {ep} | {rbar:.2f} | {last_r:.2f} | {100 * coll:.1f} % | {ve_t} | {kept_t} |")
+    print("\n| setting | seeds finished (50,000 episodes) | mean final Rbar | sd | "
+          "mean of last-block mean R | sd |")
+    print("|---|---|---|---|---|---|")
     for s in SETTINGS:
-        vals = [r[1] for x, _, r, _ in rows if x == s and r[0] == 50000]
-        if vals:
-            sd = statistics.stdev(vals) if len(vals) > 1 else float("nan")
-            print(f"| {s} | {len(vals)} | {statistics.mean(vals):.2f} | {sd:.2f} |")
+        done = [r for x, _, r, _ in rows if x == s and r[0] == 50000]
+        if done:
+            cells = []
+            for vals in ([r[1] for r in done], [r[2] for r in done]):
+                sd = statistics.stdev(vals) if len(vals) > 1 else float("nan")
+                cells.append(f"{statistics.mean(vals):.2f} | {sd:.2f}")
+            print(f"| {s} | {len(done)} | {cells[0]} | {cells[1]} |")
 
 
 if __name__ == "__main__":
