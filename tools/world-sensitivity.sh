@@ -13,7 +13,7 @@
 #    as in A in the same world. The shipped values are variant "base", trained the same way.
 # Outputs in OUT (default results/world-sensitivity/): networks, configurations, policies, logs,
 # databases; the table at the end. ECOSIM selects the binary (default build/release/ecosim); PARTS
-# (default AB) which parts run.
+# (default AB) which parts run; VARIANTS (default "base close10 close30 rate1.5") which variants of B.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ecosim="${ECOSIM:-build/release/ecosim}"
@@ -56,7 +56,7 @@ declare -A variants=(
   [close30]="{close_m: 30, nominal_m: 60, rate_mps: 0.5}"
   [rate1.5]="{close_m: 20, nominal_m: 40, rate_mps: 1.5}"
 )
-[[ "$parts" == *B* ]] && for v in base close10 close30 rate1.5; do
+[[ "$parts" == *B* ]] && for v in ${VARIANTS:-base close10 close30 rate1.5}; do
   obs=${variants[$v]}
   cfg="$out/B-$v.train.yaml"
   sed -e "s#^scenario: \.\./#scenario: $top/#" -e "s#^  vehicle: \.\./#  vehicle: $top/#" \
