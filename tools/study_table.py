@@ -35,33 +35,47 @@ def last_block(db, where="1"):
                        f"training_blocks WHERE {where} ORDER BY run_id, block DESC LIMIT 1").fetchone()
 
 
+def frozen_rewards(db="results/policy-reward/policies-level1.db"):
+    """Mean R per step of each frozen policy file in its training traffic, from
+    `tools/policy-reward.sh policies/level1.train.yaml 1000 P...` (absent: no column values)."""
+    if not os.path.exists(db):
+        return {}
+    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    return {os.path.relpath(p): r for p, r in con.execute(
+        "SELECT policy, sum(reward_r) / sum(steps) FROM episodes GROUP BY run_id")}
+
+
 def main():
     d = sys.argv[1] if len(sys.argv) > 1 else "policies/study"
+    frozen = frozen_rewards()
     rows = []
     shipped = last_block("policies/training-curves.db", "run_id = (SELECT run_id FROM runs WHERE "
                          "command_line LIKE '%level1.train.yaml%' ORDER BY run_id LIMIT 1)")
     if shipped:
-        rows.append(("S0", 101, shipped, "policies/training-curves.db"))
+        rows.append(("S0", 101, shipped, "policies/level1.policy"))
     eps02 = "policies/eps-0.2/training-curves.db"
     if os.path.exists(eps02):
         r = last_block(eps02, "run_id = (SELECT run_id FROM runs WHERE command_line LIKE "
                        "'%level1.train.yaml%' ORDER BY run_id LIMIT 1)")
         if r:
-            rows.append(("E0", 101, r, eps02))
+            rows.append(("E0", 101, r, "policies/eps-0.2/level1.policy"))
     for db in sorted(glob.glob(os.path.join(d, "level1-[SEG]*-seed*.db"))):
         m = re.search(r"level1-([SEG]\d)-seed(\d+)\.db$", db)
         r = last_block(db)
         if m and r:
-            rows.append((m.group(1), int(m.group(2)), r, db))
+            rows.append((m.group(1), int(m.group(2)), r, db[:-3] + ".policy"))
     print("| setting (correction / policy step / greedy set) | seed | episodes | final Rbar | "
-          "mean R, last block | collision rate, last block | entropy by visits | visits in kept states |")
-    print("|---|---|---|---|---|---|---|---|")
+          "mean R, last block | collision rate, last block | entropy by visits | visits in kept states | "
+          "frozen policy: R per step |")
+    print("|---|---|---|---|---|---|---|---|---|")
     order = list(SETTINGS)
-    for s, seed, (ep, rbar, last_r, coll, ve, kept), db in sorted(
+    for s, seed, (ep, rbar, last_r, coll, ve, kept), policy in sorted(
             rows, key=lambda x: (order.index(x[0]), x[1])):
         ve_t = "-" if ve is None else f"{ve:.3f}"
         kept_t = "-" if kept is None else f"{100 * kept:.1f} %"
-        print(f"| {s}: {SETTINGS[s]} | {seed} | {ep} | {rbar:.2f} | {last_r:.2f} | {100 * coll:.1f} % | {ve_t} | {kept_t} |")
+        fr = frozen.get(os.path.relpath(policy))
+        fr_t = "-" if fr is None or ep != 50000 else f"{fr:.2f}"
+        print(f"| {s}: {SETTINGS[s]} | {seed} | {ep} | {rbar:.2f} | {last_r:.2f} | {100 * coll:.1f} % | {ve_t} | {kept_t} | {fr_t} |")
     print("\n| setting | seeds finished (50,000 episodes) | mean final Rbar | sd | "
           "mean of last-block mean R | sd |")
     print("|---|---|---|---|---|---|")
