@@ -59,3 +59,5 @@ set_tests_properties(replay_gui_under_xvfb PROPERTIES
 
 # The committed SUMO network must be what its plain-XML sources generate.
 add_test(NAME network_matches_sources COMMAND ${PROJECT_SOURCE_DIR}/tools/check-network.sh)
+# The ring generator of the sensitivity study reproduces the shipped geometry.
+add_test(NAME make_ring_matches_network COMMAND ${PROJECT_SOURCE_DIR}/tools/check-make-ring.sh)
