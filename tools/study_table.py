@@ -77,16 +77,20 @@ def main():
         fr_t = "-" if fr is None or ep != 50000 else f"{fr:.2f}"
         print(f"| {s}: {SETTINGS[s]} | {seed} | {ep} | {rbar:.2f} | {last_r:.2f} | {100 * coll:.1f} % | {ve_t} | {kept_t} | {fr_t} |")
     print("\n| setting | seeds finished (50,000 episodes) | mean final Rbar | sd | "
-          "mean of last-block mean R | sd |")
-    print("|---|---|---|---|---|---|")
+          "mean of last-block mean R | sd | mean frozen R per step | sd |")
+    print("|---|---|---|---|---|---|---|---|")
     for s in SETTINGS:
-        done = [r for x, _, r, _ in rows if x == s and r[0] == 50000]
+        done = [(r, p) for x, _, r, p in rows if x == s and r[0] == 50000]
         if done:
             cells = []
-            for vals in ([r[1] for r in done], [r[2] for r in done]):
+            fro = [frozen[os.path.relpath(p)] for _, p in done if os.path.relpath(p) in frozen]
+            for vals in ([r[1] for r, _ in done], [r[2] for r, _ in done], fro):
+                if not vals:
+                    cells.append("- | -")
+                    continue
                 sd = statistics.stdev(vals) if len(vals) > 1 else float("nan")
                 cells.append(f"{statistics.mean(vals):.2f} | {sd:.2f}")
-            print(f"| {s} | {len(done)} | {cells[0]} | {cells[1]} |")
+            print(f"| {s} | {len(done)} | {' | '.join(cells)} |")
 
 
 if __name__ == "__main__":
