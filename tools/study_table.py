@@ -46,7 +46,9 @@ def frozen_rewards(db="results/policy-reward/policies-level1.db"):
 
 
 def main():
-    d = sys.argv[1] if len(sys.argv) > 1 else "policies/study"
+    d = os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else "policies/study"
+    # Paths below are the repository's: run from its top wherever called from.
+    os.chdir(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     frozen = frozen_rewards()
     rows = []
     shipped = last_block("policies/training-curves.db", "run_id = (SELECT run_id FROM runs WHERE "
