@@ -21,6 +21,7 @@ policy="${1:-policies/level1.policy}"
 episodes="${2:-1000}"
 train_episodes="${TRAIN_EPISODES:-10000}"
 [[ "$episodes" =~ ^[1-9][0-9]*$ ]] || { echo "world-sensitivity: EPISODES: expected a positive integer, found '$episodes'" >&2; exit 2; }
+[[ "$train_episodes" =~ ^[1-9][0-9]*$ ]] || { echo "world-sensitivity: TRAIN_EPISODES: expected a positive integer, found '$train_episodes'" >&2; exit 2; }
 [ -f "$policy" ] || { echo "world-sensitivity: $policy: no such policy file" >&2; exit 2; }
 top=$(pwd)
 out="${OUT:-$top/results/world-sensitivity}"
@@ -57,6 +58,7 @@ declare -A variants=(
   [rate1.5]="{close_m: 20, nominal_m: 40, rate_mps: 1.5}"
 )
 [[ "$parts" == *B* ]] && for v in ${VARIANTS:-base close10 close30 rate1.5}; do
+  [[ -n "${variants[$v]:-}" ]] || { echo "world-sensitivity: VARIANTS: unknown variant '$v' (known: ${!variants[*]})" >&2; exit 2; }
   obs=${variants[$v]}
   cfg="$out/B-$v.train.yaml"
   sed -e "s#^scenario: \.\./#scenario: $top/#" -e "s#^  vehicle: \.\./#  vehicle: $top/#" \
