@@ -26,6 +26,7 @@ add_executable(ecosim_tests
   driving/observation_test.cpp
   driving/actions_test.cpp
   driving/collisions_test.cpp
+  driving/problem_scenarios_test.cpp
   driving/reward_test.cpp
   policy/policy_test.cpp
   experiment/episode_setup_test.cpp

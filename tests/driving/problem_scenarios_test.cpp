@@ -1,0 +1,95 @@
+// The paper's two problem scenarios of an ego collision and their near misses, on hand-made
+// before/after snapshots (vehicle 0 is the ego).
+#include "driving/problem_scenarios.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/ring_states.hpp"
+
+namespace ecosim {
+namespace {
+using test::kCar;
+
+ProblemScenario classify(const test::Snapshot& before, const test::Snapshot& after, int other) {
+  return classify_problem_scenario(before.states, after.states, before.active, 0, other,
+                                   test::ring3(), kCar);
+}
+
+// Ego in lane `ego_lane` at s = 100, the other car in `other_lane` at 100 + offset; both move to
+// the lanes given.
+ProblemScenario outer(int ego_lane, int ego_to, int other_lane, int other_to, double offset) {
+  test::Snapshot b, a;
+  b.add(100, ego_lane, 20);
+  b.add(100 + offset, other_lane, 20);
+  a.add(120, ego_to, 20);
+  a.add(120 + offset, other_to, 20);
+  return classify(b, a, 1);
+}
+
+TEST(ProblemScenarios, BothOuterLanesIntoTheMiddle) {
+  EXPECT_EQ(outer(0, 1, 2, 1, 3.0), ProblemScenario::OuterLanesIntoMiddle);
+  EXPECT_EQ(outer(2, 1, 0, 1, -5.9), ProblemScenario::OuterLanesIntoMiddle);
+  EXPECT_EQ(outer(0, 1, 2, 1, 6.0), ProblemScenario::OuterLanesIntoMiddle);  // the threshold
+}
+
+TEST(ProblemScenarios, OuterLanesNearMisses) {
+  EXPECT_EQ(outer(0, 1, 2, 1, 6.5), ProblemScenario::None);  // too far apart
+  EXPECT_EQ(outer(0, 1, 2, 2, 3.0), ProblemScenario::None);  // only the ego moves
+  EXPECT_EQ(outer(1, 2, 2, 1, 3.0), ProblemScenario::None);  // a lane swap, not both outer
+  EXPECT_EQ(outer(0, 0, 2, 1, 3.0), ProblemScenario::None);  // only the other car moves
+}
+
+TEST(ProblemScenarios, OuterLanesAcrossTheRingSeam) {
+  test::Snapshot b, a;
+  b.add(498, 0, 20);
+  b.add(2, 2, 20);  // 4 m ahead across s = 0
+  a.add(18, 1, 20);
+  a.add(22, 1, 20);
+  EXPECT_EQ(classify(b, a, 1), ProblemScenario::OuterLanesIntoMiddle);
+}
+
+// Ego at 100 in lane 1 behind a car at 100 + gap + kCar; ego moves by ego_move, the car by
+// car_move.
+ProblemScenario overtake(double gap, int ego_move, int car_move) {
+  test::Snapshot b, a;
+  b.add(100, 1, 25);
+  b.add(100 + kCar + gap, 1, 20);
+  a.add(125, 1 + ego_move, 25);
+  a.add(120 + kCar + gap, 1 + car_move, 20);
+  return classify(b, a, 1);
+}
+
+TEST(ProblemScenarios, OvertakeWhileTheCarInFrontMovesTheSameWay) {
+  EXPECT_EQ(overtake(3, +1, +1), ProblemScenario::OvertakeCut);
+  EXPECT_EQ(overtake(3, -1, -1), ProblemScenario::OvertakeCut);
+  EXPECT_EQ(overtake(100, +1, +1), ProblemScenario::OvertakeCut);  // the threshold
+}
+
+TEST(ProblemScenarios, OvertakeNearMisses) {
+  EXPECT_EQ(overtake(3, +1, -1), ProblemScenario::None);    // opposite directions
+  EXPECT_EQ(overtake(3, 0, +1), ProblemScenario::None);     // the ego keeps its lane
+  EXPECT_EQ(overtake(3, +1, 0), ProblemScenario::None);     // the car keeps its lane
+  EXPECT_EQ(overtake(101, +1, +1), ProblemScenario::None);  // beyond the range: no car in front
+}
+
+TEST(ProblemScenarios, OnlyTheNearestCarAheadIsTheCarInFront) {
+  test::Snapshot b, a;
+  b.add(100, 1, 25);
+  b.add(110, 1, 20);  // the car in front
+  b.add(130, 1, 20);  // further ahead, changes lane with the ego
+  a.add(125, 2, 25);
+  a.add(130, 1, 20);
+  a.add(150, 2, 20);
+  EXPECT_EQ(classify(b, a, 2), ProblemScenario::None);
+  EXPECT_EQ(classify(b, a, 1), ProblemScenario::None);  // it kept its lane
+}
+
+TEST(ProblemScenarios, Names) {
+  EXPECT_EQ(problem_scenario_name(ProblemScenario::None), "none");
+  EXPECT_EQ(problem_scenario_name(ProblemScenario::OuterLanesIntoMiddle),
+            "outer_lanes_into_middle");
+  EXPECT_EQ(problem_scenario_name(ProblemScenario::OvertakeCut), "overtake_cut");
+}
+
+}  // namespace
+}  // namespace ecosim
