@@ -81,8 +81,10 @@ bool EpisodeLoop::settle_collisions(int t, EpisodeResult& out) {
     const auto it = std::find(reported.begin(), reported.end(), std::pair{c.a, c.b});
     const bool by_sumo = it != reported.end();
     if (by_sumo) reported.erase(it);
-    out.collision_rows.push_back({t, c.a, c.b, c.kind, c.lane, by_sumo});
+    out.collision_rows.push_back({t, c.a, c.b, c.kind, c.lane, by_sumo, std::nullopt});
     if (c.a == 0) {
+      out.collision_rows.back().scenario = classify_problem_scenario(
+          before_, now_, active_, 0, c.b, traffic_.road(), traffic_.vehicle_length_m());
       ego_hit = true;
       if (!out.ego_collision_step) {
         out.ego_collision_step = t;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "driving/collisions.hpp"
+#include "driving/problem_scenarios.hpp"
 #include "driving/reward.hpp"
 #include "experiment/episode_setup.hpp"
 #include "policy/fsm_controller.hpp"
@@ -43,6 +44,8 @@ struct CollisionRow {
   CollisionKind kind;
   int lane;
   bool sumo_reported;
+  // For ego collisions (a == 0): which of the paper's problem scenarios it is (spec section 7).
+  std::optional<ProblemScenario> scenario;
 };
 
 struct EpisodeResult {

@@ -157,12 +157,17 @@ void insert_collisions(SqliteDb& db, std::int64_t run_id, const ExperimentConfig
                        const EpisodeResult& e) {
   InsertStatement col(db, "collisions",
                       {"run_id", "episode", "step", "time_s", "vehicle_a", "vehicle_b", "kind",
-                       "lane", "sumo_reported"});
+                       "lane", "sumo_reported", "problem_scenario"});
   for (const CollisionRow& r : e.collision_rows) {
     col.set("run_id", run_id).set("episode", e.spec.index).set("step", r.step);
     col.set("time_s", r.step * c.kinematics.dt_s).set("vehicle_a", r.a).set("vehicle_b", r.b);
     col.set("kind", collision_kind_name(r.kind)).set("lane", r.lane);
     col.set("sumo_reported", r.sumo_reported ? 1 : 0);
+    if (r.scenario) {
+      col.set("problem_scenario", problem_scenario_name(*r.scenario));
+    } else {
+      col.set_null("problem_scenario");
+    }
     col.insert();
   }
 }

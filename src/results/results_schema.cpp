@@ -159,6 +159,13 @@ ALTER TABLE ego_steps ADD COLUMN policy_source TEXT;
 ALTER TABLE ego_steps ADD COLUMN action_probability REAL;
 )sql";
 
+// Version 3: every ego collision says which of the paper's two problem scenarios it is
+// ("outer_lanes_into_middle", "overtake_cut" or "none"; src/driving/problem_scenarios.hpp), for
+// the "w/ filter" rates. NULL for collisions between two other cars and in rows written before.
+constexpr const char* kSchemaV3 = R"sql(
+ALTER TABLE collisions ADD COLUMN problem_scenario TEXT;
+)sql";
+
 int user_version(SqliteDb& db) {
   SqliteStatement s(db, "PRAGMA user_version");
   return s.step() ? static_cast<int>(s.column_int(0)) : 0;
@@ -176,6 +183,7 @@ void ensure_results_schema(SqliteDb& db) {
   }
   if (v < 1) db.exec(kSchemaV1);
   if (v < 2) db.exec(kSchemaV2);
+  if (v < 3) db.exec(kSchemaV3);
   db.exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
   tx.commit();
 }

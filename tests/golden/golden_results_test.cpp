@@ -26,7 +26,9 @@ namespace {
 
 // Stored hashes (FNV-1a, 64 bits) of the golden outputs.
 constexpr const char* kGoldenEpisodes = "9be631d46af83529";
-constexpr const char* kGoldenSteps = "78216e542a7abe70";
+// Steps changed on purpose with results schema 3 (issue 10): the collisions dump gained the
+// problem_scenario column; the episodes hash, every result number, did not move.
+constexpr const char* kGoldenSteps = "e96b96ef51d52430";
 constexpr const char* kGoldenRuns = "a0a6a4908b45b5ff";
 constexpr const char* kGoldenTraining = "a67f44b6b224228d";
 constexpr const char* kGoldenPolicy = "a9501a89ce23dca3";

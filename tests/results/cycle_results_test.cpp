@@ -91,6 +91,20 @@ TEST(CycleResults, NewerSchemaIsRefused) {
   EXPECT_THROW_MSG(ensure_results_schema(db), Error, HasSubstr("schema version 99 is newer"));
 }
 
+// A version-2 database (no collisions.problem_scenario) is upgraded in place to the current one.
+TEST(CycleResults, OlderSchemaIsUpgradedInPlace) {
+  test::TempDir dir;
+  auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
+  ensure_results_schema(db);
+  db.exec("ALTER TABLE collisions DROP COLUMN problem_scenario; PRAGMA user_version = 2");
+  EXPECT_THROW(db.exec("SELECT problem_scenario FROM collisions"), Error);
+  ensure_results_schema(db);
+  db.exec("SELECT problem_scenario FROM collisions");
+  SqliteStatement v(db, "PRAGMA user_version");
+  ASSERT_TRUE(v.step());
+  EXPECT_EQ(v.column_int(0), kResultsSchemaVersion);
+}
+
 TEST(CycleResults, FailedWriteLeavesNothingHalfWritten) {
   test::TempDir dir;
   auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
