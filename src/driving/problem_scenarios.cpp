@@ -24,14 +24,14 @@ namespace {
 int car_in_front(const std::vector<VehicleState>& before, const std::vector<char>& active, int i,
                  const RingRoad& road, double vehicle_length_m, double range_m) {
   int best = -1;
-  double best_gap = range_m;
+  double best_gap = 0;
   for (std::size_t j = 0; j < before.size(); ++j) {
     if (static_cast<int>(j) == i || !active[j] || before[j].lane != before[i].lane) continue;
     // Centre of j ahead of centre of i, then the gap between j's rear and i's front bumper.
     const double ahead = wrap_ring(before[j].s - before[i].s, road.circumference_m);
     if (ahead <= 0) continue;
     const double gap = ahead - vehicle_length_m;
-    if (gap <= best_gap) {
+    if (gap <= range_m && (best < 0 || gap < best_gap)) {
       best_gap = gap;
       best = static_cast<int>(j);
     }

@@ -10,7 +10,7 @@ namespace ecosim {
 EpisodeLoop::EpisodeLoop(Traffic& traffic, const Plan& plan, Driver& ego)
     : traffic_(traffic), plan_(plan), ego_(ego) {
   for (std::size_t k = 0; k < 3; ++k) {
-    level_[k] = std::make_unique<PolicyDriver>(plan.level_policy[k], false);
+    level_[k] = std::make_unique<PolicyDriver>(plan.level_policy[k], /*ego=*/false);
   }
 }
 
@@ -84,7 +84,8 @@ bool EpisodeLoop::settle_collisions(int t, EpisodeResult& out) {
     out.collision_rows.push_back({t, c.a, c.b, c.kind, c.lane, by_sumo, std::nullopt});
     if (c.a == 0) {
       out.collision_rows.back().scenario = classify_problem_scenario(
-          before_, now_, active_, 0, c.b, traffic_.road(), traffic_.vehicle_length_m());
+          before_, now_, active_, 0, c.b, traffic_.road(), traffic_.vehicle_length_m(),
+          {.front_range_m = plan_.config.observation.horizon_m});
       ego_hit = true;
       if (!out.ego_collision_step) {
         out.ego_collision_step = t;
@@ -173,7 +174,7 @@ std::unique_ptr<Driver> make_ego_driver(const Plan& plan) {
     case EgoKind::Fsm:
       return std::make_unique<FsmDriver>();
     case EgoKind::Policy:
-      return std::make_unique<PolicyDriver>(plan.ego_policy, true);
+      return std::make_unique<PolicyDriver>(plan.ego_policy, /*ego=*/true);
     case EgoKind::Learner:
       break;
   }

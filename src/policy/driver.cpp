@@ -14,12 +14,11 @@ Observation driver_observation(const DriverView& v, bool av, int count) {
 }
 
 DriverCommand PolicyDriver::decide(const DriverView& v, Rng& rng) {
-  const Observation obs = driver_observation(v, av_, policy_->observation_count());
-  // Only the ego's choices are recorded: traffic cars skip the probability (the per-step loop
-  // runs this for every car), drawing exactly what choose() would.
+  const Observation obs = driver_observation(v, ego_, policy_->observation_count());
+  // act() draws exactly what choose() would, without the probability.
   const PolicyChoice c =
-      av_ ? policy_->choose(obs, v.mask, rng)
-          : PolicyChoice{policy_->act(obs, v.mask, rng), std::numeric_limits<double>::quiet_NaN()};
+      ego_ ? policy_->choose(obs, v.mask, rng)
+           : PolicyChoice{policy_->act(obs, v.mask, rng), std::numeric_limits<double>::quiet_NaN()};
   const Action a = c.action;
   return {commanded_speed(v.self.speed, a, v.kinematics),
           commanded_lane(v.self.lane, a),

@@ -45,17 +45,20 @@ class Driver {
   virtual bool reports_modes() const { return false; }
 };
 
-// A Policy on the level-k observation (11) or on the AV observation (13, the ego's). Stateless:
-// one instance may drive any number of vehicles.
+// A Policy driving the ego or a traffic car. The ego sees the AV observation (13: its speed and SOC
+// too; a policy of 11 observations uses the first 11) and reports the probability of its action;
+// a traffic car sees the level-k observation (11) and skips the probability (the per-step loop
+// runs it for every car, and only the ego's choices are recorded). Stateless: one instance may
+// drive any number of vehicles.
 class PolicyDriver final : public Driver {
  public:
-  PolicyDriver(std::shared_ptr<const Policy> policy, bool av_observation)
-      : policy_(std::move(policy)), av_(av_observation) {}
+  PolicyDriver(std::shared_ptr<const Policy> policy, bool ego)
+      : policy_(std::move(policy)), ego_(ego) {}
   DriverCommand decide(const DriverView& v, Rng& rng) override;
 
  private:
   std::shared_ptr<const Policy> policy_;
-  bool av_;
+  bool ego_;
 };
 
 // The observation a driver on the AV (or level-k) observation space sees, with the policy's count.

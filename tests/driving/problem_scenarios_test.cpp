@@ -12,7 +12,7 @@ using test::kCar;
 
 ProblemScenario classify(const test::Snapshot& before, const test::Snapshot& after, int other) {
   return classify_problem_scenario(before.states, after.states, before.active, 0, other,
-                                   test::ring3(), kCar);
+                                   test::ring3(), kCar, {.front_range_m = 100});
 }
 
 // Ego in lane `ego_lane` at s = 100, the other car in `other_lane` at 100 + offset; both move to
@@ -82,6 +82,18 @@ TEST(ProblemScenarios, OnlyTheNearestCarAheadIsTheCarInFront) {
   a.add(150, 2, 20);
   EXPECT_EQ(classify(b, a, 2), ProblemScenario::None);
   EXPECT_EQ(classify(b, a, 1), ProblemScenario::None);  // it kept its lane
+}
+
+TEST(ProblemScenarios, OfTwoCarsLevelInFrontTheLowestIndexIsTheCarInFront) {
+  test::Snapshot b, a;
+  b.add(100, 1, 25);
+  b.add(110, 1, 20);
+  b.add(110, 1, 20);  // level with car 1 (both overlapping: only the tie rule matters here)
+  a.add(125, 2, 25);
+  a.add(130, 2, 20);
+  a.add(130, 2, 20);
+  EXPECT_EQ(classify(b, a, 1), ProblemScenario::OvertakeCut);
+  EXPECT_EQ(classify(b, a, 2), ProblemScenario::None);
 }
 
 TEST(ProblemScenarios, Names) {
