@@ -9,6 +9,7 @@
 
 #include "cli/cycle_command.hpp"
 #include "cli/episodes_command.hpp"
+#include "cli/eval_command.hpp"
 #include "cli/replay_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/train_command.hpp"
@@ -29,12 +30,14 @@ int run_cli(int argc, char** argv) {
                        std::string(version()) + " (" + std::string(git_revision()) + ")");
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 success, 1 run-time failure, 2 bad input or usage.\n"
+      "Exit codes: 0 success, 1 run-time failure, 2 bad input or usage, 3 a check of eval --check\n"
+      "failed, 130 interrupted.\n"
       "Run 'ecosim COMMAND --help' for the options of a command.");
   const std::vector<std::pair<std::string, std::function<int()>>> commands = {
       {"cycle", add_cycle_command(app, command_line)},
       {"run", add_run_command(app, command_line)},
       {"train", add_train_command(app, command_line)},
+      {"eval", add_eval_command(app, command_line)},
       {"episodes", add_episodes_command(app)},
       {"replay", add_replay_command(app)},
   };

@@ -175,6 +175,65 @@ std::string YamlReader::string(std::string_view key) const {
   return v.Scalar();
 }
 
+std::vector<std::string> YamlReader::keys() const {
+  std::vector<std::string> out;
+  if (!node_.IsMap()) return out;
+  for (auto it = node_.begin(); it != node_.end(); ++it) out.push_back(it->first.Scalar());
+  return out;
+}
+
+std::vector<YamlReader> YamlReader::items(std::string_view key) const {
+  const YAML::Node v = value(key, "a sequence of maps");
+  if (!v.IsSequence()) fail(key, "a sequence of maps", describe_yaml_node(v));
+  std::vector<YamlReader> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string name = dotted(key) + "[" + std::to_string(i) + "]";
+    if (!v[i].IsMap()) {
+      throw InputError(mark_text(*file_, v[i].Mark()) + ": " + name + ": expected a map, found " +
+                       describe_yaml_node(v[i]));
+    }
+    out.push_back(YamlReader(v[i], file_, name));
+  }
+  return out;
+}
+
+std::vector<std::string> YamlReader::strings(std::string_view key) const {
+  const YAML::Node v = value(key, "a sequence of strings");
+  if (v.IsScalar()) return {string(key)};
+  if (!v.IsSequence() || v.size() == 0) {
+    fail(key, "a non-empty sequence of strings", describe_yaml_node(v));
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!v[i].IsScalar() || v[i].Scalar().empty()) {
+      throw InputError(mark_text(*file_, v[i].Mark()) + ": " + dotted(key) + "[" +
+                       std::to_string(i) + "]: expected a non-empty string, found " +
+                       describe_yaml_node(v[i]));
+    }
+    out.push_back(v[i].Scalar());
+  }
+  return out;
+}
+
+std::vector<std::int64_t> YamlReader::whole_numbers_in(std::string_view key, std::int64_t lo,
+                                                       std::int64_t hi) const {
+  const std::string expected = "a non-empty sequence of whole numbers in [" + std::to_string(lo) +
+                               ", " + std::to_string(hi) + "]";
+  const YAML::Node v = value(key, expected.c_str());
+  if (!v.IsSequence() || v.size() == 0) fail(key, expected, describe_yaml_node(v));
+  std::vector<std::int64_t> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    std::int64_t n = 0;
+    if (!v[i].IsScalar() || !YAML::convert<std::int64_t>::decode(v[i], n) || n < lo || n > hi) {
+      throw InputError(mark_text(*file_, v[i].Mark()) + ": " + dotted(key) + "[" +
+                       std::to_string(i) + "]: expected a whole number in [" + std::to_string(lo) +
+                       ", " + std::to_string(hi) + "], found " + describe_yaml_node(v[i]));
+    }
+    out.push_back(n);
+  }
+  return out;
+}
+
 std::string YamlReader::string_or(std::string_view key, const std::string& fallback) const {
   return has(key) ? string(key) : fallback;
 }

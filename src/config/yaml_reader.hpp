@@ -44,6 +44,15 @@ class YamlReader {
   YamlReader child(std::string_view key) const;  // a required nested map
   // A nested map if present, else an empty map (so that a whole section may be left out).
   YamlReader child_or_empty(std::string_view key) const;
+  // The keys of this map, in the file's order.
+  std::vector<std::string> keys() const;
+  // A required sequence of maps: one reader per item, named key[0], key[1], ... in messages.
+  std::vector<YamlReader> items(std::string_view key) const;
+  // A required sequence of non-empty strings (one string stands for a sequence of one).
+  std::vector<std::string> strings(std::string_view key) const;
+  // A required sequence of whole numbers, each in [lo, hi].
+  std::vector<std::int64_t> whole_numbers_in(std::string_view key, std::int64_t lo,
+                                             std::int64_t hi) const;
   // A range [lo, hi] written as a sequence of two numbers, or one number meaning [x, x]; each end
   // within [min, max] and lo <= hi.
   std::pair<double, double> range_or(std::string_view key, double min, double max,

@@ -59,7 +59,8 @@ void EpisodeLoop::command_all(EpisodeResult& out, Rng& rng) {
     const ActionMask mask =
         action_mask(me.speed, me.lane, road.lanes, scan.left_overlap, scan.right_overlap, kin);
     const DriverView view{scan, me, road.lanes, battery_.soc_pct, mask, kin, op};
-    const DriverCommand& c = command_[i] = driver_[i]->decide(view, rng);
+    Rng& r = plan_.vehicle_streams ? vehicle_rng_[i] : rng;
+    const DriverCommand& c = command_[i] = driver_[i]->decide(view, r);
     if (i == 0 && c.mode >= 0) ++out.fsm_mode_steps[static_cast<std::size_t>(c.mode)];
     if (c.lane != me.lane) {
       ++out.lane_changes_total;
@@ -147,6 +148,13 @@ EpisodeResult EpisodeLoop::run(const EpisodeSpec& spec, Rng& rng, EpisodeSink& s
   EpisodeResult out;
   out.spec = spec;
   const bool record = sink.wants_steps();
+  if (plan_.vehicle_streams) {
+    const std::uint64_t base = rng.next();
+    vehicle_rng_.clear();
+    for (std::size_t i = 0; i < spec.placements.size(); ++i) {
+      vehicle_rng_.push_back(Rng::for_stream(base, i));
+    }
+  }
   start(spec, out, record);
   for (int t = 1; t <= plan_.config.episode_steps; ++t) {
     command_all(out, rng);

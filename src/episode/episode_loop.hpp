@@ -20,7 +20,8 @@ class EpisodeLoop {
   // `plan` and `ego` must outlive the loop. Level-k cars drive with the plan's level policies.
   EpisodeLoop(Traffic& traffic, const Plan& plan, Driver& ego);
 
-  // Runs one episode; `rng` continues the stream that drew `spec`. The result also goes to `sink`.
+  // Runs one episode; `rng` continues the stream that drew `spec` (and, with the plan's
+  // vehicle_streams, seeds each vehicle's own stream). The result also goes to `sink`.
   EpisodeResult run(const EpisodeSpec& spec, Rng& rng, EpisodeSink& sink);
 
  private:
@@ -41,6 +42,7 @@ class EpisodeLoop {
   std::vector<char> active_;
   std::vector<DriverCommand> command_;
   std::vector<Driver*> driver_;
+  std::vector<Rng> vehicle_rng_;      // with vehicle_streams: vehicle i's stream, this episode
   std::vector<NeighbourScan> scans_;  // of every vehicle, this step
   std::vector<Collision> found_;
   std::vector<std::pair<int, int>> sumo_only_;  // pairs only SUMO reported, this episode

@@ -90,6 +90,8 @@ Plan make_plan(PlanRequest r) {
   identity.episodes = 0;
   identity.out.clear();
   run.run_key = yaml(identity) + input_fingerprints(run.files, {r.config_role});
+  p.vehicle_streams = r.vehicle_streams;
+  if (r.vehicle_streams) *run.run_key += "random streams: one per vehicle\n";
   run.sumo_version = SumoTraffic::version();
   run.seed = static_cast<std::int64_t>(c.seed);
   run.started_at = utc_now_iso8601();

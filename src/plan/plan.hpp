@@ -33,6 +33,11 @@ struct Plan {
   std::shared_ptr<const Policy> ego_policy;                   // for EgoKind::Policy
   std::array<std::shared_ptr<const Policy>, 3> level_policy;  // by driver level
   RunRecord run;  // kind, configuration text, inputs, identity, seed
+  // False (run, train): every driver of an episode draws from the one stream that drew the
+  // episode, in vehicle order. True (eval): after the episode is drawn, vehicle i draws from its
+  // own stream, so that the traffic's random numbers do not depend on how many the ego's policy
+  // uses (common random numbers across the policies under test).
+  bool vehicle_streams = false;
 };
 
 // Command-line values that replace configuration keys.
@@ -51,7 +56,8 @@ struct PlanRequest {
   ExperimentConfig config;  // as read from the file
   std::string config_role;  // the role of that file among the run's inputs
   ConfigOverrides overrides;
-  bool ego_learns = false;  // train: the ego is the learner
+  bool ego_learns = false;       // train: the ego is the learner
+  bool vehicle_streams = false;  // Plan::vehicle_streams; part of the run's identity when true
   // The resolved configuration text stored with the run; default resolved_config_yaml. The
   // identity is this text of the configuration without `episodes` and `out` (a rerun with more
   // episodes or into another database continues the run) and the fingerprints of the inputs.

@@ -166,6 +166,80 @@ constexpr const char* kSchemaV3 = R"sql(
 ALTER TABLE collisions ADD COLUMN problem_scenario TEXT;
 )sql";
 
+// Version 4: evaluation campaigns (`ecosim eval`). A campaign's cells are runs (kind 'eval');
+// campaign_cells says which (policy, environment, n_c) each run is, and cell_metrics computes the
+// paper's four metrics per cell from the stored episodes, with their 95 % intervals (Wilson for the
+// collision rates, normal for the means), so that it is always up to date, also for a campaign that
+// is still running. Needs SQLite's math functions (sqrt), which Debian's libsqlite3 has.
+constexpr const char* kSchemaV4 = R"sql(
+CREATE TABLE campaigns (
+  campaign_id  INTEGER PRIMARY KEY,
+  name         TEXT NOT NULL,
+  campaign_key TEXT NOT NULL UNIQUE,  -- what it runs, without episodes per cell, checks and out
+  file         TEXT NOT NULL,
+  file_text    TEXT NOT NULL,         -- the campaign file as last run
+  command_line TEXT NOT NULL,         -- the last command that ran it
+  episodes_per_cell INTEGER NOT NULL, -- as last asked
+  started_at   TEXT NOT NULL,
+  finished_at  TEXT                   -- NULL while a cell has episodes missing
+);
+CREATE TABLE campaign_cells (
+  campaign_id INTEGER NOT NULL REFERENCES campaigns(campaign_id) ON DELETE CASCADE,
+  position    INTEGER NOT NULL,       -- order in the campaign file
+  policy      TEXT NOT NULL,          -- the campaign's names
+  environment TEXT NOT NULL,
+  cars        INTEGER NOT NULL,       -- n_c
+  run_id      INTEGER NOT NULL REFERENCES runs(run_id),
+  episodes    INTEGER NOT NULL,       -- asked for
+  PRIMARY KEY (campaign_id, policy, environment, cars)
+) WITHOUT ROWID;
+CREATE VIEW cell_episodes AS
+SELECT c.campaign_id, c.position, c.policy, c.environment, c.cars, c.episodes AS planned,
+       e.episode, e.collision_step IS NOT NULL AS hit,
+       (e.collision_step IS NOT NULL AND NOT EXISTS (
+          SELECT 1 FROM collisions k
+          WHERE k.run_id = e.run_id AND k.episode = e.episode AND k.vehicle_a = 0
+            AND k.problem_scenario IN ('outer_lanes_into_middle', 'overtake_cut'))) AS hit_filtered,
+       e.ego_lane_changes AS lane_changes, e.mpge, e.mean_speed_mps AS speed
+FROM campaign_cells c JOIN episodes e ON e.run_id = c.run_id AND e.episode < c.episodes;
+CREATE VIEW cell_sums AS
+SELECT c.campaign_id, c.position, c.policy, c.environment, c.cars, c.episodes AS planned,
+       count(x.episode) AS n, coalesce(sum(x.hit), 0) AS k, coalesce(sum(x.hit_filtered), 0) AS kf,
+       avg(x.lane_changes) AS lc, avg(x.lane_changes * x.lane_changes) AS lc2,
+       count(x.mpge) AS nm, avg(x.mpge) AS m, avg(x.mpge * x.mpge) AS m2,
+       count(CASE WHEN NOT x.hit THEN x.mpge END) AS nmc,
+       avg(CASE WHEN NOT x.hit THEN x.mpge END) AS mc,
+       avg(CASE WHEN NOT x.hit THEN x.mpge * x.mpge END) AS mc2,
+       avg(x.speed) AS v, avg(x.speed * x.speed) AS v2
+FROM campaign_cells c LEFT JOIN cell_episodes x
+  ON x.campaign_id = c.campaign_id AND x.policy = c.policy AND x.environment = c.environment
+ AND x.cars = c.cars
+GROUP BY c.campaign_id, c.policy, c.environment, c.cars;
+CREATE VIEW cell_metrics AS
+WITH z AS (SELECT 1.959963984540054 AS z)
+SELECT campaign_id, position, policy, environment, cars, planned AS episodes_planned,
+       n AS episodes, k AS ego_collisions, kf AS ego_collisions_filtered,
+       100.0 * k / n AS collision_rate_pct,
+       CASE WHEN k = 0 THEN 0.0 ELSE 100.0 * ((1.0 * k / n + z * z / (2 * n)) - z * sqrt((1.0 * k / n) * (1 - 1.0 * k / n) / n
+                + z * z / (4.0 * n * n))) / (1 + z * z / n) END AS collision_rate_lo_pct,
+       CASE WHEN k = n THEN 100.0 ELSE 100.0 * ((1.0 * k / n + z * z / (2 * n)) + z * sqrt((1.0 * k / n) * (1 - 1.0 * k / n) / n
+                + z * z / (4.0 * n * n))) / (1 + z * z / n) END AS collision_rate_hi_pct,
+       100.0 * kf / n AS collision_rate_filtered_pct,
+       CASE WHEN kf = 0 THEN 0.0 ELSE 100.0 * ((1.0 * kf / n + z * z / (2 * n)) - z * sqrt((1.0 * kf / n) * (1 - 1.0 * kf / n) / n
+                + z * z / (4.0 * n * n))) / (1 + z * z / n) END AS collision_rate_filtered_lo_pct,
+       CASE WHEN kf = n THEN 100.0 ELSE 100.0 * ((1.0 * kf / n + z * z / (2 * n)) + z * sqrt((1.0 * kf / n) * (1 - 1.0 * kf / n) / n
+                + z * z / (4.0 * n * n))) / (1 + z * z / n) END AS collision_rate_filtered_hi_pct,
+       lc AS lane_changes,
+       z * sqrt(max(lc2 - lc * lc, 0) / (n - 1)) AS lane_changes_half,
+       nm AS mpge_episodes, m AS mpge,
+       z * sqrt(max(m2 - m * m, 0) / (nm - 1)) AS mpge_half,
+       nmc AS mpge_clean_episodes, mc AS mpge_clean,
+       z * sqrt(max(mc2 - mc * mc, 0) / (nmc - 1)) AS mpge_clean_half,
+       v AS mean_speed_mps,
+       z * sqrt(max(v2 - v * v, 0) / (n - 1)) AS mean_speed_half
+FROM cell_sums, z WHERE n > 0;
+)sql";
+
 int user_version(SqliteDb& db) {
   SqliteStatement s(db, "PRAGMA user_version");
   return s.step() ? static_cast<int>(s.column_int(0)) : 0;
@@ -184,6 +258,7 @@ void ensure_results_schema(SqliteDb& db) {
   if (v < 1) db.exec(kSchemaV1);
   if (v < 2) db.exec(kSchemaV2);
   if (v < 3) db.exec(kSchemaV3);
+  if (v < 4) db.exec(kSchemaV4);
   db.exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
   tx.commit();
 }

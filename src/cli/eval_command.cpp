@@ -1,0 +1,172 @@
+#include "cli/eval_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <optional>
+
+#include "cli/command_options.hpp"
+#include "cli/progress.hpp"
+#include "eval/campaign.hpp"
+#include "eval/eval_job.hpp"
+#include "eval/gates.hpp"
+#include "jobs/interrupt.hpp"
+#include "plan/command_inputs.hpp"
+#include "util/errors.hpp"
+
+namespace ecosim {
+namespace {
+
+// Exit code of `eval --check` when a check fails (0 success, 1 failure, 2 bad input, 130 Ctrl-C).
+constexpr int kCheckFailed = 3;
+
+struct EvalCliOptions {
+  std::string campaign;
+  std::optional<int> episodes_per_cell;
+  std::string out;
+  std::string record;
+  int workers = 1;
+  std::string shard;
+  bool check = false;
+  std::string junit;
+  bool quiet = false;
+};
+
+std::string pm(double x, double half, const char* format) {
+  char b[48];
+  if (!std::isfinite(x)) return "-";
+  std::snprintf(b, sizeof b, format, x, std::isfinite(half) ? half : 0.0);
+  return b;
+}
+
+void print_metrics(const std::vector<CellMetrics>& cells) {
+  std::printf("%-14s %-10s %4s %8s %22s %9s %14s %16s %16s\n", "policy", "traffic", "n_c",
+              "episodes", "collision % [95 %]", "filtered", "lane changes", "MPGe", "speed m/s");
+  for (const CellMetrics& m : cells) {
+    char rate[40];
+    std::snprintf(rate, sizeof rate, "%.1f [%.1f, %.1f]", m.collision_rate_pct,
+                  m.collision_rate_lo_pct, m.collision_rate_hi_pct);
+    std::printf("%-14s %-10s %4d %8lld %22s %8.1f%% %14s %16s %16s\n", m.policy.c_str(),
+                m.environment.c_str(), m.cars, static_cast<long long>(m.episodes), rate,
+                m.collision_rate_filtered_pct,
+                pm(m.lane_changes, m.lane_changes_half, "%.2f +- %.2f").c_str(),
+                pm(m.mpge, m.mpge_half, "%.1f +- %.1f").c_str(),
+                pm(m.mean_speed_mps, m.mean_speed_half, "%.2f +- %.2f").c_str());
+  }
+}
+
+int run_checks(const Campaign& campaign, const std::vector<CellMetrics>& cells,
+               const std::filesystem::path& junit) {
+  if (campaign.checks.empty()) {
+    throw InputError(campaign.file.string() +
+                     ": checks: expected at least one check for --check, " + "found none");
+  }
+  const std::vector<CheckResult> results = evaluate_checks(campaign.checks, cells);
+  int failed = 0;
+  for (const CheckResult& r : results) {
+    std::printf("check: %s\n", r.message.c_str());
+    failed += r.passed ? 0 : 1;
+  }
+  std::ofstream f(junit);
+  f << junit_xml("ecosim eval " + campaign.name, results);
+  f.close();
+  if (!f) throw Error(junit.string() + ": cannot write the JUnit report");
+  std::printf("checks: %zu passed, %d failed (JUnit report: %s)\n", results.size() - failed, failed,
+              junit.c_str());
+  return failed > 0 ? kCheckFailed : 0;
+}
+
+int execute(const EvalCliOptions& o, const std::string& command_line) {
+  const Campaign campaign = load_campaign(o.campaign);
+  EvalOptions opts;
+  opts.episodes_per_cell = o.episodes_per_cell;
+  if (!o.out.empty()) opts.out = o.out;
+  if (!o.record.empty()) opts.record = o.record == "none" ? RecordSteps::None : RecordSteps::All;
+  opts.shard = parse_shard(o.shard);
+  opts.command_line = command_line;
+  if (o.check && campaign.checks.empty()) run_checks(campaign, {}, {});  // fails: no checks
+  EvalJob job(campaign, opts);
+  if (!o.quiet) {
+    std::fprintf(
+        stderr,
+        "ecosim eval: %s, campaign '%s' (%lld)%s: %zu cells x %d episodes, %zu episodes "
+        "to run (seed %llu, %d worker%s)\n",
+        job.out().c_str(), campaign.name.c_str(), static_cast<long long>(job.campaign_id()),
+        job.resumed() ? " (continuing)" : "", job.cells(), job.episodes_per_cell(), job.todo(),
+        static_cast<unsigned long long>(campaign.seed), o.workers, o.workers == 1 ? "" : "s");
+  }
+  Progress progress("episodes", static_cast<int>(job.todo()), !o.quiet);
+  bool ok = true;
+  bool interrupted = false;
+  {
+    const InterruptFlag interrupt;
+    ok = job.execute(
+        o.workers, make_sumo_traffic, [&progress](int done) { progress.update(done); },
+        interrupt.flag());
+    interrupted = interrupt.raised();
+  }
+  progress.finish();
+  const std::int64_t have = job.finish();
+  const std::vector<CellMetrics> cells = job.metrics();
+  if (!o.quiet) {
+    print_metrics(cells);
+    std::printf("results: %s (campaign %lld; table cell_metrics)\n", job.out().c_str(),
+                static_cast<long long>(job.campaign_id()));
+  }
+  if (!ok) throw Error("a worker failed; the episodes it finished are stored, rerun to complete");
+  if (interrupted) {
+    std::fprintf(stderr,
+                 "ecosim eval: interrupted with %lld of %lld episodes stored; run the same "
+                 "command again to continue\n",
+                 static_cast<long long>(have),
+                 static_cast<long long>(job.cells()) * job.episodes_per_cell());
+    return 130;
+  }
+  if (o.check) {
+    const std::filesystem::path junit =
+        o.junit.empty() ? std::filesystem::path(job.out().string() + ".checks.xml")
+                        : std::filesystem::path(o.junit);
+    return run_checks(campaign, cells, junit);
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> add_eval_command(CLI::App& app, const std::string& command_line) {
+  auto o = std::make_shared<EvalCliOptions>();
+  CLI::App* cmd = add_command(
+      app, "eval",
+      "Evaluate policies over a campaign of cells (policy x traffic x n_c), the paper's "
+      "Algorithm 2",
+      "The campaign file (docs/evaluation.md) names the policies, environments, densities and "
+      "episodes per cell. Episode k of every cell at the same n_c draws the same placements, "
+      "speeds and SOC, and each vehicle has its own random stream (common random numbers). "
+      "Running the same command again adds nothing; after an interruption it runs only the "
+      "missing episodes. With --check, the campaign's checks are evaluated: exit code 3 if one "
+      "fails, and a JUnit XML report is written.");
+  add_input_file(cmd, "CAMPAIGN", o->campaign,
+                 "Campaign YAML (e.g. sumo_scenarios/highway3/paper-campaign.yaml)");
+  cmd->add_option("--episodes-per-cell", o->episodes_per_cell,
+                  "Episodes in every cell (episodes_per_cell; the paper's 10,000 by default)")
+      ->check(CLI::Range(1, 2147483647));
+  cmd->add_option("--out", o->out, "Results database (record.out)");
+  cmd->add_option("--record", o->record, "Per-step rows: all or none (record.steps; default none)")
+      ->check(CLI::IsMember({"all", "none"}));
+  cmd->add_option("--workers", o->workers,
+                  "Processes on this machine, each with its own SUMO (default 1); results do not "
+                  "depend on it")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option(
+      "--shard", o->shard,
+      "Run only episodes k with k mod N == I (I/N) of every cell, for several machines");
+  cmd->add_flag("--check", o->check,
+                "Evaluate the campaign's checks after the run: exit 3 if one fails");
+  cmd->add_option("--junit", o->junit,
+                  "JUnit XML file of the checks (default: the database path + .checks.xml)");
+  add_quiet_flag(cmd, o->quiet);
+  return [o, command_line]() { return execute(*o, command_line); };
+}
+
+}  // namespace ecosim

@@ -1,0 +1,83 @@
+#pragma once
+// The job of `ecosim eval`: every cell of a campaign as a run of the results database, and the
+// episodes of all cells (those of this shard not yet stored) on one or more worker processes.
+// Items are handed to workers round-robin over the whole campaign, so that a dense cell does not
+// leave a worker idle, and each worker keeps one simulator for the whole campaign.
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "eval/campaign.hpp"
+#include "jobs/run_job.hpp"
+#include "plan/plan.hpp"
+#include "results/campaign_records.hpp"
+#include "results/sqlite_db.hpp"
+
+namespace ecosim {
+
+struct EvalOptions {
+  std::optional<int> episodes_per_cell;
+  std::optional<std::filesystem::path> out;
+  std::optional<RecordSteps> record;
+  std::pair<int, int> shard{0, 1};
+  std::string command_line;
+};
+
+// The plan of one cell: the campaign's base experiment with the cell's policy, environment and
+// density, and the density's seed (cell_seed); one random stream per vehicle.
+Plan make_cell_plan(const Campaign& c, const CampaignCell& cell, int episodes,
+                    const std::filesystem::path& out, RecordSteps record,
+                    const std::string& command_line);
+
+class EvalJob {
+ public:
+  // Plans every cell (so that any bad input fails before an episode runs), opens the database,
+  // and finds or inserts the campaign, its cells' runs and their rows.
+  EvalJob(const Campaign& campaign, const EvalOptions& options);
+
+  std::int64_t campaign_id() const { return campaign_id_; }
+  const std::filesystem::path& out() const { return out_; }
+  int episodes_per_cell() const { return episodes_; }
+  std::size_t cells() const { return cells_.size(); }
+  std::size_t todo() const { return items_.size(); }
+  bool resumed() const { return resumed_; }
+
+  // Runs the episodes to do; `progress(n)` is told how many are done. Stops between episodes once
+  // `*stop` is true. Returns false if a worker failed.
+  bool execute(int workers, const TrafficFactory& make_traffic,
+               const std::function<void(int done)>& progress, const std::atomic<bool>* stop);
+  // Marks finished cells and the campaign; returns the episodes stored in all cells.
+  std::int64_t finish();
+  std::vector<CellMetrics> metrics() { return read_cell_metrics(db_, campaign_id_); }
+
+ private:
+  struct Cell {
+    CampaignCell cell;
+    std::int64_t run_id = 0;
+  };
+  struct Item {
+    std::size_t cell;
+    int episode;
+  };
+  void run_share(const std::vector<int>& share, const TrafficFactory& make_traffic,
+                 const std::function<void(int)>& progress, const std::atomic<bool>* stop) const;
+
+  const Campaign& campaign_;
+  EvalOptions options_;
+  std::filesystem::path out_;
+  RecordSteps record_;
+  int episodes_;
+  SqliteDb db_;
+  std::int64_t campaign_id_ = 0;
+  bool resumed_ = false;
+  std::int64_t stored_before_ = 0;
+  std::vector<Cell> cells_;
+  std::vector<Item> items_;
+};
+
+}  // namespace ecosim

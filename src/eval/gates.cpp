@@ -1,0 +1,129 @@
+#include "eval/gates.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace ecosim {
+namespace {
+
+// The estimate and the half width of its 95 % interval, or for rates the interval's ends.
+struct Interval {
+  double estimate, lo, hi;
+};
+
+Interval interval_of(const CellMetrics& m, CheckMetric metric) {
+  const auto sym = [](double x, double h) { return Interval{x, x - h, x + h}; };
+  switch (metric) {
+    case CheckMetric::CollisionRate:
+      return {m.collision_rate_pct, m.collision_rate_lo_pct, m.collision_rate_hi_pct};
+    case CheckMetric::CollisionRateFiltered:
+      return {m.collision_rate_filtered_pct, m.collision_rate_filtered_lo_pct,
+              m.collision_rate_filtered_hi_pct};
+    case CheckMetric::LaneChanges:
+      return sym(m.lane_changes, m.lane_changes_half);
+    case CheckMetric::Mpge:
+      return sym(m.mpge, m.mpge_half);
+    case CheckMetric::MeanSpeed:
+      return sym(m.mean_speed_mps, m.mean_speed_half);
+  }
+  return {NAN, NAN, NAN};
+}
+
+const char* statistic_name(CheckStatistic s) {
+  switch (s) {
+    case CheckStatistic::Estimate:
+      return "estimate";
+    case CheckStatistic::Lower:
+      return "lower 95 % bound";
+    case CheckStatistic::Upper:
+      return "upper 95 % bound";
+  }
+  return "?";
+}
+
+std::string fmt(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", x);
+  return b;
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    switch (ch) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += ch;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<CheckResult> evaluate_checks(const std::vector<CampaignCheck>& checks,
+                                         const std::vector<CellMetrics>& cells) {
+  std::vector<CheckResult> out;
+  for (const CampaignCheck& k : checks) {
+    CheckResult r;
+    r.check = k;
+    const CellMetrics* cell = nullptr;
+    for (const CellMetrics& m : cells) {
+      if (m.policy == k.policy && m.environment == k.environment && m.cars == k.cars) cell = &m;
+    }
+    std::string bound;
+    if (k.max) bound += "<= " + fmt(*k.max);
+    if (k.min) bound += (bound.empty() ? ">= " : " and >= ") + fmt(*k.min);
+    const std::string what = k.name + " (" + check_metric_name(k.metric) + ", " +
+                             statistic_name(k.statistic) + " " + bound + ")";
+    if (cell == nullptr || cell->episodes == 0) {
+      r.message = what + ": FAIL, the cell has no stored episodes";
+      out.push_back(r);
+      continue;
+    }
+    r.episodes = cell->episodes;
+    const Interval iv = interval_of(*cell, k.metric);
+    const double v = k.statistic == CheckStatistic::Estimate ? iv.estimate
+                     : k.statistic == CheckStatistic::Lower  ? iv.lo
+                                                             : iv.hi;
+    r.value = v;
+    r.passed = std::isfinite(v) && (!k.max || v <= *k.max) && (!k.min || v >= *k.min);
+    r.message = what + ": " + (r.passed ? "pass" : "FAIL") + ", " + fmt(v) + " from " +
+                std::to_string(cell->episodes) + " episodes (estimate " + fmt(iv.estimate) +
+                ", 95 % interval [" + fmt(iv.lo) + ", " + fmt(iv.hi) + "])";
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::string junit_xml(const std::string& suite, const std::vector<CheckResult>& results) {
+  int failures = 0;
+  for (const auto& r : results) failures += r.passed ? 0 : 1;
+  std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n  <testsuite name=\"" +
+                  xml_escape(suite) + "\" tests=\"" + std::to_string(results.size()) +
+                  "\" failures=\"" + std::to_string(failures) + "\" errors=\"0\">\n";
+  for (const auto& r : results) {
+    x += "    <testcase classname=\"" + xml_escape(suite) + "\" name=\"" +
+         xml_escape(r.check.name) + "\"";
+    if (r.passed) {
+      x += "/>\n";
+    } else {
+      x += ">\n      <failure message=\"" + xml_escape(r.message) + "\"/>\n    </testcase>\n";
+    }
+  }
+  x += "  </testsuite>\n</testsuites>\n";
+  return x;
+}
+
+}  // namespace ecosim
