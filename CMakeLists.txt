@@ -22,6 +22,8 @@ find_package(CLI11 REQUIRED)
 # Where the shipped vehicles and drive cycles live; the binary falls back to it when
 # ECOSIM_DATA_DIR is not set in the environment.
 set(ECOSIM_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+# Where the Python tools live (the report of `ecosim report`); ECOSIM_TOOLS_DIR overrides it.
+set(ECOSIM_SOURCE_TOOLS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tools")
 
 add_subdirectory(src)
 

@@ -11,6 +11,7 @@
 #include "cli/episodes_command.hpp"
 #include "cli/eval_command.hpp"
 #include "cli/replay_command.hpp"
+#include "cli/report_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/train_command.hpp"
 #include "util/errors.hpp"
@@ -38,6 +39,7 @@ int run_cli(int argc, char** argv) {
       {"run", add_run_command(app, command_line)},
       {"train", add_train_command(app, command_line)},
       {"eval", add_eval_command(app, command_line)},
+      {"report", add_report_command(app)},
       {"episodes", add_episodes_command(app)},
       {"replay", add_replay_command(app)},
   };

@@ -5,5 +5,6 @@ add_dependencies(ecosim_util ecosim_version_gen)
 find_package(ZLIB REQUIRED)
 target_include_directories(ecosim_util PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ecosim_util PRIVATE ZLIB::ZLIB)
-target_compile_definitions(ecosim_util PRIVATE ECOSIM_SOURCE_DATA_DIR="${ECOSIM_SOURCE_DATA_DIR}")
+target_compile_definitions(ecosim_util PRIVATE ECOSIM_SOURCE_DATA_DIR="${ECOSIM_SOURCE_DATA_DIR}"
+                                               ECOSIM_SOURCE_TOOLS_DIR="${ECOSIM_SOURCE_TOOLS_DIR}")
 ecosim_warnings(ecosim_util)

@@ -1,0 +1,220 @@
+#!/usr/bin/python3
+"""`ecosim report RESULTS.db --out DIR`: the paper's figures 1.3-1.6 (PNG), a report in Markdown
+and HTML with the tables behind every figure, the provenance of every input, and the paper's five
+findings decided by rules stated before the numbers (docs/evaluation.md).
+
+    ecosim_report.py RESULTS.db --out DIR [--campaign NAME] [--training CURVES.db]
+
+Exit codes: 0 written, 2 bad input.
+"""
+import argparse
+import os
+import sys
+import zlib
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+try:
+    import report_figures as figs  # noqa: E402  (matplotlib)
+except ImportError as e:
+    print(f"ecosim report: error: {e}; the report needs Python 3 with matplotlib "
+          "(Debian: apt install python3-matplotlib; tools/setup.sh installs it)", file=sys.stderr)
+    sys.exit(1)
+import report_data as data  # noqa: E402
+import report_findings as findings  # noqa: E402
+from report_document import Document  # noqa: E402
+
+
+def cell_text(m, metric):
+    est, iv, _ = figs.METRICS[metric]
+    if m is None or m[est] is None:
+        return "-"
+    if isinstance(iv, tuple):
+        return f"{m[est]:.1f} [{m[iv[0]]:.1f}, {m[iv[1]]:.1f}]"
+    h = m[iv]
+    return f"{m[est]:.2f} ± {h:.2f}" if h is not None else f"{m[est]:.2f}"
+
+
+def figure_table(doc, metrics, lines, metric):
+    """Rows n_c, one column per series: the numbers behind a figure panel."""
+    cars = sorted({c for (p, e, c) in metrics})
+    header = ["n_c"] + [figs.label(p, e, (m or metric) == "filtered") for p, e, m, _ in lines]
+    rows = []
+    for c in cars:
+        row = [c] + [cell_text(metrics.get((p, e, c)), m or metric) for p, e, m, _ in lines]
+        if any(x != "-" for x in row[1:]):
+            rows.append(row)
+    doc.table(header, rows)
+
+
+def file_checksum(path):
+    """CRC-32 of a policy file's contents without its 4-byte CRC trailer (the file's own check
+    value), as on disk now."""
+    try:
+        with open(path, "rb") as f:
+            b = f.read()
+    except OSError:
+        return "file not found now"
+    return "crc32 %08x of %d bytes (without its trailer), on disk now" % (
+        zlib.crc32(b[:-4]) & 0xFFFFFFFF, len(b))
+
+
+def provenance(doc, con, camp, db):
+    versions, files = data.provenance(con, camp["id"])
+    doc.h(2, "Provenance")
+    doc.p(f"Results database: `{db}`; campaign `{camp['name']}` (id {camp['id']}) from `{camp['file']}`,"
+          f" {camp['episodes_per_cell']} episodes per cell, started {camp['started_at']}, "
+          f"finished {camp['finished_at'] or 'not yet (partial campaign)'}.")
+    doc.p("Last command: `" + camp["command_line"] + "`")
+    doc.table(["ecosim version", "git revision", "SUMO version", "cells"],
+              [[ev, git, sumo, n] for (ev, git, sumo), n in sorted(versions.items())])
+    rows = []
+    for (role, path), content in sorted(files.items()):
+        extra = file_checksum(path) if role == "policy" else ""
+        rows.append([role, f"`{path}`", content.strip(), extra])
+    doc.table(["input", "path", "as recorded with the runs", "checksum of the file now"], rows)
+    doc.p("Policy files: the recorded line holds size and header; its crc32 field is the CRC over "
+          "the whole file including the file's own CRC trailer, which is the same constant "
+          "(2144df1c) for every intact file, so the right-hand column gives the file's own check "
+          "value as found on disk when the report was made.")
+    doc.p("The campaign file as run:")
+    doc.pre(camp["file_text"])
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(prog="ecosim report", description=__doc__.split("\n\n")[0])
+    ap.add_argument("db")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--campaign")
+    ap.add_argument("--training", help="training-curves database for Fig. 1.3 (default: "
+                    "training-curves.db beside the campaign's AV w/ e policy file)")
+    a = ap.parse_args(argv)
+    try:
+        con = data.connect(a.db)
+        camp = data.campaign(con, a.db, a.campaign)
+    except data.ReportError as e:
+        print(f"ecosim report: error: {e}", file=sys.stderr)
+        return 2
+    try:
+        os.makedirs(a.out, exist_ok=True)
+        probe = os.path.join(a.out, ".write-test")
+        open(probe, "w").close()
+        os.remove(probe)
+    except OSError as e:
+        print(f"ecosim report: error: {a.out}: cannot write the report ({e.strerror})",
+              file=sys.stderr)
+        return 2
+    metrics = data.cell_metrics(con, camp["id"])
+    cells = data.cells(con, camp["id"])
+    training = a.training
+    if training is None:
+        for role_path in data.provenance(con, camp["id"])[1]:
+            if role_path[0] == "policy" and "av_with_e" in role_path[1]:
+                training = os.path.join(os.path.dirname(role_path[1]), "training-curves.db")
+    curves = data.training_curves(training)
+
+    doc = Document()
+    title = f"ecosim evaluation report: campaign {camp['name']}"
+    doc.h(1, title)
+    missing = [c for c in cells if c["stored"] < c["planned"]]
+    if missing:
+        doc.p(f"**Partial campaign**: {len(missing)} of {len(cells)} cells have fewer episodes "
+              "than planned (the list is at the end); every number below is from the episodes "
+              "stored.")
+    else:
+        doc.p(f"Complete campaign: all {len(cells)} cells have their {camp['episodes_per_cell']} "
+              "episodes.")
+    doc.p("Intervals are 95 %: Wilson score intervals for collision rates, mean ± 1.96 standard "
+          "errors for lane changes, MPGe and speed. \"w/ filter\" leaves out the ego collisions of "
+          "the paper's two problem scenarios (docs/results-schema.md states the thresholds).")
+
+    outputs = {}
+    fig = {}
+    fig["1.3"] = os.path.join(a.out, "fig-1.3-training-reward.png")
+    outputs["1.3"] = figs.figure_1_3(curves, fig["1.3"])
+    fig["1.4"] = os.path.join(a.out, "fig-1.4-av-policies-vs-mix.png")
+    outputs["1.4"] = figs.figure_1_4(metrics, fig["1.4"])
+    fig["1.5"] = os.path.join(a.out, "fig-1.5-collision-rates.png")
+    outputs["1.5"] = figs.figure_1_5(metrics, fig["1.5"])
+    fig["1.6"] = os.path.join(a.out, "fig-1.6-lane-changes-and-speed.png")
+    outputs["1.6"] = figs.figure_1_6(metrics, fig["1.6"])
+
+    # Findings first: their rules, then the numbers.
+    ctx = {"paired": lambda env, pols: data.paired_episodes(con, camp["id"], env, pols),
+           "final_lanes": lambda p, e, c: data.final_lanes(con, camp["id"], p, e, c)}
+    results = findings.evaluate(metrics, ctx)
+    doc.h(2, "The paper's five findings")
+    doc.p("Each rule below was fixed before the campaign's numbers were read (tools/report/"
+          "report_findings.py, docs/evaluation.md); the policies are the shipped ones, not tuned "
+          "to the rules.")
+    doc.table(["finding", "verdict"], [[i, v] for i, _, _, _, v in results])
+    for i, claim, rule, parts, v in results:
+        doc.h(3, f"Finding {i}: {v}")
+        doc.p("**Claim** (spec section 7): " + claim)
+        doc.p("**Rule**: " + rule)
+        doc.table(["part", "holds", "numbers"],
+                  [[p.name, {True: "yes", False: "no", None: "not evaluated"}[p.holds], p.numbers]
+                   for p in parts])
+
+    doc.h(2, "Fig. 1.3: average reward during training")
+    doc.img(fig["1.3"], "Fig. 1.3")
+    if curves:
+        doc.p(f"From `{training}` (the training runs of the shipped policies).")
+        doc.table(["policy", "blocks", "episodes", "final Rbar"],
+                  [[figs.LABEL.get(n, n), len(r), r[-1][0], f"{r[-1][1]:.2f}"]
+                   for n, r in sorted(curves.items())])
+    else:
+        doc.p(f"No training curves found (looked for `{training}`); pass --training FILE.")
+
+    av = [(p, "mix", None, "") for p in ["av_with_e", "av_without_e", "fsm"]]
+    lk0 = [(p, "level0", None, "") for p in figs.LEVEL_K]
+    lkm = [(p, "mix", None, "") for p in figs.LEVEL_K]
+    doc.h(2, "Fig. 1.4: the AV policies vs Mix")
+    doc.img(fig["1.4"], "Fig. 1.4")
+    for metric, name in [("collision", "(a) collision rate, %"),
+                         ("lane_changes", "(b) lane changes per episode"),
+                         ("mpge", "(c) MPGe"), ("speed", "(d) mean speed, m/s")]:
+        doc.h(3, "Fig. 1.4 " + name)
+        figure_table(doc, metrics, av, metric)
+    doc.h(2, "Fig. 1.5: collision rates of level-k and AV w/ e")
+    doc.img(fig["1.5"], "Fig. 1.5")
+    doc.h(3, "Fig. 1.5 vs Level-0, %")
+    figure_table(doc, metrics, lk0, "collision")
+    doc.h(3, "Fig. 1.5 vs Mix and level-1 vs Mix w/ filter, %")
+    figure_table(doc, metrics, lkm + [("level1", "mix", "filtered", "")], "collision")
+    doc.h(2, "Fig. 1.6: lane changes and speed of level-k and AV w/ e")
+    doc.img(fig["1.6"], "Fig. 1.6")
+    for metric, name in [("lane_changes", "(a) lane changes per episode"),
+                         ("speed", "(b) mean speed, m/s")]:
+        doc.h(3, f"Fig. 1.6 {name}, vs Level-0")
+        figure_table(doc, metrics, lk0, metric)
+        doc.h(3, f"Fig. 1.6 {name}, vs Mix")
+        figure_table(doc, metrics, lkm, metric)
+
+    others = sorted({e for (_, e, _) in metrics} - {"mix", "level0"})
+    for env in others:
+        pols = sorted({p for (p, e, _) in metrics if e == env})
+        doc.h(2, f"Other environment: {env}")
+        for metric in ["collision", "lane_changes", "mpge", "speed"]:
+            doc.h(3, f"{figs.METRICS[metric][2]}, vs {env}")
+            figure_table(doc, metrics, [(p, env, None, "") for p in pols], metric)
+
+    doc.h(2, "Points drawn per figure")
+    doc.table(["figure", "points"], [[k, v] for k, v in outputs.items()])
+    provenance(doc, con, camp, a.db)
+    if missing:
+        doc.h(2, "Missing cells")
+        doc.table(["policy", "environment", "n_c", "episodes stored", "planned"],
+                  [[c["policy"], c["environment"], c["cars"], c["stored"], c["planned"]]
+                   for c in missing])
+    with open(os.path.join(a.out, "report.md"), "w") as f:
+        f.write(doc.markdown())
+    with open(os.path.join(a.out, "report.html"), "w") as f:
+        f.write(doc.html(title))
+    print(f"report: {os.path.join(a.out, 'report.md')} and report.html, "
+          f"{len(metrics)} cells with episodes, {len(missing)} incomplete; findings: " +
+          ", ".join(f"{i} {v}" for i, _, _, _, v in results))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
