@@ -20,6 +20,7 @@ add_executable(ecosim_tests
   config/config_keys_docs_test.cpp
   config/vehicle_file_test.cpp
   results/cycle_results_test.cpp
+  results/campaign_records_test.cpp
   cli/cycle_command_test.cpp
   traffic/ring_check_test.cpp
   driving/neighbours_test.cpp
@@ -31,6 +32,7 @@ add_executable(ecosim_tests
   policy/policy_test.cpp
   experiment/episode_setup_test.cpp
   episode/episode_loop_test.cpp
+  episode/problem_scenarios_episode_test.cpp
   experiment/experiment_config_test.cpp
   sumo/sumo_traffic_test.cpp
   cli/run_command_test.cpp
@@ -41,6 +43,9 @@ add_executable(ecosim_tests
   training/training_config_test.cpp
   training/trainer_test.cpp
   replay/replay_test.cpp
+  eval/campaign_test.cpp
+  eval/gates_test.cpp
+  cli/eval_command_test.cpp
   golden/golden_results_test.cpp)
 target_include_directories(ecosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(PNG REQUIRED)
@@ -62,3 +67,11 @@ set_tests_properties(replay_gui_under_xvfb PROPERTIES
 add_test(NAME network_matches_sources COMMAND ${PROJECT_SOURCE_DIR}/tools/check-network.sh)
 # The ring generator of the sensitivity study reproduces the shipped geometry.
 add_test(NAME make_ring_matches_network COMMAND ${PROJECT_SOURCE_DIR}/tools/check-make-ring.sh)
+
+# The quick campaign with the real binary and SUMO: eval --check and its JUnit file, the report
+# (every figure with all its points, the five findings), and a partial campaign's report.
+add_test(NAME quick_campaign_and_report
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval/quick_campaign_report.sh
+                 $<TARGET_FILE:ecosim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(quick_campaign_and_report PROPERTIES
+  ENVIRONMENT "ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data;SUMO_HOME=/usr/share/sumo" TIMEOUT 600)

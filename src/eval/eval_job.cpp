@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <set>
 
 #include "episode/episode_loop.hpp"
 #include "jobs/worker_pool.hpp"
@@ -97,13 +98,17 @@ EvalJob::EvalJob(const Campaign& campaign, const EvalOptions& options)
   ensure_results_schema(db_);
   campaign_id_ = open_campaign(db_, row);
   const auto [shard, shards] = options.shard;
+  std::set<std::int64_t> planned_runs;
   for (std::size_t i = 0; i < campaign.cells.size(); ++i) {
     const RunHandle h = open_run(db_, runs[i]);
-    resumed_ = resumed_ || h.resumed;
     const CampaignCell& cell = campaign.cells[i];
     record_campaign_cell(db_, campaign_id_, static_cast<int>(i), cell.policy, cell.environment,
                          cell.cars, h.run_id, episodes_);
     cells_.push_back({cell, h.run_id});
+    // Two cells that run the same (the same policy under two names, or two environments with the
+    // same mix and policies) are one run: its episodes are done once, for the first of them.
+    if (!planned_runs.insert(h.run_id).second) continue;
+    resumed_ = resumed_ || h.resumed;
     bool todo = false;
     for (int k = 0; k < episodes_; ++k) {
       if (k % shards == shard && !h.episodes_done.count(k)) {

@@ -57,9 +57,11 @@ void set_campaign_finished(SqliteDb& db, std::int64_t campaign_id,
 }
 
 std::int64_t campaign_episodes_stored(SqliteDb& db, std::int64_t campaign_id) {
+  // DISTINCT: two cells of a campaign may be one run (the same policy under two names).
   SqliteStatement q(db,
-                    "SELECT count(*) FROM campaign_cells c JOIN episodes e ON e.run_id = c.run_id "
-                    "AND e.episode < c.episodes WHERE c.campaign_id = ?1");
+                    "SELECT count(*) FROM (SELECT DISTINCT e.run_id, e.episode FROM campaign_cells "
+                    "c JOIN episodes e ON e.run_id = c.run_id AND e.episode < c.episodes WHERE "
+                    "c.campaign_id = ?1)");
   q.bind(1, campaign_id);
   return q.step() ? q.column_int(0) : 0;
 }

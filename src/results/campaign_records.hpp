@@ -25,7 +25,8 @@ void record_campaign_cell(SqliteDb& db, std::int64_t campaign_id, int position,
                           std::int64_t run_id, int episodes);
 void set_campaign_finished(SqliteDb& db, std::int64_t campaign_id,
                            const std::optional<std::string>& finished_at);
-// Episodes stored so far in all cells of the campaign (those below each cell's episode count).
+// Episodes stored so far in all cells of the campaign (those below each cell's episode count),
+// each once also where two cells are one run.
 std::int64_t campaign_episodes_stored(SqliteDb& db, std::int64_t campaign_id);
 
 // One row of cell_metrics: rates in %, the halves of 95 % intervals (NaN when undefined).

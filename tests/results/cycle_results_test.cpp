@@ -91,15 +91,40 @@ TEST(CycleResults, NewerSchemaIsRefused) {
   EXPECT_THROW_MSG(ensure_results_schema(db), Error, HasSubstr("schema version 99 is newer"));
 }
 
+// What version 4 added (the campaigns of `ecosim eval`), removed again; its views read
+// collisions.problem_scenario (version 3), so they go first.
+constexpr const char* kDropVersion4 =
+    "DROP VIEW cell_metrics; DROP VIEW cell_sums; DROP VIEW cell_episodes; "
+    "DROP TABLE campaign_cells; DROP TABLE campaigns; ";
+
 // A version-2 database (no collisions.problem_scenario) is upgraded in place to the current one.
 TEST(CycleResults, OlderSchemaIsUpgradedInPlace) {
   test::TempDir dir;
   auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
   ensure_results_schema(db);
-  db.exec("ALTER TABLE collisions DROP COLUMN problem_scenario; PRAGMA user_version = 2");
+  db.exec(std::string(kDropVersion4) +
+          "ALTER TABLE collisions DROP COLUMN problem_scenario; PRAGMA user_version = 2");
   EXPECT_THROW(db.exec("SELECT problem_scenario FROM collisions"), Error);
+  EXPECT_THROW(db.exec("SELECT * FROM cell_metrics"), Error);
   ensure_results_schema(db);
   db.exec("SELECT problem_scenario FROM collisions");
+  db.exec("SELECT * FROM cell_metrics");
+  SqliteStatement v(db, "PRAGMA user_version");
+  ASSERT_TRUE(v.step());
+  EXPECT_EQ(v.column_int(0), kResultsSchemaVersion);
+}
+
+// A version-3 database (no campaigns) gains the campaign tables and views.
+TEST(CycleResults, VersionThreeIsUpgradedToCampaigns) {
+  test::TempDir dir;
+  auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
+  ensure_results_schema(db);
+  db.exec(std::string(kDropVersion4) + "PRAGMA user_version = 3");
+  EXPECT_THROW(db.exec("SELECT * FROM campaigns"), Error);
+  ensure_results_schema(db);
+  EXPECT_EQ(count(db, "campaigns"), 0);
+  EXPECT_EQ(count(db, "campaign_cells"), 0);
+  EXPECT_EQ(count(db, "cell_metrics"), 0);
   SqliteStatement v(db, "PRAGMA user_version");
   ASSERT_TRUE(v.step());
   EXPECT_EQ(v.column_int(0), kResultsSchemaVersion);

@@ -1,0 +1,99 @@
+// The paper's two problem scenarios end to end: an episode on the fake traffic in which the ego
+// and a car act out each scenario (and its near misses) through their policies, and the class the
+// episode loop stores with the ego's collision.
+#include <gtest/gtest.h>
+
+#include "config/vehicle_file.hpp"
+#include "episode/episode_loop.hpp"
+#include "experiment/policy_factory.hpp"
+#include "support/ring_states.hpp"
+
+namespace ecosim {
+namespace {
+
+struct Keep final : EpisodeSink {
+  std::vector<EpisodeResult> episodes;
+  bool wants_steps() const override { return false; }
+  void on_episode(const EpisodeResult& r) override { episodes.push_back(r); }
+};
+
+// The ego drives `ego`; car 1 is a level-1 car driving `car`; both start at 20 m/s unless given.
+struct Case {
+  std::string ego, car;
+  int ego_lane;
+  double ego_s, ego_speed;
+  int car_lane;
+  double car_s, car_speed;
+};
+
+EpisodeResult run_case(const Case& c) {
+  static const VehicleFile vehicle = load_vehicle_file(default_vehicle_path());
+  Plan plan;
+  plan.vehicle = vehicle.params;
+  plan.config.episode_steps = 3;
+  plan.config.observation.horizon_m = 100;
+  plan.ego_policy = make_policy(c.ego, 0, "ego");
+  plan.level_policy = {make_policy("level0", 11, "l0"), make_policy(c.car, 11, "l1"),
+                       make_policy("level0", 11, "l2")};
+  FakeTraffic traffic(test::ring3(), test::kCar);
+  EpisodeSpec spec;
+  spec.cars = 1;
+  spec.soc_start_pct = 60;
+  spec.levels = {kEgoLevel, 1};
+  spec.placements = {{true, c.ego_lane, c.ego_s, c.ego_speed},
+                     {false, c.car_lane, c.car_s, c.car_speed}};
+  const auto ego = make_ego_driver(plan);
+  EpisodeLoop loop(traffic, plan, *ego);
+  Rng rng(3);
+  Keep sink;
+  return loop.run(spec, rng, sink);
+}
+
+// The class stored with the ego's collision in the first step; fails if there is none.
+std::optional<ProblemScenario> ego_collision_class(const EpisodeResult& r) {
+  for (const CollisionRow& c : r.collision_rows) {
+    if (c.a == 0 && c.step == 1) return c.scenario;
+  }
+  ADD_FAILURE() << "no ego collision in step 1";
+  return std::nullopt;
+}
+
+bool ego_collided(const EpisodeResult& r) { return r.ego_collision_step.has_value(); }
+
+TEST(ProblemScenarioEpisodes, BothOuterLanesIntoTheMiddleIsClassedAndStored) {
+  // Ego right-most, the car left-most 3 m ahead; both move into the middle lane.
+  const auto r = run_case({"constant:move_left", "constant:move_right", 0, 100, 20, 2, 103, 20});
+  EXPECT_EQ(ego_collision_class(r), ProblemScenario::OuterLanesIntoMiddle);
+}
+
+TEST(ProblemScenarioEpisodes, OuterLanesNearMisses) {
+  // The ego moves into the middle lane and a faster car there, 2 m behind its rear bumper at the
+  // start, runs into it: an ego collision, but the car did not start in an outer lane.
+  auto r = run_case({"constant:move_left", "constant:maintain", 0, 100, 20, 1, 92, 25});
+  EXPECT_EQ(ego_collision_class(r), ProblemScenario::None);
+  // Both into the middle, but 7 m apart: no collision at all (the cars are 6 m long).
+  r = run_case({"constant:move_left", "constant:move_right", 0, 100, 20, 2, 107, 20});
+  EXPECT_FALSE(ego_collided(r));
+}
+
+TEST(ProblemScenarioEpisodes, OvertakeWhileTheCarInFrontMovesTheSameWayIsClassedAndStored) {
+  // The ego (25 m/s) 3 m behind the car in front (20 m/s); both move left in the same step.
+  const auto r = run_case({"constant:move_left", "constant:move_left", 1, 100, 25, 1, 109, 20});
+  EXPECT_EQ(ego_collision_class(r), ProblemScenario::OvertakeCut);
+}
+
+TEST(ProblemScenarioEpisodes, OvertakeNearMisses) {
+  // The car in front moves the other way in the same step: both still sweep the lane they leave,
+  // where the ego runs into it, but it is not the overtaking scenario.
+  auto r = run_case({"constant:move_left", "constant:move_right", 1, 100, 25, 1, 109, 20});
+  EXPECT_EQ(ego_collision_class(r), ProblemScenario::None);
+  // The ego keeps its lane and runs into the car ahead: a rear-end, not the scenario.
+  r = run_case({"constant:maintain", "constant:maintain", 1, 100, 25, 1, 109, 20});
+  EXPECT_EQ(ego_collision_class(r), ProblemScenario::None);
+  // The same overtaking with the car in front 101 m ahead (beyond the range): no collision.
+  r = run_case({"constant:move_left", "constant:move_left", 1, 100, 25, 1, 207, 20});
+  EXPECT_FALSE(ego_collided(r));
+}
+
+}  // namespace
+}  // namespace ecosim

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# CI: the quick campaign end to end with the real binary and SUMO: `eval --check` passes and
+# writes its JUnit file, `report` builds every figure with all its points and the findings, and a
+# partial campaign's report lists its missing cells.
+#   quick_campaign_report.sh ECOSIM_BINARY SOURCE_DIR
+set -euo pipefail
+ecosim=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+campaign="$src/sumo_scenarios/highway3/quick-campaign.yaml"
+
+"$ecosim" eval "$campaign" --workers 2 --out "$tmp/q.db" --check --junit "$tmp/j.xml" --quiet
+grep -q 'failures="0"' "$tmp/j.xml"
+"$ecosim" report "$tmp/q.db" --out "$tmp/report"
+/usr/bin/python3 "$src/tests/eval/check_report.py" "$tmp/report" --complete
+
+# Half of every cell (shard 0 of 2): the report says which cells are missing episodes.
+"$ecosim" eval "$campaign" --shard 0/2 --out "$tmp/half.db" --quiet
+"$ecosim" report "$tmp/half.db" --out "$tmp/half"
+/usr/bin/python3 "$src/tests/eval/check_report.py" "$tmp/half" --missing 40
+echo "quick campaign and report: ok"
