@@ -8,6 +8,7 @@ add_executable(ecosim_tests
   support/db_dump.cpp
   support/scenario_builder.cpp
   support/unprivileged.cpp
+  support/kill_run.cpp
   util/csv_table_test.cpp
   powertrain/lookup_table_test.cpp
   powertrain/map_loading_test.cpp

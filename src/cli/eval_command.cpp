@@ -7,11 +7,10 @@
 #include <optional>
 
 #include "cli/command_options.hpp"
-#include "cli/progress.hpp"
+#include "cli/job_progress.hpp"
 #include "eval/campaign.hpp"
 #include "eval/eval_job.hpp"
 #include "eval/gates.hpp"
-#include "jobs/interrupt.hpp"
 #include "plan/command_inputs.hpp"
 #include "util/errors.hpp"
 
@@ -96,17 +95,11 @@ int execute(const EvalCliOptions& o, const std::string& command_line) {
         job.resumed() ? " (continuing)" : "", job.cells(), job.episodes_per_cell(), job.todo(),
         static_cast<unsigned long long>(campaign.seed), o.workers, o.workers == 1 ? "" : "s");
   }
-  Progress progress("episodes", static_cast<int>(job.todo()), !o.quiet);
-  bool ok = true;
-  bool interrupted = false;
-  {
-    const InterruptFlag interrupt;
-    ok = job.execute(
-        o.workers, make_sumo_traffic, [&progress](int done) { progress.update(done); },
-        interrupt.flag());
-    interrupted = interrupt.raised();
-  }
-  progress.finish();
+  const JobEnd end = run_with_progress(
+      static_cast<int>(job.todo()), !o.quiet,
+      [&](const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
+        return job.execute(o.workers, make_sumo_traffic, progress, stop);
+      });
   const std::int64_t have = job.finish();
   const std::vector<CellMetrics> cells = job.metrics();
   if (!o.quiet) {
@@ -114,8 +107,9 @@ int execute(const EvalCliOptions& o, const std::string& command_line) {
     std::printf("results: %s (campaign %lld; table cell_metrics)\n", job.out().c_str(),
                 static_cast<long long>(job.campaign_id()));
   }
-  if (!ok) throw Error("a worker failed; the episodes it finished are stored, rerun to complete");
-  if (interrupted) {
+  if (!end.ok)
+    throw Error("a worker failed; the episodes it finished are stored, rerun to complete");
+  if (end.interrupted) {
     std::fprintf(stderr,
                  "ecosim eval: interrupted with %lld of %lld episodes stored; run the same "
                  "command again to continue\n",

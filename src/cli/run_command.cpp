@@ -5,8 +5,7 @@
 #include <optional>
 
 #include "cli/command_options.hpp"
-#include "cli/progress.hpp"
-#include "jobs/interrupt.hpp"
+#include "cli/job_progress.hpp"
 #include "jobs/run_job.hpp"
 #include "plan/command_inputs.hpp"
 #include "plan/plan.hpp"
@@ -73,21 +72,16 @@ int execute(const RunOptions& o, const std::string& command_line) {
                  job.resumed() ? " (continuing)" : "", job.todo().size(), c.episodes,
                  static_cast<unsigned long long>(c.seed), o.workers, o.workers == 1 ? "" : "s");
   }
-  Progress progress("episodes", static_cast<int>(job.todo().size()), !o.quiet);
-  bool ok = true;
-  bool interrupted = false;
-  {
-    const InterruptFlag interrupt;
-    ok = job.execute(
-        o.workers, make_sumo_traffic, [&progress](int done) { progress.update(done); },
-        interrupt.flag());
-    interrupted = interrupt.raised();
-  }
-  progress.finish();
+  const JobEnd end = run_with_progress(
+      static_cast<int>(job.todo().size()), !o.quiet,
+      [&](const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
+        return job.execute(o.workers, make_sumo_traffic, progress, stop);
+      });
   const std::int64_t have = job.finish();
   if (!o.quiet) print_summary(job.summary(), c.out, job.run_id());
-  if (!ok) throw Error("a worker failed; the episodes it finished are stored, rerun to complete");
-  if (interrupted) {
+  if (!end.ok)
+    throw Error("a worker failed; the episodes it finished are stored, rerun to complete");
+  if (end.interrupted) {
     std::fprintf(stderr,
                  "ecosim run: interrupted with %lld of %d episodes stored; run the same "
                  "command again to continue\n",

@@ -18,6 +18,7 @@
 #include "support/cli_runner.hpp"
 #include "support/db_dump.hpp"
 #include "support/error_matchers.hpp"
+#include "support/kill_run.hpp"
 #include "support/scenario_builder.hpp"
 #include "support/temp_dir.hpp"
 
@@ -380,23 +381,8 @@ TEST(EvalCommand, AKilledCampaignResumesToTheSameResult) {
   const auto campaign = dir.write("c.yaml", campaign_text(kAllCells, "", "[0, 8]", kMany));
   const auto db = dir.path() / "killed.db";
   const auto args = eval_args(campaign, db);
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) _exit(test::run_ecosim_plain(args));
-  // Kill it without warning once a few episodes are stored.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (std::filesystem::exists(db.string() + "-wal") &&
-        count_rows(db, "SELECT count(*) FROM sqlite_master WHERE name = 'cell_metrics'") == 1 &&
-        count_rows(db, "SELECT count(*) FROM episodes") >= 3) {
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  kill(pid, SIGKILL);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the campaign finished before it was killed";
+  ASSERT_TRUE(test::kill_once_episodes_stored(args, db, 3))
+      << "the campaign finished before it was killed";
   const long long stored = count_rows(db, "SELECT count(*) FROM episodes");
   ASSERT_GE(stored, 3);
   ASSERT_LT(stored, kCells * kMany);

@@ -1,0 +1,36 @@
+#include "support/kill_run.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "support/cli_runner.hpp"
+#include "support/db_dump.hpp"
+
+namespace ecosim::test {
+
+bool kill_once_episodes_stored(const std::vector<std::string>& args,
+                               const std::filesystem::path& db, long long min_episodes) {
+  const pid_t pid = fork();
+  if (pid < 0) return false;
+  if (pid == 0) _exit(run_ecosim_plain(args));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    // The table must exist before it is counted (count_rows on a missing table fails).
+    if (std::filesystem::exists(db.string() + "-wal") &&
+        count_rows(db, "SELECT count(*) FROM sqlite_master WHERE name = 'episodes'") == 1 &&
+        count_rows(db, "SELECT count(*) FROM episodes") >= min_episodes) {
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFSIGNALED(status);
+}
+
+}  // namespace ecosim::test

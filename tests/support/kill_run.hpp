@@ -1,0 +1,14 @@
+#pragma once
+// Runs the ecosim command line in a child process and kills it with SIGKILL, without warning, once
+// `min_episodes` episodes are stored in `db` (or after 60 s). Returns true if the child was killed
+// by the signal (false if it finished first).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ecosim::test {
+
+bool kill_once_episodes_stored(const std::vector<std::string>& args,
+                               const std::filesystem::path& db, long long min_episodes);
+
+}  // namespace ecosim::test
