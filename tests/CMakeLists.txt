@@ -35,6 +35,7 @@ add_executable(ecosim_tests
   episode/episode_loop_test.cpp
   episode/problem_scenarios_episode_test.cpp
   experiment/experiment_config_test.cpp
+  experiment/policy_factory_test.cpp
   sumo/sumo_traffic_test.cpp
   cli/run_command_test.cpp
   rl/jaakkola_learner_test.cpp

@@ -44,8 +44,10 @@ std::shared_ptr<const Policy> make_policy(const std::string& spec, int observati
 InputFile policy_input(const std::string& role, const std::filesystem::path& path) {
   const std::string bytes = read_text_file(path);
   const PolicyFileContents c = read_policy_file(path);
+  // The CRC of everything before the file's 4-byte CRC trailer (the file's own check value): a CRC
+  // over the whole file, trailer included, is the same constant for every intact file.
   char crc[16];
-  std::snprintf(crc, sizeof crc, "%08x", crc32_of(bytes.data(), bytes.size()));
+  std::snprintf(crc, sizeof crc, "%08x", crc32_of(bytes.data(), bytes.size() - 4));
   return {role, path,
           "policy file crc32 " + std::string(crc) + ", " + std::to_string(bytes.size()) +
               " bytes, name " + c.header.name + ", " + std::to_string(c.header.observations) +
