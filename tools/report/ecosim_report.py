@@ -74,7 +74,7 @@ def provenance(doc, con, camp, db):
     doc.table(["input", "path", "as recorded with the runs", "checksum of the file now"], rows)
     if any("crc32 2144df1c" in content for content in files.values()):
         doc.p("Policy files: these runs were made by an ecosim before the fix of the policy "
-              "fingerprint (commit after 015c193), whose crc32 field is the CRC over the whole "
+              "fingerprint (commit 1595bee), whose crc32 field is the CRC over the whole "
               "file including the file's own CRC trailer: the same constant (2144df1c) for every "
               "intact file. The recorded size and header still tell the files apart, and the "
               "right-hand column gives each file's own check value as found on disk when the "
