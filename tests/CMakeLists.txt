@@ -48,6 +48,7 @@ add_executable(ecosim_tests
   eval/campaign_test.cpp
   eval/gates_test.cpp
   cli/eval_command_test.cpp
+  cli/merge_command_test.cpp
   golden/golden_results_test.cpp)
 target_include_directories(ecosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(PNG REQUIRED)

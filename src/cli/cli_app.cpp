@@ -10,6 +10,7 @@
 #include "cli/cycle_command.hpp"
 #include "cli/episodes_command.hpp"
 #include "cli/eval_command.hpp"
+#include "cli/merge_command.hpp"
 #include "cli/replay_command.hpp"
 #include "cli/report_command.hpp"
 #include "cli/run_command.hpp"
@@ -40,6 +41,7 @@ int run_cli(int argc, char** argv) {
       {"train", add_train_command(app, command_line)},
       {"eval", add_eval_command(app, command_line)},
       {"report", add_report_command(app)},
+      {"merge", add_merge_command(app)},
       {"episodes", add_episodes_command(app)},
       {"replay", add_replay_command(app)},
   };

@@ -95,6 +95,13 @@ SqliteStatement& SqliteStatement::bind_null(int i) {
   return *this;
 }
 
+SqliteStatement& SqliteStatement::bind_column(int i, const SqliteStatement& from, int col) {
+  if (sqlite3_bind_value(stmt_, i, sqlite3_column_value(from.stmt_, col)) != SQLITE_OK) {
+    db_.fail("bind failed");
+  }
+  return *this;
+}
+
 bool SqliteStatement::step() {
   const int rc = sqlite3_step(stmt_);
   if (rc == SQLITE_ROW) return true;

@@ -52,6 +52,8 @@ class SqliteStatement {
   SqliteStatement& bind(int i, const std::optional<std::int64_t>& v);
   SqliteStatement& bind(int i, const std::optional<std::string>& v);
   SqliteStatement& bind_null(int i);
+  // Binds column `col` of the current row of `from` (any type, as stored).
+  SqliteStatement& bind_column(int i, const SqliteStatement& from, int col);
 
   // Binds parameters 1, 2, 3, ... in order: `auto b = stmt.binder(); b << x << y;`.
   class Binder {

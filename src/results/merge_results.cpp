@@ -1,0 +1,260 @@
+#include "results/merge_results.hpp"
+
+#include <map>
+#include <regex>
+#include <set>
+#include <string>
+
+#include "results/results_schema.hpp"
+#include "results/sqlite_db.hpp"
+#include "util/errors.hpp"
+#include "util/utc_time.hpp"
+
+namespace ecosim {
+namespace {
+
+// The tables holding a run's episodes, each with a run_id column.
+const std::vector<std::string> kEpisodeTables = {"episodes", "vehicle_steps", "ego_steps",
+                                                 "collisions"};
+
+// A run's identity: its kind and run_key (how a rerun finds it).
+using Identity = std::string;
+
+struct InputRun {
+  std::int64_t run_id;
+  std::int64_t seed;
+  std::set<int> episodes;
+};
+
+struct Input {
+  std::filesystem::path file;
+  std::map<Identity, InputRun> runs;
+  std::set<std::string> campaigns;  // campaign keys
+};
+
+int schema_version(SqliteDb& db) {
+  SqliteStatement s(db, "PRAGMA user_version");
+  return s.step() ? static_cast<int>(s.column_int(0)) : 0;
+}
+
+std::vector<std::string> columns_of(SqliteDb& db, const std::string& table) {
+  SqliteStatement q(db, "SELECT name FROM pragma_table_info(?1) ORDER BY cid");
+  q.bind(1, table);
+  std::vector<std::string> out;
+  while (q.step()) out.push_back(q.column_text(0));
+  return out;
+}
+
+Input read_input(const std::filesystem::path& file) {
+  SqliteDb db = SqliteDb::open_read_only(file);
+  const int v = schema_version(db);
+  if (v != kResultsSchemaVersion) {
+    throw InputError(file.string() + ": results schema version " + std::to_string(v) +
+                     ", expected " + std::to_string(kResultsSchemaVersion) +
+                     " (merge joins databases written by the same ecosim version)");
+  }
+  Input in{file, {}, {}};
+  SqliteStatement runs(db,
+                       "SELECT run_id, kind, coalesce(run_key, ''), coalesce(seed, -1) FROM "
+                       "runs ORDER BY run_id");
+  while (runs.step()) {
+    const std::string kind = runs.column_text(1);
+    if (kind != "run" && kind != "eval") {
+      throw InputError(file.string() + ": run " + std::to_string(runs.column_int(0)) + " is a '" +
+                       kind + "' run; merge joins the shards of `run` and `eval` commands");
+    }
+    in.runs[kind + "\n" + runs.column_text(2)] = {runs.column_int(0), runs.column_int(3), {}};
+  }
+  std::map<std::int64_t, InputRun*> by_id;
+  for (auto& [id, r] : in.runs) by_id[r.run_id] = &r;
+  SqliteStatement eps(db, "SELECT run_id, episode FROM episodes");
+  while (eps.step())
+    by_id.at(eps.column_int(0))->episodes.insert(static_cast<int>(eps.column_int(1)));
+  SqliteStatement camps(db, "SELECT campaign_key FROM campaigns");
+  while (camps.step()) in.campaigns.insert(camps.column_text(0));
+  return in;
+}
+
+std::string describe(const Identity& id, const InputRun& r) {
+  return "a '" + id.substr(0, id.find('\n')) + "' run with seed " + std::to_string(r.seed);
+}
+
+// Every input has the same runs and campaigns as the first, and no episode is in two of them.
+void check_same_runs(const Input& a, const Input& b) {
+  for (const Input* x : {&a, &b}) {
+    const Input* y = x == &a ? &b : &a;
+    for (const auto& [id, r] : x->runs) {
+      if (!y->runs.count(id)) {
+        throw InputError(x->file.string() + ": holds " + describe(id, r) + " that " +
+                         y->file.string() +
+                         " does not: the databases are not shards of one command (another "
+                         "configuration, seed, campaign or input file)");
+      }
+    }
+  }
+  if (a.campaigns != b.campaigns) {
+    throw InputError(b.file.string() + ": its campaigns differ from those of " + a.file.string() +
+                     ": the databases are not shards of one campaign");
+  }
+}
+
+// Every input (and a non-empty output) has the same runs and campaigns as the first, and no
+// episode is in two of them.
+void check_inputs(const std::vector<Input>& inputs, const Input* existing) {
+  std::map<Identity, std::map<int, const std::filesystem::path*>> seen;
+  if (existing != nullptr) {
+    check_same_runs(inputs.front(), *existing);
+    for (const auto& [id, r] : existing->runs) {
+      for (int k : r.episodes) seen[id][k] = &existing->file;
+    }
+  }
+  for (const Input& in : inputs) {
+    check_same_runs(inputs.front(), in);
+    for (const auto& [id, r] : in.runs) {
+      for (int k : r.episodes) {
+        const auto [it, fresh] = seen[id].emplace(k, &in.file);
+        if (!fresh) {
+          throw InputError(in.file.string() + ": episode " + std::to_string(k) + " of " +
+                           describe(id, r) + " is also in " + it->second->string() +
+                           " (the same shard twice?); nothing was merged");
+        }
+      }
+    }
+  }
+}
+
+// Copies the rows of `table` whose `key_column` is `from_id` in `in` to `out`, with `to_id`
+// instead (and, if `remap` is given, `remap_column` mapped through it).
+std::int64_t copy_rows(SqliteDb& out, SqliteDb& in, const std::string& table,
+                       const std::string& key_column, std::int64_t from_id, std::int64_t to_id,
+                       const std::string& remap_column = {},
+                       const std::map<std::int64_t, std::int64_t>* remap = nullptr,
+                       bool skip_key = false) {
+  std::vector<std::string> cols = columns_of(out, table);
+  if (skip_key) std::erase(cols, key_column);
+  std::string list, marks;
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    list += (i ? ", " : "") + cols[i];
+    marks += (i ? ", ?" : "?") + std::to_string(i + 1);
+  }
+  SqliteStatement sel(in, "SELECT " + list + " FROM " + table + " WHERE " + key_column + " = ?1");
+  sel.bind(1, from_id);
+  SqliteStatement ins(out, "INSERT INTO " + table + " (" + list + ") VALUES (" + marks + ")");
+  std::int64_t n = 0;
+  while (sel.step()) {
+    for (std::size_t i = 0; i < cols.size(); ++i) {
+      const int p = static_cast<int>(i) + 1;
+      if (cols[i] == key_column) {
+        ins.bind(p, to_id);
+      } else if (remap != nullptr && cols[i] == remap_column) {
+        ins.bind(p, remap->at(sel.column_int(static_cast<int>(i))));
+      } else {
+        ins.bind_column(p, sel, static_cast<int>(i));
+      }
+    }
+    ins.run();
+    ++n;
+  }
+  return n;
+}
+
+std::optional<std::int64_t> find_id(SqliteDb& db, const std::string& sql, const std::string& a,
+                                    const std::string& b = {}) {
+  SqliteStatement q(db, sql);
+  q.bind(1, a);
+  if (!b.empty()) q.bind(2, b);
+  if (q.step()) return q.column_int(0);
+  return std::nullopt;
+}
+
+void copy_input(SqliteDb& out, const Input& in, MergeSummary& s) {
+  SqliteDb db = SqliteDb::open_read_only(in.file);
+  std::map<std::int64_t, std::int64_t> run_map;
+  // In the input's order, so that run ids follow the order the command created the runs in.
+  std::map<std::int64_t, std::pair<const Identity*, const InputRun*>> ordered;
+  for (const auto& [id, r] : in.runs) ordered[r.run_id] = {&id, &r};
+  for (const auto& [_, entry] : ordered) {
+    const Identity& id = *entry.first;
+    const InputRun& r = *entry.second;
+    const std::string kind = id.substr(0, id.find('\n'));
+    const std::string key = id.substr(id.find('\n') + 1);
+    std::optional<std::int64_t> to = find_id(
+        out, "SELECT run_id FROM runs WHERE kind = ?1 AND coalesce(run_key, '') = ?2", kind, key);
+    if (!to) {
+      copy_rows(out, db, "runs", "run_id", r.run_id, 0, {}, nullptr, /*skip_key=*/true);
+      to = out.last_insert_rowid();
+      copy_rows(out, db, "run_files", "run_id", r.run_id, *to);
+      ++s.runs_added;
+    } else {
+      ++s.runs_continued;
+    }
+    run_map[r.run_id] = *to;
+    for (const std::string& t : kEpisodeTables) {
+      const std::int64_t n = copy_rows(out, db, t, "run_id", r.run_id, *to);
+      if (t == "episodes") s.episodes += n;
+    }
+  }
+  SqliteStatement camps(db, "SELECT campaign_id, campaign_key FROM campaigns");
+  while (camps.step()) {
+    const std::int64_t from = camps.column_int(0);
+    std::optional<std::int64_t> to = find_id(
+        out, "SELECT campaign_id FROM campaigns WHERE campaign_key = ?1", camps.column_text(1));
+    if (!to) {
+      copy_rows(out, db, "campaigns", "campaign_id", from, 0, {}, nullptr, /*skip_key=*/true);
+      to = out.last_insert_rowid();
+      copy_rows(out, db, "campaign_cells", "campaign_id", from, *to, "run_id", &run_map);
+      ++s.campaigns;
+    }
+  }
+}
+
+// A run is finished once it holds the episodes its configuration asks for; a campaign once every
+// cell does.
+void settle_finished(SqliteDb& out) {
+  const std::string now = utc_now_iso8601();
+  const std::regex episodes_line("^episodes: ([0-9]+)$", std::regex::multiline);
+  SqliteStatement runs(out,
+                       "SELECT run_id, config_text, (SELECT count(*) FROM episodes e WHERE "
+                       "e.run_id = r.run_id) FROM runs r WHERE finished_at IS NULL");
+  SqliteStatement fin(out, "UPDATE runs SET finished_at = ?2 WHERE run_id = ?1");
+  while (runs.step()) {
+    std::smatch m;
+    const std::string text = runs.column_text(1);
+    if (std::regex_search(text, m, episodes_line) && runs.column_int(2) >= std::stoll(m[1])) {
+      fin.bind(1, runs.column_int(0)).bind(2, now);
+      fin.run();
+    }
+  }
+  out.exec("UPDATE campaigns SET finished_at = '" + now +
+           "' WHERE finished_at IS NULL AND NOT EXISTS (SELECT 1 FROM campaign_cells c WHERE "
+           "c.campaign_id = campaigns.campaign_id AND (SELECT count(*) FROM episodes e WHERE "
+           "e.run_id = c.run_id AND e.episode < c.episodes) < c.episodes)");
+}
+
+}  // namespace
+
+MergeSummary merge_results(const std::filesystem::path& out,
+                           const std::vector<std::filesystem::path>& inputs) {
+  std::vector<Input> in;
+  for (const auto& f : inputs) {
+    if (std::filesystem::exists(out) && std::filesystem::equivalent(f, out)) {
+      throw InputError(f.string() + ": is the output database too; merge into a new file");
+    }
+    in.push_back(read_input(f));
+  }
+  std::optional<Input> existing;
+  if (std::filesystem::exists(out) && std::filesystem::file_size(out) > 0) {
+    existing = read_input(out);
+  }
+  check_inputs(in, existing ? &*existing : nullptr);
+  SqliteDb db = SqliteDb::open_for_writing(out);
+  ensure_results_schema(db);
+  MergeSummary s;
+  SqliteTransaction tx(db);
+  for (const Input& i : in) copy_input(db, i, s);
+  settle_finished(db);
+  tx.commit();
+  return s;
+}
+
+}  // namespace ecosim

@@ -1,0 +1,132 @@
+// `ecosim merge` end to end: the shard databases of `run` and `eval` joined into the tables one
+// process writes, and the inputs it refuses (leaving the output as it was).
+#include <gtest/gtest.h>
+
+#include "results/sqlite_db.hpp"
+#include "support/cli_runner.hpp"
+#include "support/db_dump.hpp"
+#include "support/error_matchers.hpp"
+#include "support/scenario_builder.hpp"
+#include "support/temp_dir.hpp"
+
+namespace ecosim {
+namespace {
+using test::count_rows;
+using test::dump_table;
+using ::testing::HasSubstr;
+
+std::vector<std::string> run_args(const std::filesystem::path& db, const std::string& shard,
+                                  int seed = 1) {
+  std::vector<std::string> a = {"run",
+                                test::shipped_scenario().string(),
+                                "--config",
+                                test::level0_experiment().string(),
+                                "--episodes",
+                                "6",
+                                "--episode-steps",
+                                "30",
+                                "--seed",
+                                std::to_string(seed),
+                                "--ego-policy",
+                                "random",
+                                "--out",
+                                db.string(),
+                                "--quiet"};
+  if (!shard.empty()) a.insert(a.end(), {"--shard", shard});
+  return a;
+}
+
+// Every table of a run's episodes, by primary key, without run ids.
+std::string episode_tables(const std::filesystem::path& db) {
+  return dump_table(db, "episodes", "episode") +
+         dump_table(db, "vehicle_steps", "episode, step, vehicle") +
+         dump_table(db, "ego_steps", "episode, step") +
+         dump_table(db, "collisions", "episode, step, vehicle_a, vehicle_b");
+}
+
+TEST(MergeCommand, RunShardsMergeIntoTheTablesOfOneProcess) {
+  test::TempDir dir;
+  const auto one = dir.path() / "one.db", s0 = dir.path() / "s0.db", s1 = dir.path() / "s1.db";
+  const auto merged = dir.path() / "merged.db";
+  ASSERT_EQ(test::run_ecosim(run_args(one, "")).code, 0);
+  ASSERT_EQ(test::run_ecosim(run_args(s0, "0/2")).code, 0);
+  ASSERT_EQ(test::run_ecosim(run_args(s1, "1/2")).code, 0);
+  EXPECT_EQ(count_rows(s0, "SELECT count(*) FROM runs WHERE finished_at IS NULL"), 1);
+  const auto r = test::run_ecosim({"merge", merged.string(), s0.string(), s1.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("6 episodes; 1 runs added, 1 continued"));
+  EXPECT_EQ(episode_tables(merged), episode_tables(one));
+  EXPECT_EQ(count_rows(merged, "SELECT count(*) FROM runs"), 1);
+  EXPECT_EQ(count_rows(merged, "SELECT count(*) FROM runs WHERE finished_at IS NOT NULL"), 1);
+  EXPECT_EQ(dump_table(merged, "run_files", "role"), dump_table(one, "run_files", "role"));
+}
+
+TEST(MergeCommand, EvalShardsMergeIntoTheCellMetricsOfOneProcess) {
+  test::TempDir dir;
+  const auto campaign =
+      dir.write("c.yaml", "scenario: " + test::shipped_scenario().string() +
+                              "\nexperiment: " + test::level0_experiment().string() +
+                              "\nepisodes_per_cell: 4\nepisode_steps: 30\n"
+                              "cars: [0, 8]\npolicies: {a: random, b: level0}\n"
+                              "environments: {level0: {mix: {level0: 1, "
+                              "level1: 0, level2: 0}}}\n"
+                              "cells: [{policies: [a, b], environments: "
+                              "[level0]}]\n");
+  const auto eval = [&](const std::filesystem::path& db, const std::string& shard) {
+    std::vector<std::string> a = {"eval", campaign.string(), "--out", db.string(), "--quiet"};
+    if (!shard.empty()) a.insert(a.end(), {"--shard", shard});
+    return test::run_ecosim(a).code;
+  };
+  const auto one = dir.path() / "one.db", s0 = dir.path() / "s0.db", s1 = dir.path() / "s1.db";
+  const auto merged = dir.path() / "merged.db";
+  ASSERT_EQ(eval(one, ""), 0);
+  ASSERT_EQ(eval(s0, "0/2"), 0);
+  ASSERT_EQ(eval(s1, "1/2"), 0);
+  ASSERT_EQ(test::run_ecosim({"merge", merged.string(), s0.string(), s1.string()}).code, 0);
+  const std::string metrics = "cell_metrics";
+  EXPECT_EQ(dump_table(merged, metrics, "position"), dump_table(one, metrics, "position"));
+  EXPECT_EQ(count_rows(merged, "SELECT count(*) FROM campaigns WHERE finished_at IS NOT NULL"), 1);
+  EXPECT_EQ(count_rows(merged, "SELECT count(*) FROM campaign_cells"), 4);
+  // The merged database continues like one process's: the same campaign runs nothing more.
+  ASSERT_EQ(eval(merged, ""), 0);
+  EXPECT_EQ(count_rows(merged, "SELECT count(*) FROM episodes"), 16);
+}
+
+TEST(MergeCommand, RefusesInputsThatAreNotShardsOfOneCommandAndLeavesTheOutputAlone) {
+  test::TempDir dir;
+  const auto s0 = dir.path() / "s0.db", s1 = dir.path() / "s1.db", other = dir.path() / "o.db";
+  const auto merged = dir.path() / "merged.db";
+  ASSERT_EQ(test::run_ecosim(run_args(s0, "0/2")).code, 0);
+  ASSERT_EQ(test::run_ecosim(run_args(s1, "1/2")).code, 0);
+  ASSERT_EQ(test::run_ecosim(run_args(other, "1/2", /*seed=*/2)).code, 0);
+  ASSERT_EQ(test::run_ecosim({"merge", merged.string(), s0.string()}).code, 0);
+  const std::string before = episode_tables(merged);
+
+  auto r = test::run_ecosim({"merge", merged.string(), other.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("not shards of one command"));
+  r = test::run_ecosim({"merge", merged.string(), s0.string()});  // already in the output
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("episode 0 of a 'run' run with seed 1 is also in"));
+  r = test::run_ecosim({"merge", (dir.path() / "x.db").string(), s1.string(), s1.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("the same shard twice?"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "x.db"));
+  r = test::run_ecosim({"merge", s0.string(), s0.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("is the output database too"));
+  {  // a training's database is not a shard
+    auto db = SqliteDb::open_for_writing(other);
+    db.exec("UPDATE runs SET kind = 'train'");
+  }
+  r = test::run_ecosim({"merge", (dir.path() / "y.db").string(), other.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("is a 'train' run; merge joins the shards of `run` and `eval`"));
+  EXPECT_EQ(episode_tables(merged), before);
+  // The missing shard completes it.
+  ASSERT_EQ(test::run_ecosim({"merge", merged.string(), s1.string()}).code, 0);
+  EXPECT_EQ(count_rows(merged, "SELECT count(*) FROM episodes"), 6);
+}
+
+}  // namespace
+}  // namespace ecosim
