@@ -170,9 +170,11 @@ def finding_3(metrics, ctx):
         if p is None:
             parts.append(Part(f"(b) MPGe AV w/ e - {o}", None, "cells missing"))
             continue
+        uh = unpaired_half([v["av_with_e"][1] for v in sel], [v[o][1] for v in sel])
         parts.append(Part(f"(b) MPGe AV w/ e - {o} > 0", p[1] > 0,
                           f"{fmt(p[0], 1)} MPGe [{fmt(p[1], 1)}, {fmt(p[2], 1)}] over {p[3]} "
-                          "paired episodes"))
+                          f"paired episodes (unpaired interval would be +-{fmt(uh, 1)}, paired "
+                          f"+-{fmt(p[2] - p[0], 1)})"))
     return parts
 
 
