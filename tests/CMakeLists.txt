@@ -78,3 +78,11 @@ add_test(NAME quick_campaign_and_report
                  $<TARGET_FILE:ecosim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(quick_campaign_and_report PROPERTIES
   ENVIRONMENT "ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data;SUMO_HOME=/usr/share/sumo" TIMEOUT 600)
+
+# A one-node Slurm on this machine (root only; skipped otherwise): a job array of shards of the
+# quick campaign and its merge job give the tables of one process.
+add_test(NAME slurm_array_and_merge
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/slurm/local-slurm-check.sh 4 2)
+set_tests_properties(slurm_array_and_merge PROPERTIES
+  ENVIRONMENT "ECOSIM=$<TARGET_FILE:ecosim>;ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data;SUMO_HOME=/usr/share/sumo"
+  SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)

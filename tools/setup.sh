@@ -13,7 +13,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   clang-format                                 # style check in tools/test.sh
   zlib1g-dev                                   # CRC-32 of policy files
-  python3-matplotlib                           # tools/plot_training.py
+  python3-matplotlib                           # ecosim report, tools/plot_training.py
+  slurm-wlm munge                              # tools/slurm (a one-node Slurm in the tests)
   xvfb xauth libpng-dev                        # sumo-gui replay test under a virtual display
 )
 
