@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ECOSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ECOSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(ECOSIM_WITH_MPI "mpirun -np N ecosim eval|run over Open MPI, if CMake finds MPI" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(EcosimWarnings)
@@ -18,6 +19,12 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
+if(ECOSIM_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(STATUS "ecosim: MPI not found; building without mpirun support (apt install libopenmpi-dev)")
+  endif()
+endif()
 
 # Where the shipped vehicles and drive cycles live; the binary falls back to it when
 # ECOSIM_DATA_DIR is not set in the environment.

@@ -14,6 +14,7 @@
 #   results     SQLite: the only library with SQL
 #   training    the learning ego, Algorithm 1, checkpoints (no SUMO: the caller gives the traffic)
 #   jobs        episodes on SUMO over worker processes, Ctrl-C
+#   mpi         Open MPI ranks behind jobs/distributed.hpp (optional; only the executable links it)
 #   eval        campaigns of cells (policy x traffic x n_c) as runs, policy gates
 #   replay      stored episodes in sumo-gui through libtraci
 #   cli         option parsing and printing, one file per command
@@ -32,5 +33,8 @@ add_subdirectory(results)
 add_subdirectory(training)
 add_subdirectory(jobs)
 add_subdirectory(eval)
+if(MPI_CXX_FOUND)
+  add_subdirectory(mpi)
+endif()
 add_subdirectory(replay)
 add_subdirectory(cli)

@@ -86,3 +86,15 @@ add_test(NAME slurm_array_and_merge
 set_tests_properties(slurm_array_and_merge PROPERTIES
   ENVIRONMENT "ECOSIM=$<TARGET_FILE:ecosim>;ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data;SUMO_HOME=/usr/share/sumo"
   SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+
+# mpirun -np 2 and 3 (real Open MPI, oversubscribed) give the tables of one process, for eval and
+# run; a rank killed with SIGKILL stops the job naming it, and the rerun completes the campaign.
+# Only where the executable was built with MPI (not the sanitizer preset).
+if(TARGET ecosim_mpi)
+  add_test(NAME mpi_equivalence_and_killed_rank
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_equivalence.sh
+                   $<TARGET_FILE:ecosim> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(mpi_equivalence_and_killed_rank PROPERTIES
+    ENVIRONMENT "ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data;SUMO_HOME=/usr/share/sumo"
+    TIMEOUT 600 RUN_SERIAL TRUE)
+endif()

@@ -15,6 +15,7 @@ packages=(
   zlib1g-dev                                   # CRC-32 of policy files
   python3-matplotlib                           # ecosim report, tools/plot_training.py
   slurm-wlm munge                              # tools/slurm (a one-node Slurm in the tests)
+  openmpi-bin libopenmpi-dev                   # mpirun -np N ecosim eval|run
   xvfb xauth libpng-dev                        # sumo-gui replay test under a virtual display
 )
 

@@ -8,6 +8,10 @@ ecosim_warnings(ecosim_cli)
 
 add_executable(ecosim main.cpp)
 target_link_libraries(ecosim PRIVATE ecosim_cli)
+if(TARGET ecosim_mpi)
+  target_link_libraries(ecosim PRIVATE ecosim_mpi)
+  target_compile_definitions(ecosim PRIVATE ECOSIM_HAVE_MPI=1)
+endif()
 ecosim_warnings(ecosim)
 # The executable sits at the top of the build tree: build/<preset>/ecosim.
 set_target_properties(ecosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -11,6 +11,7 @@
 #include "eval/campaign.hpp"
 #include "eval/eval_job.hpp"
 #include "eval/gates.hpp"
+#include "jobs/distributed.hpp"
 #include "plan/command_inputs.hpp"
 #include "util/errors.hpp"
 
@@ -85,19 +86,32 @@ int execute(const EvalCliOptions& o, const std::string& command_line) {
   opts.shard = parse_shard(o.shard);
   opts.command_line = command_line;
   if (o.check && campaign.checks.empty()) run_checks(campaign, {}, {});  // fails: no checks
+  DistributedRanks* ranks = distributed_ranks();
+  if (ranks != nullptr && ranks->rank() != 0) {
+    // Another rank of an MPI job: runs what rank 0 hands out; rank 0 prints and stores.
+    ranks->work(eval_episode_work(campaign, opts, make_sumo_traffic));
+    return 0;
+  }
   EvalJob job(campaign, opts);
   if (!o.quiet) {
-    std::fprintf(
-        stderr,
-        "ecosim eval: %s, campaign '%s' (%lld)%s: %zu cells x %d episodes, %zu episodes "
-        "to run (seed %llu, %d worker%s)\n",
-        job.out().c_str(), campaign.name.c_str(), static_cast<long long>(job.campaign_id()),
-        job.resumed() ? " (continuing)" : "", job.cells(), job.episodes_per_cell(), job.todo(),
-        static_cast<unsigned long long>(campaign.seed), o.workers, o.workers == 1 ? "" : "s");
+    char where[64];
+    std::snprintf(where, sizeof where, ranks != nullptr ? "%d MPI ranks" : "%d worker%s",
+                  ranks != nullptr ? ranks->size() : o.workers, o.workers == 1 ? "" : "s");
+    std::fprintf(stderr,
+                 "ecosim eval: %s, campaign '%s' (%lld)%s: %zu cells x %d episodes, %zu episodes "
+                 "to run (seed %llu, %s)\n",
+                 job.out().c_str(), campaign.name.c_str(),
+                 static_cast<long long>(job.campaign_id()), job.resumed() ? " (continuing)" : "",
+                 job.cells(), job.episodes_per_cell(), job.todo(),
+                 static_cast<unsigned long long>(campaign.seed), where);
   }
   const JobEnd end = run_with_progress(
       static_cast<int>(job.todo()), !o.quiet,
       [&](const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
+        if (ranks != nullptr) {
+          job.execute_distributed(*ranks, make_sumo_traffic, progress, stop);
+          return true;
+        }
         return job.execute(o.workers, make_sumo_traffic, progress, stop);
       });
   const std::int64_t have = job.finish();

@@ -6,6 +6,7 @@
 
 #include "cli/command_options.hpp"
 #include "cli/job_progress.hpp"
+#include "jobs/distributed.hpp"
 #include "jobs/run_job.hpp"
 #include "plan/command_inputs.hpp"
 #include "plan/plan.hpp"
@@ -64,17 +65,28 @@ int execute(const RunOptions& o, const std::string& command_line) {
   request.command_line = command_line;
   const Plan plan = make_plan(std::move(request));
   const ExperimentConfig& c = plan.config;
+  DistributedRanks* ranks = distributed_ranks();
+  if (ranks != nullptr && ranks->rank() != 0) {
+    // Another rank of an MPI job: runs what rank 0 hands out; rank 0 prints and stores.
+    ranks->work(run_episode_work(plan, make_sumo_traffic));
+    return 0;
+  }
   RunJob job(plan, parse_shard(o.shard));
   if (!o.quiet) {
     std::fprintf(stderr,
-                 "ecosim run: %s, run %lld%s: %zu of %d episodes to run (seed %llu, %d worker%s)\n",
+                 "ecosim run: %s, run %lld%s: %zu of %d episodes to run (seed %llu, %d %s)\n",
                  c.out.c_str(), static_cast<long long>(job.run_id()),
                  job.resumed() ? " (continuing)" : "", job.todo().size(), c.episodes,
-                 static_cast<unsigned long long>(c.seed), o.workers, o.workers == 1 ? "" : "s");
+                 static_cast<unsigned long long>(c.seed), ranks ? ranks->size() : o.workers,
+                 ranks ? "MPI ranks" : (o.workers == 1 ? "worker" : "workers"));
   }
   const JobEnd end = run_with_progress(
       static_cast<int>(job.todo().size()), !o.quiet,
       [&](const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
+        if (ranks != nullptr) {
+          job.execute_distributed(*ranks, make_sumo_traffic, progress, stop);
+          return true;
+        }
         return job.execute(o.workers, make_sumo_traffic, progress, stop);
       });
   const std::int64_t have = job.finish();

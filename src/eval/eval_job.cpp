@@ -122,12 +122,50 @@ EvalJob::EvalJob(const Campaign& campaign, const EvalOptions& options)
   stored_before_ = campaign_episodes_stored(db_, campaign_id_);
 }
 
+EpisodeWork eval_episode_work(const Campaign& c, const EvalOptions& o,
+                              const TrafficFactory& make_traffic) {
+  const std::filesystem::path out = out_of(c, o);
+  const RecordSteps record = o.record ? *o.record : c.record_steps;
+  const int episodes = o.episodes_per_cell ? *o.episodes_per_cell : c.episodes_per_cell;
+  // The plan and ego driver of the last group run, kept while its episodes come in a row.
+  struct Current {
+    int group = -1;
+    std::unique_ptr<Plan> plan;
+    std::unique_ptr<Driver> ego;
+  };
+  auto cur = std::make_shared<Current>();
+  EpisodeWork w;
+  w.make_traffic = [&c, o, make_traffic, out, record, episodes] {
+    // One simulator for every cell, started with the campaign's seed whatever the cell.
+    Plan first = make_cell_plan(c, c.cells.front(), episodes, out, record, o.command_line);
+    first.config.seed = c.seed;
+    return make_traffic(first);
+  };
+  w.run = [&c, o, out, record, episodes, cur](
+              Traffic& traffic, int group, const std::vector<int>& eps, SqliteDb& db,
+              std::int64_t run_id, EpisodeSink* extra, const std::atomic<bool>* stop) {
+    if (cur->group != group) {
+      cur->plan = std::make_unique<Plan>(make_cell_plan(c, c.cells[static_cast<std::size_t>(group)],
+                                                        episodes, out, record, o.command_line));
+      cur->ego = make_ego_driver(*cur->plan);
+      cur->group = group;
+    }
+    ResultsSink results(db, run_id, *cur->plan);
+    std::vector<EpisodeSink*> sinks{&results};
+    if (extra != nullptr) sinks.push_back(extra);
+    SinkList all(sinks);
+    run_episodes(traffic, *cur->plan, *cur->ego, eps, all, stop);
+  };
+  return w;
+}
+
 void EvalJob::run_share(const std::vector<int>& share, const TrafficFactory& make_traffic,
                         const std::function<void(int)>& progress,
                         const std::atomic<bool>* stop) const {
   if (share.empty()) return;
+  const EpisodeWork work = eval_episode_work(campaign_, options_, make_traffic);
   SqliteDb db = SqliteDb::open_for_writing(out_);
-  std::unique_ptr<Traffic> traffic;
+  const std::unique_ptr<Traffic> traffic = work.make_traffic();
   int done = 0;
   CountingSink counter(progress, done);
   for (std::size_t j = 0; j < share.size();) {
@@ -138,19 +176,19 @@ void EvalJob::run_share(const std::vector<int>& share, const TrafficFactory& mak
     for (; j < share.size() && items_[static_cast<std::size_t>(share[j])].cell == c; ++j) {
       episodes.push_back(items_[static_cast<std::size_t>(share[j])].episode);
     }
-    const Plan plan =
-        make_cell_plan(campaign_, cells_[c].cell, episodes_, out_, record_, options_.command_line);
-    if (!traffic) {
-      // One simulator for the whole share, started with the campaign's seed whatever the cell.
-      Plan first = plan;
-      first.config.seed = campaign_.seed;
-      traffic = make_traffic(first);
-    }
-    ResultsSink results(db, cells_[c].run_id, plan);
-    SinkList sinks({&results, &counter});
-    const std::unique_ptr<Driver> ego = make_ego_driver(plan);
-    run_episodes(*traffic, plan, *ego, episodes, sinks, stop);
+    work.run(*traffic, static_cast<int>(c), episodes, db, cells_[c].run_id, &counter, stop);
   }
+}
+
+void EvalJob::execute_distributed(DistributedRanks& ranks, const TrafficFactory& make_traffic,
+                                  const std::function<void(int)>& progress,
+                                  const std::atomic<bool>* stop) {
+  EpisodeItems items;
+  for (const Item& i : items_) items.emplace_back(static_cast<int>(i.cell), i.episode);
+  std::vector<std::int64_t> run_of_group;
+  for (const Cell& c : cells_) run_of_group.push_back(c.run_id);
+  ranks.serve(items, eval_episode_work(campaign_, options_, make_traffic), db_, run_of_group,
+              progress, stop);
 }
 
 bool EvalJob::execute(int workers, const TrafficFactory& make_traffic,

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "eval/campaign.hpp"
+#include "jobs/distributed.hpp"
 #include "jobs/run_job.hpp"
 #include "plan/plan.hpp"
 #include "results/campaign_records.hpp"
@@ -34,6 +35,11 @@ Plan make_cell_plan(const Campaign& c, const CampaignCell& cell, int episodes,
                     const std::filesystem::path& out, RecordSteps record,
                     const std::string& command_line);
 
+// How any process runs the campaign's episodes: groups are the campaign's cells, in its order.
+// Needs no database (the other ranks of an MPI job use it too).
+EpisodeWork eval_episode_work(const Campaign& c, const EvalOptions& o,
+                              const TrafficFactory& make_traffic);
+
 class EvalJob {
  public:
   // Plans every cell (so that any bad input fails before an episode runs), opens the database,
@@ -51,6 +57,10 @@ class EvalJob {
   // `*stop` is true. Returns false if a worker failed.
   bool execute(int workers, const TrafficFactory& make_traffic,
                const std::function<void(int done)>& progress, const std::atomic<bool>* stop);
+  // The same over the ranks of an MPI job (this is rank 0, which owns the database).
+  void execute_distributed(DistributedRanks& ranks, const TrafficFactory& make_traffic,
+                           const std::function<void(int done)>& progress,
+                           const std::atomic<bool>* stop);
   // Marks finished cells and the campaign; returns the episodes stored in all cells.
   std::int64_t finish();
   std::vector<CellMetrics> metrics() { return read_cell_metrics(db_, campaign_id_); }

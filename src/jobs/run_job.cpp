@@ -27,16 +27,29 @@ class ProgressSink final : public EpisodeSink {
 void run_share(const Plan& plan, std::int64_t run_id, const std::vector<int>& share,
                const TrafficFactory& make_traffic, const std::function<void(int)>& progress,
                const std::atomic<bool>* stop) {
-  const std::unique_ptr<Traffic> traffic = make_traffic(plan);
+  const EpisodeWork work = run_episode_work(plan, make_traffic);
+  const std::unique_ptr<Traffic> traffic = work.make_traffic();
   SqliteDb db = SqliteDb::open_for_writing(plan.config.out);
-  ResultsSink results(db, run_id, plan);
   ProgressSink counter(progress);
-  SinkList sinks({&results, &counter});
-  const std::unique_ptr<Driver> ego = make_ego_driver(plan);
-  run_episodes(*traffic, plan, *ego, share, sinks, stop);
+  work.run(*traffic, 0, share, db, run_id, &counter, stop);
 }
 
 }  // namespace
+
+EpisodeWork run_episode_work(const Plan& plan, const TrafficFactory& make_traffic) {
+  auto ego = std::shared_ptr<Driver>(make_ego_driver(plan));
+  EpisodeWork w;
+  w.make_traffic = [&plan, make_traffic] { return make_traffic(plan); };
+  w.run = [&plan, ego](Traffic& traffic, int, const std::vector<int>& episodes, SqliteDb& db,
+                       std::int64_t run_id, EpisodeSink* extra, const std::atomic<bool>* stop) {
+    ResultsSink results(db, run_id, plan);
+    std::vector<EpisodeSink*> sinks{&results};
+    if (extra != nullptr) sinks.push_back(extra);
+    SinkList all(sinks);
+    run_episodes(traffic, plan, *ego, episodes, all, stop);
+  };
+  return w;
+}
 
 std::unique_ptr<Traffic> make_sumo_traffic(const Plan& plan) {
   return std::make_unique<SumoTraffic>(SumoOptions{plan.config.sumocfg, plan.config.seed});
@@ -74,6 +87,14 @@ bool RunJob::execute(int workers, const TrafficFactory& make_traffic,
         run_share(plan_, run_id_, share, make_traffic, nullptr, stop);
       },
       poll);
+}
+
+void RunJob::execute_distributed(DistributedRanks& ranks, const TrafficFactory& make_traffic,
+                                 const std::function<void(int)>& progress,
+                                 const std::atomic<bool>* stop) {
+  EpisodeItems items;
+  for (int k : todo_) items.emplace_back(0, k);
+  ranks.serve(items, run_episode_work(plan_, make_traffic), db_, {run_id_}, progress, stop);
 }
 
 std::int64_t RunJob::finish() {

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "jobs/distributed.hpp"
 #include "plan/plan.hpp"
 #include "results/run_summary.hpp"
 #include "results/sqlite_db.hpp"
@@ -19,6 +20,9 @@ using TrafficFactory = std::function<std::unique_ptr<Traffic>(const Plan&)>;
 
 // SUMO, in-process through libsumo, on the plan's scenario.
 std::unique_ptr<Traffic> make_sumo_traffic(const Plan& plan);
+
+// How any process runs the plan's episodes (one group, 0); needs no database.
+EpisodeWork run_episode_work(const Plan& plan, const TrafficFactory& make_traffic);
 
 class RunJob {
  public:
@@ -34,6 +38,10 @@ class RunJob {
   // Stops between episodes once `*stop` is true. Returns false if a worker failed.
   bool execute(int workers, const TrafficFactory& make_traffic,
                const std::function<void(int done)>& progress, const std::atomic<bool>* stop);
+  // The same over the ranks of an MPI job (this is rank 0, which owns the database).
+  void execute_distributed(DistributedRanks& ranks, const TrafficFactory& make_traffic,
+                           const std::function<void(int done)>& progress,
+                           const std::atomic<bool>* stop);
   // Marks the run finished if all its episodes are stored; returns how many are.
   std::int64_t finish();
   RunSummary summary() { return read_run_summary(db_, run_id_); }

@@ -3,6 +3,7 @@
 add_library(ecosim_results STATIC sqlite_db.cpp insert_statement.cpp results_schema.cpp
                                   run_record.cpp cycle_results.cpp episode_results.cpp
                                   training_blocks.cpp run_summary.cpp episode_listing.cpp
-                                  stored_episode.cpp campaign_records.cpp merge_results.cpp)
+                                  stored_episode.cpp campaign_records.cpp merge_results.cpp row_copy.cpp
+                                  batch_transfer.cpp)
 target_link_libraries(ecosim_results PUBLIC ecosim_episode SQLite::SQLite3)
 ecosim_warnings(ecosim_results)

@@ -6,16 +6,13 @@
 #include <string>
 
 #include "results/results_schema.hpp"
+#include "results/row_copy.hpp"
 #include "results/sqlite_db.hpp"
 #include "util/errors.hpp"
 #include "util/utc_time.hpp"
 
 namespace ecosim {
 namespace {
-
-// The tables holding a run's episodes, each with a run_id column.
-const std::vector<std::string> kEpisodeTables = {"episodes", "vehicle_steps", "ego_steps",
-                                                 "collisions"};
 
 // A run's identity: its kind and run_key (how a rerun finds it).
 using Identity = std::string;
@@ -35,14 +32,6 @@ struct Input {
 int schema_version(SqliteDb& db) {
   SqliteStatement s(db, "PRAGMA user_version");
   return s.step() ? static_cast<int>(s.column_int(0)) : 0;
-}
-
-std::vector<std::string> columns_of(SqliteDb& db, const std::string& table) {
-  SqliteStatement q(db, "SELECT name FROM pragma_table_info(?1) ORDER BY cid");
-  q.bind(1, table);
-  std::vector<std::string> out;
-  while (q.step()) out.push_back(q.column_text(0));
-  return out;
 }
 
 Input read_input(const std::filesystem::path& file) {
@@ -123,41 +112,6 @@ void check_inputs(const std::vector<Input>& inputs, const Input* existing) {
   }
 }
 
-// Copies the rows of `table` whose `key_column` is `from_id` in `in` to `out`, with `to_id`
-// instead (and, if `remap` is given, `remap_column` mapped through it).
-std::int64_t copy_rows(SqliteDb& out, SqliteDb& in, const std::string& table,
-                       const std::string& key_column, std::int64_t from_id, std::int64_t to_id,
-                       const std::string& remap_column = {},
-                       const std::map<std::int64_t, std::int64_t>* remap = nullptr,
-                       bool skip_key = false) {
-  std::vector<std::string> cols = columns_of(out, table);
-  if (skip_key) std::erase(cols, key_column);
-  std::string list, marks;
-  for (std::size_t i = 0; i < cols.size(); ++i) {
-    list += (i ? ", " : "") + cols[i];
-    marks += (i ? ", ?" : "?") + std::to_string(i + 1);
-  }
-  SqliteStatement sel(in, "SELECT " + list + " FROM " + table + " WHERE " + key_column + " = ?1");
-  sel.bind(1, from_id);
-  SqliteStatement ins(out, "INSERT INTO " + table + " (" + list + ") VALUES (" + marks + ")");
-  std::int64_t n = 0;
-  while (sel.step()) {
-    for (std::size_t i = 0; i < cols.size(); ++i) {
-      const int p = static_cast<int>(i) + 1;
-      if (cols[i] == key_column) {
-        ins.bind(p, to_id);
-      } else if (remap != nullptr && cols[i] == remap_column) {
-        ins.bind(p, remap->at(sel.column_int(static_cast<int>(i))));
-      } else {
-        ins.bind_column(p, sel, static_cast<int>(i));
-      }
-    }
-    ins.run();
-    ++n;
-  }
-  return n;
-}
-
 std::optional<std::int64_t> find_id(SqliteDb& db, const std::string& sql, const std::string& a,
                                     const std::string& b = {}) {
   SqliteStatement q(db, sql);
@@ -189,10 +143,7 @@ void copy_input(SqliteDb& out, const Input& in, MergeSummary& s) {
       ++s.runs_continued;
     }
     run_map[r.run_id] = *to;
-    for (const std::string& t : kEpisodeTables) {
-      const std::int64_t n = copy_rows(out, db, t, "run_id", r.run_id, *to);
-      if (t == "episodes") s.episodes += n;
-    }
+    s.episodes += copy_episode_rows(out, db, r.run_id, *to);
   }
   SqliteStatement camps(db, "SELECT campaign_id, campaign_key FROM campaigns");
   while (camps.step()) {

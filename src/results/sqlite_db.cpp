@@ -1,5 +1,7 @@
 #include "results/sqlite_db.hpp"
 
+#include <algorithm>
+
 #include "util/errors.hpp"
 
 namespace ecosim {
@@ -38,6 +40,39 @@ SqliteDb SqliteDb::open_read_only(const std::filesystem::path& path) {
   if (rc != SQLITE_OK) db.fail("cannot open the results database");
   sqlite3_busy_timeout(raw, 30000);  // a writer may hold the lock
   return db;
+}
+
+SqliteDb SqliteDb::open_memory(const std::string& name) {
+  sqlite3* raw = nullptr;
+  const int rc =
+      sqlite3_open_v2(":memory:", &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+  SqliteDb db(raw, name);
+  if (rc != SQLITE_OK) db.fail("cannot open an in-memory database");
+  return db;
+}
+
+SqliteDb SqliteDb::deserialize(const std::string& bytes, const std::string& name) {
+  SqliteDb db = open_memory(name);
+  auto* copy = static_cast<unsigned char*>(sqlite3_malloc64(bytes.size()));
+  if (copy == nullptr && !bytes.empty()) db.fail("out of memory");
+  std::copy(bytes.begin(), bytes.end(), copy);
+  // SQLite owns and frees the copy (SQLITE_DESERIALIZE_FREEONCLOSE).
+  if (sqlite3_deserialize(db.db_, "main", copy, static_cast<sqlite3_int64>(bytes.size()),
+                          static_cast<sqlite3_int64>(bytes.size()),
+                          SQLITE_DESERIALIZE_FREEONCLOSE | SQLITE_DESERIALIZE_RESIZEABLE) !=
+      SQLITE_OK) {
+    db.fail("cannot read a serialized database");
+  }
+  return db;
+}
+
+std::string SqliteDb::serialize() const {
+  sqlite3_int64 size = 0;
+  unsigned char* p = sqlite3_serialize(db_, "main", &size, 0);
+  if (p == nullptr) fail("cannot serialize the database");
+  std::string out(reinterpret_cast<const char*>(p), static_cast<std::size_t>(size));
+  sqlite3_free(p);
+  return out;
 }
 
 SqliteDb::~SqliteDb() {

@@ -17,6 +17,12 @@ class SqliteDb {
   // timeout for concurrent writers. Throws if the file or its directory is not writable.
   static SqliteDb open_for_writing(const std::filesystem::path& path);
   static SqliteDb open_read_only(const std::filesystem::path& path);
+  // A private in-memory database (foreign keys off); `name` appears in messages.
+  static SqliteDb open_memory(const std::string& name);
+  // An in-memory database holding a copy of `bytes` (made by serialize()).
+  static SqliteDb deserialize(const std::string& bytes, const std::string& name);
+  // The whole database as bytes (sqlite3_serialize).
+  std::string serialize() const;
 
   SqliteDb(SqliteDb&& o) noexcept : db_(o.db_), path_(std::move(o.path_)) { o.db_ = nullptr; }
   SqliteDb& operator=(SqliteDb&&) = delete;

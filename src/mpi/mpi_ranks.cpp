@@ -1,0 +1,159 @@
+#include "mpi/mpi_ranks.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <deque>
+
+#include "results/batch_transfer.hpp"
+#include "util/errors.hpp"
+
+namespace ecosim {
+namespace {
+
+// A worker's request carries the episodes of its last batch (the bytes of an in-memory results
+// database; empty in its first requests). Rank 0 answers each request with one batch: (group,
+// episode) pairs as ints, none meaning "no more work".
+constexpr int kTagRequest = 1;
+constexpr int kTagBatch = 2;
+// Requests a worker keeps outstanding, so that its next batch is already there when it finishes
+// one (rank 0 answers between its own episodes).
+constexpr int kOutstanding = 2;
+
+void check(int rc, const char* what) {
+  if (rc != MPI_SUCCESS) throw Error(std::string("MPI: ") + what + " failed");
+}
+
+std::vector<int> flatten(const EpisodeItems& items) {
+  std::vector<int> v;
+  for (const auto& [g, k] : items) {
+    v.push_back(g);
+    v.push_back(k);
+  }
+  return v;
+}
+
+// Runs a batch, consecutive items of one group together.
+void run_items(const EpisodeWork& work, Traffic& traffic, const EpisodeItems& items, SqliteDb& db,
+               const std::vector<std::int64_t>* run_of_group) {
+  for (std::size_t j = 0; j < items.size();) {
+    const int g = items[j].first;
+    std::vector<int> episodes;
+    for (; j < items.size() && items[j].first == g; ++j) episodes.push_back(items[j].second);
+    const std::int64_t run_id =
+        run_of_group != nullptr ? (*run_of_group)[static_cast<std::size_t>(g)] : g;
+    work.run(traffic, g, episodes, db, run_id, nullptr, nullptr);
+  }
+}
+
+}  // namespace
+
+MpiSession::MpiSession(int& argc, char**& argv) {
+  if (std::getenv("OMPI_COMM_WORLD_SIZE") == nullptr) return;  // not started by mpirun
+  check(MPI_Init(&argc, &argv), "MPI_Init");
+  active_ = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  if (size_ > 1) set_distributed_ranks(this);
+}
+
+MpiSession::~MpiSession() {
+  if (!active_) return;
+  set_distributed_ranks(nullptr);
+  MPI_Finalize();
+}
+
+void MpiSession::abort(int code) {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);
+}
+
+void MpiSession::serve(const EpisodeItems& items, const EpisodeWork& work, SqliteDb& out,
+                       const std::vector<std::int64_t>& run_of_group,
+                       const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
+  // Batches of about an eighth of a rank's share, at most 64 episodes: many batches per rank
+  // (a dense cell costs many times an empty one) and few enough messages for rank 0.
+  const std::size_t per_rank = items.size() / static_cast<std::size_t>(size_);
+  const std::size_t batch = std::clamp<std::size_t>(per_rank / 8, 1, 64);
+  std::size_t next = 0;
+  int done = 0;
+  std::vector<int> pending(static_cast<std::size_t>(size_), kOutstanding);
+  pending[0] = 0;
+  int workers_left = size_ - 1;
+  std::unique_ptr<Traffic> traffic;
+  const auto stopped = [&] { return stop != nullptr && stop->load(); };
+  const auto take = [&](std::size_t n) {
+    EpisodeItems b;
+    while (!stopped() && next < items.size() && b.size() < n) b.push_back(items[next++]);
+    return b;
+  };
+  const auto answer = [&](const MPI_Status& st) {
+    int bytes = 0;
+    MPI_Get_count(&st, MPI_BYTE, &bytes);
+    std::string buf(static_cast<std::size_t>(bytes), '\0');
+    check(MPI_Recv(buf.data(), bytes, MPI_BYTE, st.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD,
+                   MPI_STATUS_IGNORE),
+          "MPI_Recv");
+    const std::vector<int> b = flatten(take(batch));
+    check(MPI_Send(b.data(), static_cast<int>(b.size()), MPI_INT, st.MPI_SOURCE, kTagBatch,
+                   MPI_COMM_WORLD),
+          "MPI_Send");
+    if (b.empty() && --pending[static_cast<std::size_t>(st.MPI_SOURCE)] == 0) --workers_left;
+    if (bytes > 0) {
+      done += static_cast<int>(ingest_batch(out, buf, run_of_group));
+      if (progress) progress(done);
+    }
+  };
+  while (workers_left > 0 || (next < items.size() && !stopped())) {
+    int flag = 0;
+    MPI_Status st;
+    check(MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
+    if (flag) {
+      answer(st);
+      continue;
+    }
+    if (next < items.size() && !stopped()) {
+      // Rank 0 runs one episode itself, then looks at its messages again.
+      if (!traffic) traffic = work.make_traffic();
+      const EpisodeItems one = take(1);
+      run_items(work, *traffic, one, out, &run_of_group);
+      done += static_cast<int>(one.size());
+      if (progress) progress(done);
+      continue;
+    }
+    check(MPI_Probe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &st), "MPI_Probe");
+    answer(st);
+  }
+}
+
+void MpiSession::work(const EpisodeWork& work) {
+  const std::unique_ptr<Traffic> traffic = work.make_traffic();
+  for (int i = 0; i < kOutstanding; ++i) {
+    check(MPI_Send(nullptr, 0, MPI_BYTE, 0, kTagRequest, MPI_COMM_WORLD), "MPI_Send");
+  }
+  int outstanding = kOutstanding;
+  while (outstanding > 0) {
+    MPI_Status st;
+    check(MPI_Probe(0, kTagBatch, MPI_COMM_WORLD, &st), "MPI_Probe");
+    int n = 0;
+    MPI_Get_count(&st, MPI_INT, &n);
+    std::vector<int> flat(static_cast<std::size_t>(n));
+    check(MPI_Recv(flat.data(), n, MPI_INT, 0, kTagBatch, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+          "MPI_Recv");
+    --outstanding;
+    if (n == 0) continue;
+    EpisodeItems items;
+    for (int i = 0; i + 1 < n; i += 2)
+      items.emplace_back(flat[static_cast<std::size_t>(i)], flat[static_cast<std::size_t>(i) + 1]);
+    SqliteDb batch = open_results_in_memory();
+    run_items(work, *traffic, items, batch, nullptr);
+    const std::string bytes = batch.serialize();
+    check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, kTagRequest,
+                   MPI_COMM_WORLD),
+          "MPI_Send");
+    ++outstanding;
+  }
+}
+
+}  // namespace ecosim
