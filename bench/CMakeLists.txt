@@ -21,3 +21,8 @@ ecosim_warnings(learner_bench)
 add_executable(training_step_bench training_step_bench.cpp)
 target_link_libraries(training_step_bench PRIVATE ecosim_training ecosim_sumo CLI11::CLI11)
 ecosim_warnings(training_step_bench)
+
+# Rank 0's ingest ceiling for MPI jobs: serialized episode batches committed per second.
+add_executable(ingest_bench ingest_bench.cpp)
+target_link_libraries(ingest_bench PRIVATE ecosim_results CLI11::CLI11)
+ecosim_warnings(ingest_bench)

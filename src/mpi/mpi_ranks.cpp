@@ -20,6 +20,8 @@ constexpr int kTagBatch = 2;
 // Requests a worker keeps outstanding, so that its next batch is already there when it finishes
 // one (rank 0 answers between its own episodes).
 constexpr int kOutstanding = 2;
+constexpr std::size_t kMaxBatch = 512;
+constexpr int kMaxSimulatingJob = 8;  // ranks
 
 void check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw Error(std::string("MPI: ") + what + " failed");
@@ -72,10 +74,15 @@ void MpiSession::abort(int code) {
 void MpiSession::serve(const EpisodeItems& items, const EpisodeWork& work, SqliteDb& out,
                        const std::vector<std::int64_t>& run_of_group,
                        const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
-  // Batches of about an eighth of a rank's share, at most 64 episodes: many batches per rank
-  // (a dense cell costs many times an empty one) and few enough messages for rank 0.
+  // Batches of about an eighth of a rank's share, at most 512 episodes: many batches per rank
+  // (a dense cell costs many times an empty one) and few enough for rank 0, whose cost per
+  // batch (a transaction) dominates below a few hundred episodes (bench/ingest_bench,
+  // docs/performance.md).
   const std::size_t per_rank = items.size() / static_cast<std::size_t>(size_);
-  const std::size_t batch = std::clamp<std::size_t>(per_rank / 8, 1, 64);
+  const std::size_t batch = std::clamp<std::size_t>(per_rank / 8, 1, kMaxBatch);
+  // In a small job rank 0 runs episodes too between messages; in a large one it only serves, so
+  // that no rank waits for it.
+  const bool simulate = size_ <= kMaxSimulatingJob;
   std::size_t next = 0;
   int done = 0;
   std::vector<int> pending(static_cast<std::size_t>(size_), kOutstanding);
@@ -113,7 +120,7 @@ void MpiSession::serve(const EpisodeItems& items, const EpisodeWork& work, Sqlit
       answer(st);
       continue;
     }
-    if (next < items.size() && !stopped()) {
+    if (simulate && next < items.size() && !stopped()) {
       // Rank 0 runs one episode itself, then looks at its messages again.
       if (!traffic) traffic = work.make_traffic();
       const EpisodeItems one = take(1);

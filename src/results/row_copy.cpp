@@ -47,6 +47,16 @@ std::int64_t copy_rows(SqliteDb& out, SqliteDb& in, const std::string& table,
   return n;
 }
 
+std::string insert_select_sql(SqliteDb& db, const std::string& table, const std::string& schema) {
+  std::string cols, values;
+  for (const std::string& c : columns_of(db, table)) {
+    cols += (cols.empty() ? "" : ", ") + c;
+    values += (values.empty() ? "" : ", ") + (c == "run_id" ? std::string("?2") : c);
+  }
+  return "INSERT INTO main." + table + " (" + cols + ") SELECT " + values + " FROM " + schema +
+         "." + table + " WHERE run_id = ?1";
+}
+
 std::int64_t copy_episode_rows(SqliteDb& out, SqliteDb& in, std::int64_t from_run,
                                std::int64_t to_run) {
   const std::int64_t n = copy_rows(out, in, "episodes", "run_id", from_run, to_run);

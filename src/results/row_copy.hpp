@@ -23,4 +23,8 @@ std::int64_t copy_rows(SqliteDb& out, SqliteDb& in, const std::string& table,
 std::int64_t copy_episode_rows(SqliteDb& out, SqliteDb& in, std::int64_t from_run,
                                std::int64_t to_run);
 
+// "INSERT INTO main.TABLE (...) SELECT ?2, ... FROM SCHEMA.TABLE WHERE run_id = ?1": the rows of
+// run ?1 of an attached database copied as run ?2, every other column as it is.
+std::string insert_select_sql(SqliteDb& db, const std::string& table, const std::string& schema);
+
 }  // namespace ecosim

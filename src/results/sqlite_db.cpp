@@ -51,19 +51,34 @@ SqliteDb SqliteDb::open_memory(const std::string& name) {
   return db;
 }
 
+namespace {
+
+// Hands SQLite a copy of `bytes` as the contents of schema `name` of `db`; SQLite frees it.
+bool deserialize_into(sqlite3* db, const char* name, const std::string& bytes) {
+  auto* copy = static_cast<unsigned char*>(sqlite3_malloc64(bytes.size() + 1));
+  if (copy == nullptr) return false;
+  std::copy(bytes.begin(), bytes.end(), copy);
+  return sqlite3_deserialize(db, name, copy, static_cast<sqlite3_int64>(bytes.size()),
+                             static_cast<sqlite3_int64>(bytes.size() + 1),
+                             SQLITE_DESERIALIZE_FREEONCLOSE | SQLITE_DESERIALIZE_RESIZEABLE) ==
+         SQLITE_OK;
+}
+
+}  // namespace
+
 SqliteDb SqliteDb::deserialize(const std::string& bytes, const std::string& name) {
   SqliteDb db = open_memory(name);
-  auto* copy = static_cast<unsigned char*>(sqlite3_malloc64(bytes.size()));
-  if (copy == nullptr && !bytes.empty()) db.fail("out of memory");
-  std::copy(bytes.begin(), bytes.end(), copy);
-  // SQLite owns and frees the copy (SQLITE_DESERIALIZE_FREEONCLOSE).
-  if (sqlite3_deserialize(db.db_, "main", copy, static_cast<sqlite3_int64>(bytes.size()),
-                          static_cast<sqlite3_int64>(bytes.size()),
-                          SQLITE_DESERIALIZE_FREEONCLOSE | SQLITE_DESERIALIZE_RESIZEABLE) !=
-      SQLITE_OK) {
-    db.fail("cannot read a serialized database");
-  }
+  if (!deserialize_into(db.db_, "main", bytes)) db.fail("cannot read a serialized database");
   return db;
+}
+
+void SqliteDb::attach_serialized(const std::string& name, const std::string& bytes) {
+  exec("ATTACH DATABASE ':memory:' AS " + name);
+  if (!deserialize_into(db_, name.c_str(), bytes)) {
+    const std::string msg = sqlite3_errmsg(db_);
+    exec("DETACH DATABASE " + name);
+    throw Error(path_.string() + ": cannot read a serialized database: " + msg);
+  }
 }
 
 std::string SqliteDb::serialize() const {

@@ -23,6 +23,9 @@ class SqliteDb {
   static SqliteDb deserialize(const std::string& bytes, const std::string& name);
   // The whole database as bytes (sqlite3_serialize).
   std::string serialize() const;
+  // Attaches a copy of `bytes` (made by serialize()) as schema `name` (detach with
+  // exec("DETACH DATABASE name")); outside a transaction.
+  void attach_serialized(const std::string& name, const std::string& bytes);
 
   SqliteDb(SqliteDb&& o) noexcept : db_(o.db_), path_(std::move(o.path_)) { o.db_ = nullptr; }
   SqliteDb& operator=(SqliteDb&&) = delete;
@@ -31,6 +34,7 @@ class SqliteDb {
 
   void exec(const std::string& sql);
   std::int64_t last_insert_rowid() const { return sqlite3_last_insert_rowid(db_); }
+  std::int64_t changes() const { return sqlite3_changes64(db_); }  // rows of the last statement
   const std::filesystem::path& path() const { return path_; }
   [[noreturn]] void fail(const std::string& what) const;
 
