@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Sets up a one-node Slurm on this machine (munge, slurmctld, slurmd, a minimal slurm.conf in a
 # temporary directory; run as root), submits the quick campaign as a job array of shards with its
-# merge job (tools/slurm/submit-array.sh), waits, checks the merged database against a one-process
-# run of the same campaign (the cell_metrics view and every episode row, run ids aside), and stops
-# the daemons. Its output is recorded in docs/cluster.md.
+# merge job (tools/slurm/submit-array.sh) and, if ecosim was built with Open MPI, as one MPI job
+# (tools/slurm/submit-mpi.sh), waits, checks each database against a one-process run of the same
+# campaign (the cell_metrics view and every episode row, run ids aside), and stops the daemons.
+# Its output is recorded in docs/cluster.md.
 #   tools/slurm/local-slurm-check.sh [EPISODES_PER_CELL (default 4)] [SHARDS (default 2)]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
@@ -80,6 +81,12 @@ ids=$(OUT_DIR=$out SHARDS=$shards CPUS_PER_TASK=1 TIME=00:30:00 ECOSIM=$ecosim \
   "$top/tools/slurm/submit-array.sh" "$campaign" --episodes-per-cell "$episodes" --quiet)
 echo "$ids"
 merge_job=$(echo "$ids" | sed -n 's/.*merge job \([0-9]*\).*/\1/p')
+mpi=no
+if ldd "$ecosim" | grep -q libmpi; then
+  mpi=yes
+  OUT=$out/mpi.db NTASKS=$(nproc) TIME=00:30:00 ECOSIM=$ecosim \
+    "$top/tools/slurm/submit-mpi.sh" "$campaign" --episodes-per-cell "$episodes" --quiet
+fi
 for _ in $(seq 600); do
   [ -z "$(squeue -h 2> /dev/null)" ] && break
   sleep 1
@@ -91,10 +98,17 @@ cat "$out"/ecosim-*.out
 "$ecosim" eval "$campaign" --episodes-per-cell "$episodes" --out "$d/one.db" --quiet
 q_metrics="SELECT policy, environment, cars, episodes, ego_collisions, ego_collisions_filtered, lane_changes, mpge, mean_speed_mps FROM cell_metrics ORDER BY position"
 q_episodes="SELECT c.policy, c.environment, c.cars, e.episode, e.steps, e.soc_start_pct, e.soc_end_pct, e.distance_m, e.energy_j, e.mpge, e.ego_lane_changes, e.collision_step FROM episodes e JOIN campaign_cells c ON c.run_id = e.run_id ORDER BY 1, 2, 3, 4"
-for q in "$q_metrics" "$q_episodes"; do
-  a=$(sqlite3 "$out/merged.db" "$q" | sha256sum)
-  b=$(sqlite3 "$d/one.db" "$q" | sha256sum)
-  [ "$a" = "$b" ] || { echo "local-slurm-check: FAIL: the merged database differs from one process" >&2; exit 1; }
+dbs=("$out/merged.db")
+[ "$mpi" = yes ] && dbs+=("$out/mpi.db")
+for db in "${dbs[@]}"; do
+  [ -f "$db" ] || { echo "local-slurm-check: FAIL: no $db" >&2; tail -20 "$d"/*.log >&2; exit 1; }
+  for q in "$q_metrics" "$q_episodes"; do
+    a=$(sqlite3 "$db" "$q" | sha256sum)
+    b=$(sqlite3 "$d/one.db" "$q" | sha256sum)
+    [ "$a" = "$b" ] || { echo "local-slurm-check: FAIL: $db differs from one process" >&2; exit 1; }
+  done
 done
 n=$(sqlite3 "$out/merged.db" "SELECT count(*) FROM episodes")
 echo "local-slurm-check: ok: job array of $shards shards + merge (job $merge_job) = one process ($n episodes, cell_metrics and every episode row identical)"
+[ "$mpi" = yes ] && echo "local-slurm-check: ok: MPI job over $(nproc) ranks = one process"
+exit 0
