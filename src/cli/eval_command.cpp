@@ -105,15 +105,7 @@ int execute(const EvalCliOptions& o, const std::string& command_line) {
                  job.cells(), job.episodes_per_cell(), job.todo(),
                  static_cast<unsigned long long>(campaign.seed), where);
   }
-  const JobEnd end = run_with_progress(
-      static_cast<int>(job.todo()), !o.quiet,
-      [&](const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
-        if (ranks != nullptr) {
-          job.execute_distributed(*ranks, make_sumo_traffic, progress, stop);
-          return true;
-        }
-        return job.execute(o.workers, make_sumo_traffic, progress, stop);
-      });
+  const JobEnd end = run_job(job, static_cast<int>(job.todo()), !o.quiet, o.workers, ranks);
   const std::int64_t have = job.finish();
   const std::vector<CellMetrics> cells = job.metrics();
   if (!o.quiet) {

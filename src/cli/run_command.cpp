@@ -80,15 +80,7 @@ int execute(const RunOptions& o, const std::string& command_line) {
                  static_cast<unsigned long long>(c.seed), ranks ? ranks->size() : o.workers,
                  ranks ? "MPI ranks" : (o.workers == 1 ? "worker" : "workers"));
   }
-  const JobEnd end = run_with_progress(
-      static_cast<int>(job.todo().size()), !o.quiet,
-      [&](const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
-        if (ranks != nullptr) {
-          job.execute_distributed(*ranks, make_sumo_traffic, progress, stop);
-          return true;
-        }
-        return job.execute(o.workers, make_sumo_traffic, progress, stop);
-      });
+  const JobEnd end = run_job(job, static_cast<int>(job.todo().size()), !o.quiet, o.workers, ranks);
   const std::int64_t have = job.finish();
   if (!o.quiet) print_summary(job.summary(), c.out, job.run_id());
   if (!end.ok)

@@ -4,22 +4,14 @@
 #include <gtest/gtest.h>
 
 #include "policy/policy_file.hpp"
+#include "support/sample_policy.hpp"
 #include "support/temp_dir.hpp"
 
 namespace ecosim {
 namespace {
 
 PolicyFileContents table(float p) {
-  PolicyFileContents c;
-  c.header.observations = 11;
-  c.header.min_visits = 20;
-  c.header.seed = 101;
-  c.header.episodes = 50000;
-  c.header.name = "level1";
-  c.header.ecosim_revision = "abc123";
-  c.header.training_config = "seed: 101\n";
-  c.states = {{7, 25, {p, 1.0f - p, 0, 0, 0, 0, 0}}};
-  return c;
+  return test::sample_policy({{7, 25, {p, 1.0f - p, 0, 0, 0, 0, 0}}});
 }
 
 // Two files of the same size and header that differ in one probability are different inputs

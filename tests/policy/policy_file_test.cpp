@@ -4,6 +4,7 @@
 
 #include "policy/level0_policy.hpp"
 #include "support/error_matchers.hpp"
+#include "support/sample_policy.hpp"
 #include "support/temp_dir.hpp"
 #include "util/errors.hpp"
 #include "util/text_file.hpp"
@@ -13,16 +14,8 @@ namespace {
 using ::testing::HasSubstr;
 
 PolicyFileContents sample() {
-  PolicyFileContents c;
-  c.header.observations = 11;
-  c.header.min_visits = 20;
-  c.header.seed = 101;
-  c.header.episodes = 50000;
-  c.header.name = "level1";
-  c.header.ecosim_revision = "abc123";
-  c.header.training_config = "seed: 101\n";
-  c.states = {{7, 25, {0.5f, 0.5f, 0, 0, 0, 0, 0}}, {177146, 100, {0, 0, 0, 0, 0, 0, 1.0f}}};
-  return c;
+  return test::sample_policy(
+      {{7, 25, {0.5f, 0.5f, 0, 0, 0, 0, 0}}, {177146, 100, {0, 0, 0, 0, 0, 0, 1.0f}}});
 }
 
 TEST(PolicyFile, RoundTrip) {
