@@ -83,7 +83,9 @@ void MpiSession::serve(const EpisodeItems& items, const EpisodeWork& work, Sqlit
   // In a small job rank 0 runs episodes too between messages; in a large one it only serves, so
   // that no rank waits for it.
   const bool simulate = size_ <= kMaxSimulatingJob;
-  std::size_t next = 0;
+  // Batches are handed out from the front of the list, rank 0's own episodes taken from the back:
+  // each side then runs long stretches of one cell (one plan) in a row.
+  std::size_t next = 0, end = items.size();
   int done = 0;
   std::vector<int> pending(static_cast<std::size_t>(size_), kOutstanding);
   pending[0] = 0;
@@ -92,7 +94,7 @@ void MpiSession::serve(const EpisodeItems& items, const EpisodeWork& work, Sqlit
   const auto stopped = [&] { return stop != nullptr && stop->load(); };
   const auto take = [&](std::size_t n) {
     EpisodeItems b;
-    while (!stopped() && next < items.size() && b.size() < n) b.push_back(items[next++]);
+    while (!stopped() && next < end && b.size() < n) b.push_back(items[next++]);
     return b;
   };
   const auto answer = [&](const MPI_Status& st) {
@@ -112,7 +114,7 @@ void MpiSession::serve(const EpisodeItems& items, const EpisodeWork& work, Sqlit
       if (progress) progress(done);
     }
   };
-  while (workers_left > 0 || (next < items.size() && !stopped())) {
+  while (workers_left > 0 || (next < end && !stopped())) {
     int flag = 0;
     MPI_Status st;
     check(MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
@@ -120,12 +122,12 @@ void MpiSession::serve(const EpisodeItems& items, const EpisodeWork& work, Sqlit
       answer(st);
       continue;
     }
-    if (simulate && next < items.size() && !stopped()) {
+    if (simulate && next < end && !stopped()) {
       // Rank 0 runs one episode itself, then looks at its messages again.
       if (!traffic) traffic = work.make_traffic();
-      const EpisodeItems one = take(1);
+      const EpisodeItems one{items[--end]};
       run_items(work, *traffic, one, out, &run_of_group);
-      done += static_cast<int>(one.size());
+      done += 1;
       if (progress) progress(done);
       continue;
     }
