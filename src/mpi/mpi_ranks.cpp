@@ -91,6 +91,11 @@ void MpiSession::serve(const EpisodeItems& items, const EpisodeWork& work, Sqlit
   pending[0] = 0;
   int workers_left = size_ - 1;
   std::unique_ptr<Traffic> traffic;
+  struct Send {
+    std::vector<int> items;  // alive until the send completes
+    MPI_Request request;
+  };
+  std::deque<Send> sends;  // deque: adding does not move the buffers of earlier sends
   const auto stopped = [&] { return stop != nullptr && stop->load(); };
   const auto take = [&](std::size_t n) {
     EpisodeItems b;
@@ -104,11 +109,23 @@ void MpiSession::serve(const EpisodeItems& items, const EpisodeWork& work, Sqlit
     check(MPI_Recv(buf.data(), bytes, MPI_BYTE, st.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD,
                    MPI_STATUS_IGNORE),
           "MPI_Recv");
-    const std::vector<int> b = flatten(take(batch));
-    check(MPI_Send(b.data(), static_cast<int>(b.size()), MPI_INT, st.MPI_SOURCE, kTagBatch,
-                   MPI_COMM_WORLD),
-          "MPI_Send");
-    if (b.empty() && --pending[static_cast<std::size_t>(st.MPI_SOURCE)] == 0) --workers_left;
+    // Sent without waiting: a blocking send can wait until the rank, busy with its other batch,
+    // next enters MPI, and rank 0 would sit idle all that time.
+    sends.push_back({flatten(take(batch)), MPI_REQUEST_NULL});
+    Send& b = sends.back();
+    check(MPI_Isend(b.items.data(), static_cast<int>(b.items.size()), MPI_INT, st.MPI_SOURCE,
+                    kTagBatch, MPI_COMM_WORLD, &b.request),
+          "MPI_Isend");
+    if (b.items.empty() && --pending[static_cast<std::size_t>(st.MPI_SOURCE)] == 0) {
+      --workers_left;
+    }
+    // Forget the sends that have completed, oldest first.
+    while (!sends.empty()) {
+      int finished = 0;
+      check(MPI_Test(&sends.front().request, &finished, MPI_STATUS_IGNORE), "MPI_Test");
+      if (!finished) break;
+      sends.pop_front();
+    }
     if (bytes > 0) {
       done += static_cast<int>(ingest_batch(out, buf, run_of_group));
       if (progress) progress(done);
@@ -134,6 +151,7 @@ void MpiSession::serve(const EpisodeItems& items, const EpisodeWork& work, Sqlit
     check(MPI_Probe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &st), "MPI_Probe");
     answer(st);
   }
+  for (Send& b : sends) check(MPI_Wait(&b.request, MPI_STATUS_IGNORE), "MPI_Wait");
 }
 
 void MpiSession::work(const EpisodeWork& work) {
