@@ -56,12 +56,16 @@ void print_metrics(const std::vector<CellMetrics>& cells) {
   }
 }
 
-int run_checks(const Campaign& campaign, const std::vector<CellMetrics>& cells,
-               const std::filesystem::path& junit) {
+// --check on a campaign without checks is bad input, found before any work.
+void require_checks(const Campaign& campaign) {
   if (campaign.checks.empty()) {
     throw InputError(campaign.file.string() +
-                     ": checks: expected at least one check for --check, " + "found none");
+                     ": checks: expected at least one check for --check, found none");
   }
+}
+
+int run_checks(const Campaign& campaign, const std::vector<CellMetrics>& cells,
+               const std::filesystem::path& junit) {
   const std::vector<CheckResult> results = evaluate_checks(campaign.checks, cells);
   int failed = 0;
   for (const CheckResult& r : results) {
@@ -85,11 +89,11 @@ int execute(const EvalCliOptions& o, const std::string& command_line) {
   if (!o.record.empty()) opts.record = o.record == "none" ? RecordSteps::None : RecordSteps::All;
   opts.shard = parse_shard(o.shard);
   opts.command_line = command_line;
-  if (o.check && campaign.checks.empty()) run_checks(campaign, {}, {});  // fails: no checks
+  if (o.check) require_checks(campaign);
   DistributedRanks* ranks = distributed_ranks();
   if (ranks != nullptr && ranks->rank() != 0) {
     // Another rank of an MPI job: runs what rank 0 hands out; rank 0 prints and stores.
-    ranks->work(eval_episode_work(campaign, opts, make_sumo_traffic));
+    ranks->work(eval_episode_work(campaign, eval_settings(campaign, opts), make_sumo_traffic));
     return 0;
   }
   EvalJob job(campaign, opts);

@@ -14,6 +14,7 @@
 
 #include "eval/campaign.hpp"
 #include "jobs/distributed.hpp"
+#include "jobs/episode_work.hpp"
 #include "jobs/run_job.hpp"
 #include "plan/plan.hpp"
 #include "results/campaign_records.hpp"
@@ -29,15 +30,23 @@ struct EvalOptions {
   std::string command_line;
 };
 
+// What the campaign and the options decide together.
+struct EvalSettings {
+  std::filesystem::path out;  // the results database
+  RecordSteps record;
+  int episodes;  // per cell
+  std::string command_line;
+};
+// Throws InputError if neither names a results database.
+EvalSettings eval_settings(const Campaign& c, const EvalOptions& o);
+
 // The plan of one cell: the campaign's base experiment with the cell's policy, environment and
 // density, and the density's seed (cell_seed); one random stream per vehicle.
-Plan make_cell_plan(const Campaign& c, const CampaignCell& cell, int episodes,
-                    const std::filesystem::path& out, RecordSteps record,
-                    const std::string& command_line);
+Plan make_cell_plan(const Campaign& c, const CampaignCell& cell, const EvalSettings& s);
 
 // How any process runs the campaign's episodes: groups are the campaign's cells, in its order.
 // Needs no database (the other ranks of an MPI job use it too).
-EpisodeWork eval_episode_work(const Campaign& c, const EvalOptions& o,
+EpisodeWork eval_episode_work(const Campaign& c, const EvalSettings& s,
                               const TrafficFactory& make_traffic);
 
 class EvalJob {
@@ -47,9 +56,9 @@ class EvalJob {
   EvalJob(const Campaign& campaign, const EvalOptions& options);
 
   std::int64_t campaign_id() const { return campaign_id_; }
-  const std::filesystem::path& out() const { return out_; }
-  int episodes_per_cell() const { return episodes_; }
-  std::size_t cells() const { return cells_.size(); }
+  const std::filesystem::path& out() const { return settings_.out; }
+  int episodes_per_cell() const { return settings_.episodes; }
+  std::size_t cells() const { return run_of_cell_.size(); }
   std::size_t todo() const { return items_.size(); }
   bool resumed() const { return resumed_; }
 
@@ -66,28 +75,16 @@ class EvalJob {
   std::vector<CellMetrics> metrics() { return read_cell_metrics(db_, campaign_id_); }
 
  private:
-  struct Cell {
-    CampaignCell cell;
-    std::int64_t run_id = 0;
-  };
-  struct Item {
-    std::size_t cell;
-    int episode;
-  };
   void run_share(const std::vector<int>& share, const TrafficFactory& make_traffic,
                  const std::function<void(int)>& progress, const std::atomic<bool>* stop) const;
 
   const Campaign& campaign_;
-  EvalOptions options_;
-  std::filesystem::path out_;
-  RecordSteps record_;
-  int episodes_;
+  EvalSettings settings_;
   SqliteDb db_;
   std::int64_t campaign_id_ = 0;
   bool resumed_ = false;
-  std::int64_t stored_before_ = 0;
-  std::vector<Cell> cells_;
-  std::vector<Item> items_;
+  std::vector<std::int64_t> run_of_cell_;  // cell i's run
+  EpisodeItems items_;                     // (cell, episode) to run, in campaign order
 };
 
 }  // namespace ecosim

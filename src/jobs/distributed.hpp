@@ -9,29 +9,12 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
-#include <memory>
-#include <utility>
 #include <vector>
 
-#include "episode/episode_sink.hpp"
+#include "jobs/episode_work.hpp"
 #include "results/sqlite_db.hpp"
-#include "traffic/traffic.hpp"
 
 namespace ecosim {
-
-// How any rank runs episodes of a job. A group is a set of episodes with one plan (a campaign's
-// cell; a run has one group, 0); every rank numbers the groups alike.
-struct EpisodeWork {
-  std::function<std::unique_ptr<Traffic>()> make_traffic;
-  // Runs `episodes` of group `group` on `traffic`, writing each into `db` under `run_id` (and
-  // telling `extra`, if given, of each); stops before the next episode once `*stop` is true.
-  std::function<void(Traffic& traffic, int group, const std::vector<int>& episodes, SqliteDb& db,
-                     std::int64_t run_id, EpisodeSink* extra, const std::atomic<bool>* stop)>
-      run;
-};
-
-// (group, episode) pairs.
-using EpisodeItems = std::vector<std::pair<int, int>>;
 
 class DistributedRanks {
  public:

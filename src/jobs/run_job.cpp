@@ -10,19 +10,6 @@
 namespace ecosim {
 namespace {
 
-// Counts finished episodes for the progress display.
-class ProgressSink final : public EpisodeSink {
- public:
-  explicit ProgressSink(const std::function<void(int)>& progress) : progress_(progress) {}
-  void on_episode(const EpisodeResult&) override {
-    if (progress_) progress_(++done_);
-  }
-
- private:
-  const std::function<void(int)>& progress_;
-  int done_ = 0;
-};
-
 // One worker's share: its own traffic, database connection and ego driver.
 void run_share(const Plan& plan, std::int64_t run_id, const std::vector<int>& share,
                const TrafficFactory& make_traffic, const std::function<void(int)>& progress,
@@ -42,11 +29,7 @@ EpisodeWork run_episode_work(const Plan& plan, const TrafficFactory& make_traffi
   w.make_traffic = [&plan, make_traffic] { return make_traffic(plan); };
   w.run = [&plan, ego](Traffic& traffic, int, const std::vector<int>& episodes, SqliteDb& db,
                        std::int64_t run_id, EpisodeSink* extra, const std::atomic<bool>* stop) {
-    ResultsSink results(db, run_id, plan);
-    std::vector<EpisodeSink*> sinks{&results};
-    if (extra != nullptr) sinks.push_back(extra);
-    SinkList all(sinks);
-    run_episodes(traffic, plan, *ego, episodes, all, stop);
+    run_into_database(traffic, plan, *ego, episodes, db, run_id, extra, stop);
   };
   return w;
 }
@@ -60,7 +43,6 @@ RunJob::RunJob(const Plan& plan, std::pair<int, int> shard)
   const RunHandle h = open_run(db_, plan.run);
   run_id_ = h.run_id;
   resumed_ = h.resumed;
-  stored_before_ = h.episodes_done.size();
   const auto [i, n] = shard;
   for (int k = 0; k < plan.config.episodes; ++k) {
     if (k % n == i && !h.episodes_done.count(k)) todo_.push_back(k);
@@ -74,19 +56,12 @@ bool RunJob::execute(int workers, const TrafficFactory& make_traffic,
     run_share(plan_, run_id_, todo_, make_traffic, progress, stop);
     return true;
   }
-  // The parent shows progress from the database; the workers write to it.
-  const auto poll = [&] {
-    if (progress) {
-      progress(static_cast<int>(stored_episodes(db_, run_id_) -
-                                static_cast<std::int64_t>(stored_before_)));
-    }
-  };
   return run_in_workers(
       workers, todo_,
-      [&](const std::vector<int>& share) {
-        run_share(plan_, run_id_, share, make_traffic, nullptr, stop);
+      [&](const std::vector<int>& share, const std::function<void(int)>& report) {
+        run_share(plan_, run_id_, share, make_traffic, report, stop);
       },
-      poll);
+      progress);
 }
 
 void RunJob::execute_distributed(DistributedRanks& ranks, const TrafficFactory& make_traffic,

@@ -51,7 +51,6 @@ class RunJob {
   SqliteDb db_;
   std::int64_t run_id_ = 0;
   bool resumed_ = false;
-  std::size_t stored_before_ = 0;
   std::vector<int> todo_;
 };
 

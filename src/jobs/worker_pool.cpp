@@ -1,20 +1,54 @@
 #include "jobs/worker_pool.hpp"
 
+#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <thread>
 
 #include "util/errors.hpp"
 
 namespace ecosim {
 
-bool run_in_workers(int workers, const std::vector<int>& todo,
-                    const std::function<void(const std::vector<int>&)>& work,
-                    const std::function<void()>& poll) {
+namespace {
+
+// One counter per worker in anonymous shared memory, inherited by the forked workers.
+class SharedCounters {
+ public:
+  explicit SharedCounters(int n) : n_(static_cast<std::size_t>(n)) {
+    void* p = mmap(nullptr, bytes(), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw Error("cannot map memory for the workers' progress");
+    c_ = static_cast<std::atomic<int>*>(p);
+    for (std::size_t i = 0; i < n_; ++i) new (&c_[i]) std::atomic<int>(0);
+  }
+  ~SharedCounters() { munmap(c_, bytes()); }
+  SharedCounters(const SharedCounters&) = delete;
+  SharedCounters& operator=(const SharedCounters&) = delete;
+  void set(int i, int v) { c_[i].store(v, std::memory_order_relaxed); }
+  int sum() const {
+    int s = 0;
+    for (std::size_t i = 0; i < n_; ++i) s += c_[i].load(std::memory_order_relaxed);
+    return s;
+  }
+
+ private:
+  std::size_t bytes() const { return n_ * sizeof(std::atomic<int>); }
+  std::size_t n_;
+  std::atomic<int>* c_ = nullptr;
+};
+
+}  // namespace
+
+bool run_in_workers(
+    int workers, const std::vector<int>& todo,
+    const std::function<void(const std::vector<int>&, const std::function<void(int)>&)>& work,
+    const std::function<void(int)>& progress) {
+  SharedCounters done(workers);
   std::vector<pid_t> pids;
   std::fflush(nullptr);
   for (int w = 0; w < workers; ++w) {
@@ -28,7 +62,7 @@ bool run_in_workers(int workers, const std::vector<int>& todo,
     if (pid == 0) {
       int code = 0;
       try {
-        work(share);
+        work(share, [&done, w](int n) { done.set(w, n); });
       } catch (const std::exception& e) {
         std::fprintf(stderr, "ecosim: error: worker %d: %s\n", w, e.what());
         code = 1;
@@ -49,7 +83,7 @@ bool run_in_workers(int workers, const std::vector<int>& todo,
         ++it;
       }
     }
-    poll();
+    if (progress) progress(done.sum());
     if (!pids.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(250));
   }
   return ok;

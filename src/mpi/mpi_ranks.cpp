@@ -36,19 +36,6 @@ std::vector<int> flatten(const EpisodeItems& items) {
   return v;
 }
 
-// Runs a batch, consecutive items of one group together.
-void run_items(const EpisodeWork& work, Traffic& traffic, const EpisodeItems& items, SqliteDb& db,
-               const std::vector<std::int64_t>* run_of_group) {
-  for (std::size_t j = 0; j < items.size();) {
-    const int g = items[j].first;
-    std::vector<int> episodes;
-    for (; j < items.size() && items[j].first == g; ++j) episodes.push_back(items[j].second);
-    const std::int64_t run_id =
-        run_of_group != nullptr ? (*run_of_group)[static_cast<std::size_t>(g)] : g;
-    work.run(traffic, g, episodes, db, run_id, nullptr, nullptr);
-  }
-}
-
 }  // namespace
 
 MpiSession::MpiSession(int& argc, char**& argv) {
@@ -143,7 +130,7 @@ void MpiSession::serve(const EpisodeItems& items, const EpisodeWork& work, Sqlit
       // Rank 0 runs one episode itself, then looks at its messages again.
       if (!traffic) traffic = work.make_traffic();
       const EpisodeItems one{items[--end]};
-      run_items(work, *traffic, one, out, &run_of_group);
+      run_episode_items(work, *traffic, one, out, &run_of_group, nullptr, nullptr);
       done += 1;
       if (progress) progress(done);
       continue;
@@ -174,7 +161,7 @@ void MpiSession::work(const EpisodeWork& work) {
     for (int i = 0; i + 1 < n; i += 2)
       items.emplace_back(flat[static_cast<std::size_t>(i)], flat[static_cast<std::size_t>(i) + 1]);
     SqliteDb batch = open_results_in_memory();
-    run_items(work, *traffic, items, batch, nullptr);
+    run_episode_items(work, *traffic, items, batch, nullptr, nullptr, nullptr);
     const std::string bytes = batch.serialize();
     check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, kTagRequest,
                    MPI_COMM_WORLD),

@@ -66,12 +66,6 @@ bool deserialize_into(sqlite3* db, const char* name, const std::string& bytes) {
 
 }  // namespace
 
-SqliteDb SqliteDb::deserialize(const std::string& bytes, const std::string& name) {
-  SqliteDb db = open_memory(name);
-  if (!deserialize_into(db.db_, "main", bytes)) db.fail("cannot read a serialized database");
-  return db;
-}
-
 void SqliteDb::attach_serialized(const std::string& name, const std::string& bytes) {
   exec("ATTACH DATABASE ':memory:' AS " + name);
   if (!deserialize_into(db_, name.c_str(), bytes)) {

@@ -19,8 +19,6 @@ class SqliteDb {
   static SqliteDb open_read_only(const std::filesystem::path& path);
   // A private in-memory database (foreign keys off); `name` appears in messages.
   static SqliteDb open_memory(const std::string& name);
-  // An in-memory database holding a copy of `bytes` (made by serialize()).
-  static SqliteDb deserialize(const std::string& bytes, const std::string& name);
   // The whole database as bytes (sqlite3_serialize).
   std::string serialize() const;
   // Attaches a copy of `bytes` (made by serialize()) as schema `name` (detach with

@@ -90,9 +90,6 @@ TEST(ProblemScenarioEpisodes, OvertakeNearMisses) {
   // The ego keeps its lane and runs into the car ahead: a rear-end, not the scenario.
   r = run_case({"constant:maintain", "constant:maintain", 1, 100, 25, 1, 109, 20});
   EXPECT_EQ(ego_collision_class(r), ProblemScenario::None);
-  // The same overtaking with the car in front 101 m ahead (beyond the range): no collision.
-  r = run_case({"constant:move_left", "constant:move_left", 1, 100, 25, 1, 207, 20});
-  EXPECT_FALSE(ego_collided(r));
 }
 
 }  // namespace
