@@ -36,6 +36,7 @@ add_executable(ecosim_tests
   episode/problem_scenarios_episode_test.cpp
   experiment/experiment_config_test.cpp
   experiment/policy_factory_test.cpp
+  plan/input_cache_test.cpp
   sumo/sumo_traffic_test.cpp
   cli/run_command_test.cpp
   rl/jaakkola_learner_test.cpp

@@ -35,7 +35,8 @@ EvalSettings eval_settings(const Campaign& c, const EvalOptions& o) {
   return s;
 }
 
-Plan make_cell_plan(const Campaign& c, const CampaignCell& cell, const EvalSettings& s) {
+Plan make_cell_plan(const Campaign& c, const CampaignCell& cell, const EvalSettings& s,
+                    InputCache* inputs) {
   ExperimentConfig x = c.base;
   x.seed = cell_seed(c.seed, cell.cars);
   x.episodes = s.episodes;
@@ -55,6 +56,7 @@ Plan make_cell_plan(const Campaign& c, const CampaignCell& cell, const EvalSetti
   r.config_role = "experiment";
   r.vehicle_streams = true;
   r.command_line = s.command_line;
+  r.inputs = inputs;
   return make_plan(std::move(r));
 }
 
@@ -65,7 +67,7 @@ EvalJob::EvalJob(const Campaign& campaign, const EvalOptions& options)
   // Every plan first: a bad policy or scenario stops the command before any row is written.
   std::vector<RunRecord> runs;
   for (const CampaignCell& cell : campaign.cells) {
-    runs.push_back(make_cell_plan(campaign, cell, settings_).run);
+    runs.push_back(make_cell_plan(campaign, cell, settings_, inputs_.get()).run);
   }
   CampaignRow row;
   row.name = campaign.name;
@@ -102,7 +104,9 @@ EvalJob::EvalJob(const Campaign& campaign, const EvalOptions& options)
 }
 
 EpisodeWork eval_episode_work(const Campaign& c, const EvalSettings& s,
-                              const TrafficFactory& make_traffic) {
+                              const TrafficFactory& make_traffic,
+                              std::shared_ptr<InputCache> inputs) {
+  if (!inputs) inputs = std::make_shared<InputCache>();
   // The plan and ego driver of the last group run, kept while its episodes come in a row.
   struct Current {
     int group = -1;
@@ -111,17 +115,18 @@ EpisodeWork eval_episode_work(const Campaign& c, const EvalSettings& s,
   };
   auto cur = std::make_shared<Current>();
   EpisodeWork w;
-  w.make_traffic = [&c, s, make_traffic] {
+  w.make_traffic = [&c, s, make_traffic, inputs] {
     // One simulator for every cell, started with the campaign's seed whatever the cell.
-    Plan first = make_cell_plan(c, c.cells.front(), s);
+    Plan first = make_cell_plan(c, c.cells.front(), s, inputs.get());
     first.config.seed = c.seed;
     return make_traffic(first);
   };
-  w.run = [&c, s, cur](Traffic& traffic, int group, const std::vector<int>& eps, SqliteDb& db,
-                       std::int64_t run_id, EpisodeSink* extra, const std::atomic<bool>* stop) {
+  w.run = [&c, s, cur, inputs](Traffic& traffic, int group, const std::vector<int>& eps,
+                               SqliteDb& db, std::int64_t run_id, EpisodeSink* extra,
+                               const std::atomic<bool>* stop) {
     if (cur->group != group) {
-      cur->plan =
-          std::make_unique<Plan>(make_cell_plan(c, c.cells[static_cast<std::size_t>(group)], s));
+      cur->plan = std::make_unique<Plan>(
+          make_cell_plan(c, c.cells[static_cast<std::size_t>(group)], s, inputs.get()));
       cur->ego = make_ego_driver(*cur->plan);
       cur->group = group;
     }
@@ -136,7 +141,7 @@ void EvalJob::run_share(const std::vector<int>& share, const TrafficFactory& mak
   if (share.empty()) return;
   EpisodeItems items;
   for (int j : share) items.push_back(items_[static_cast<std::size_t>(j)]);
-  const EpisodeWork work = eval_episode_work(campaign_, settings_, make_traffic);
+  const EpisodeWork work = eval_episode_work(campaign_, settings_, make_traffic, inputs_);
   SqliteDb db = SqliteDb::open_for_writing(settings_.out);
   const std::unique_ptr<Traffic> traffic = work.make_traffic();
   ProgressSink counter(progress);
@@ -146,8 +151,8 @@ void EvalJob::run_share(const std::vector<int>& share, const TrafficFactory& mak
 void EvalJob::execute_distributed(DistributedRanks& ranks, const TrafficFactory& make_traffic,
                                   const std::function<void(int)>& progress,
                                   const std::atomic<bool>* stop) {
-  ranks.serve(items_, eval_episode_work(campaign_, settings_, make_traffic), db_, run_of_cell_,
-              progress, stop);
+  ranks.serve(items_, eval_episode_work(campaign_, settings_, make_traffic, inputs_), db_,
+              run_of_cell_, progress, stop);
 }
 
 bool EvalJob::execute(int workers, const TrafficFactory& make_traffic,

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -41,13 +42,17 @@ struct EvalSettings {
 EvalSettings eval_settings(const Campaign& c, const EvalOptions& o);
 
 // The plan of one cell: the campaign's base experiment with the cell's policy, environment and
-// density, and the density's seed (cell_seed); one random stream per vehicle.
-Plan make_cell_plan(const Campaign& c, const CampaignCell& cell, const EvalSettings& s);
+// density, and the density's seed (cell_seed); one random stream per vehicle. Files are read
+// through `inputs` if given.
+Plan make_cell_plan(const Campaign& c, const CampaignCell& cell, const EvalSettings& s,
+                    InputCache* inputs = nullptr);
 
 // How any process runs the campaign's episodes: groups are the campaign's cells, in its order.
-// Needs no database (the other ranks of an MPI job use it too).
+// Needs no database (the other ranks of an MPI job use it too). Its plans read their files
+// through `inputs` (a cache of its own if none).
 EpisodeWork eval_episode_work(const Campaign& c, const EvalSettings& s,
-                              const TrafficFactory& make_traffic);
+                              const TrafficFactory& make_traffic,
+                              std::shared_ptr<InputCache> inputs = nullptr);
 
 class EvalJob {
  public:
@@ -80,6 +85,8 @@ class EvalJob {
 
   const Campaign& campaign_;
   EvalSettings settings_;
+  // The files every cell's plan reads, loaded once (worker processes inherit them).
+  std::shared_ptr<InputCache> inputs_ = std::make_shared<InputCache>();
   SqliteDb db_;
   std::int64_t campaign_id_ = 0;
   bool resumed_ = false;

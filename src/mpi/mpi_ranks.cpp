@@ -61,12 +61,14 @@ void MpiSession::abort(int code) {
 void MpiSession::serve(const EpisodeItems& items, const EpisodeWork& work, SqliteDb& out,
                        const std::vector<std::int64_t>& run_of_group,
                        const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
-  // Batches of about an eighth of a rank's share, at most 512 episodes: many batches per rank
-  // (a dense cell costs many times an empty one) and few enough for rank 0, whose cost per
-  // batch (a transaction) dominates below a few hundred episodes (bench/ingest_bench,
-  // docs/performance.md).
-  const std::size_t per_rank = items.size() / static_cast<std::size_t>(size_);
-  const std::size_t batch = std::clamp<std::size_t>(per_rank / 8, 1, kMaxBatch);
+  // Guided batches: a quarter of the remaining episodes' share per rank, at most 512. Early
+  // batches are big, so rank 0's cost per batch (a transaction, which dominates below a few
+  // hundred episodes: bench/ingest_bench, docs/performance.md) is paid rarely; late ones shrink
+  // to single episodes, so that no rank sits idle at the end while another still holds a big
+  // batch (a dense cell costs many times an empty one).
+  const auto batch_size = [&](std::size_t remaining) {
+    return std::clamp<std::size_t>(remaining / (4 * static_cast<std::size_t>(size_)), 1, kMaxBatch);
+  };
   // In a small job rank 0 runs episodes too between messages; in a large one it only serves, so
   // that no rank waits for it.
   const bool simulate = size_ <= kMaxSimulatingJob;
@@ -98,7 +100,7 @@ void MpiSession::serve(const EpisodeItems& items, const EpisodeWork& work, Sqlit
           "MPI_Recv");
     // Sent without waiting: a blocking send can wait until the rank, busy with its other batch,
     // next enters MPI, and rank 0 would sit idle all that time.
-    sends.push_back({flatten(take(batch)), MPI_REQUEST_NULL});
+    sends.push_back({flatten(take(batch_size(end - next))), MPI_REQUEST_NULL});
     Send& b = sends.back();
     check(MPI_Isend(b.items.data(), static_cast<int>(b.items.size()), MPI_INT, st.MPI_SOURCE,
                     kTagBatch, MPI_COMM_WORLD, &b.request),

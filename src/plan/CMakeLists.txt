@@ -1,5 +1,5 @@
 # The plan: what a command resolves once (configuration and overrides, vehicle, policies, run
 # record and identity). Reads the scenario's files and SUMO's version, never runs SUMO.
-add_library(ecosim_plan STATIC run_record.cpp make_plan.cpp command_inputs.cpp)
+add_library(ecosim_plan STATIC run_record.cpp make_plan.cpp command_inputs.cpp input_cache.cpp)
 target_link_libraries(ecosim_plan PUBLIC ecosim_experiment ecosim_sumo)
 ecosim_warnings(ecosim_plan)

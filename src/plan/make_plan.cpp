@@ -1,9 +1,8 @@
 #include "experiment/policy_factory.hpp"
+#include "plan/input_cache.hpp"
 #include "plan/plan.hpp"
-#include "sumo/scenario_files.hpp"
 #include "sumo/sumo_traffic.hpp"
 #include "util/errors.hpp"
-#include "util/text_file.hpp"
 #include "util/utc_time.hpp"
 
 namespace ecosim {
@@ -19,33 +18,24 @@ void apply_overrides(const ConfigOverrides& o, ExperimentConfig& c) {
   if (o.ego_policy) c.ego_policy = *o.ego_policy;
 }
 
-std::vector<InputFile> scenario_inputs(const std::filesystem::path& sumocfg) {
-  std::vector<InputFile> out;
-  int n = 0;
-  for (const auto& f : scenario_files(sumocfg)) {
-    out.push_back({"scenario:" + std::to_string(n++), f, read_text_file(f)});
-  }
-  return out;
-}
-
 // The inputs whose contents the results depend on, the configuration file first. The vehicle comes
 // before the scenario in trainings and after it in runs, as before the plan layer existed, so that
 // the identities of existing runs and checkpoints stay the same.
 std::vector<InputFile> plan_inputs(const PlanRequest& r, const ExperimentConfig& c,
-                                   const VehicleFile& vehicle) {
-  std::vector<InputFile> files{{r.config_role, c.file, read_text_file(c.file)}};
-  std::vector<InputFile> scenario = scenario_inputs(c.sumocfg);
+                                   const VehicleFile& vehicle, InputCache& cache) {
+  std::vector<InputFile> files{{r.config_role, c.file, cache.text(c.file)}};
+  const std::vector<InputFile>& scenario = cache.scenario(c.sumocfg);
   const std::vector<InputFile>& first = r.ego_learns ? vehicle.files : scenario;
   const std::vector<InputFile>& second = r.ego_learns ? scenario : vehicle.files;
   files.insert(files.end(), first.begin(), first.end());
   files.insert(files.end(), second.begin(), second.end());
   if (!r.ego_learns && !is_builtin_policy(c.ego_policy)) {
-    files.push_back(policy_input("policy:ego", c.ego_policy));
+    files.push_back(cache.policy_input("policy:ego", c.ego_policy));
   }
   for (int k = 0; k < 3; ++k) {
     const std::string& spec = c.level_policy[static_cast<std::size_t>(k)];
     if (!is_builtin_policy(spec)) {
-      files.push_back(policy_input("policy:level" + std::to_string(k), spec));
+      files.push_back(cache.policy_input("policy:level" + std::to_string(k), spec));
     }
   }
   return files;
@@ -64,8 +54,10 @@ Plan make_plan(PlanRequest r) {
   }
   validate_experiment_config(c);
   const auto yaml = r.resolved_yaml ? r.resolved_yaml : resolved_config_yaml;
+  InputCache own;
+  InputCache& cache = r.inputs ? *r.inputs : own;
 
-  const VehicleFile vehicle = load_vehicle_file(c.vehicle);
+  const VehicleFile& vehicle = cache.vehicle(c.vehicle);
   p.vehicle = vehicle.params;
   const std::string where = c.file.string() + ": ";
   if (r.ego_learns) {
@@ -73,19 +65,19 @@ Plan make_plan(PlanRequest r) {
   } else if (c.ego_policy == "fsm") {
     p.ego = EgoKind::Fsm;
   } else {
-    p.ego_policy = make_policy(c.ego_policy, 0, where + "ego.policy");
+    p.ego_policy = cache.policy(c.ego_policy, 0, where + "ego.policy");
   }
   for (int k = 0; k < 3; ++k) {
     p.level_policy[static_cast<std::size_t>(k)] =
-        make_policy(c.level_policy[static_cast<std::size_t>(k)], kLevelKObservations,
-                    where + "traffic.policies.level" + std::to_string(k));
+        cache.policy(c.level_policy[static_cast<std::size_t>(k)], kLevelKObservations,
+                     where + "traffic.policies.level" + std::to_string(k));
   }
 
   RunRecord& run = p.run;
   run.kind = r.kind;
   run.command_line = r.command_line;
   run.config_text = yaml(c);
-  run.files = plan_inputs(r, c, vehicle);
+  run.files = plan_inputs(r, c, vehicle, cache);
   ExperimentConfig identity = c;
   identity.episodes = 0;
   identity.out.clear();

@@ -14,6 +14,7 @@
 
 #include "config/vehicle_file.hpp"
 #include "experiment/experiment_config.hpp"
+#include "plan/input_cache.hpp"
 #include "plan/run_record.hpp"
 #include "policy/policy.hpp"
 
@@ -63,6 +64,9 @@ struct PlanRequest {
   // episodes or into another database continues the run) and the fingerprints of the inputs.
   std::function<std::string(const ExperimentConfig&)> resolved_yaml;
   std::string command_line;
+  // Where to read the files from; none: read them for this plan alone. A command that makes many
+  // plans from the same files passes one cache to all of them (input_cache.hpp).
+  InputCache* inputs = nullptr;
 };
 
 // Applies the overrides, checks the configuration, loads the vehicle and every policy, reads the
