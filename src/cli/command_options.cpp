@@ -1,6 +1,84 @@
 #include "cli/command_options.hpp"
 
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+
+#include "util/number_text.hpp"
+#include "util/whole_numbers.hpp"
+
 namespace ecosim {
+namespace {
+
+// Shown in messages as typed, cut short: a 300-digit value is not worth repeating.
+std::string shown(const std::string& text) {
+  return "'" + (text.size() > 40 ? text.substr(0, 40) + "..." : text) + "'";
+}
+
+void whole_option(CLI::App* cmd, const std::string& name, std::int64_t lo, std::int64_t hi,
+                  const std::string& what, std::function<void(std::int64_t)> set) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  cmd->add_option_function<std::string>(
+         name,
+         [name, lo, hi, range, set](const std::string& text) {
+           const auto v = parse_whole_number(text);
+           if (!v || *v < lo || *v > hi) {
+             throw CLI::ValidationError(
+                 name, "expected a whole number in " + range + ", found " + shown(text));
+           }
+           set(*v);
+         },
+         what)
+      ->type_name("INT in " + range);
+}
+
+}  // namespace
+
+void add_whole_option(CLI::App* cmd, const std::string& name, int& target, std::int64_t lo,
+                      std::int64_t hi, const std::string& what) {
+  whole_option(cmd, name, lo, hi, what,
+               [&target](std::int64_t v) { target = static_cast<int>(v); });
+}
+
+void add_whole_option(CLI::App* cmd, const std::string& name, std::optional<int>& target,
+                      std::int64_t lo, std::int64_t hi, const std::string& what) {
+  whole_option(cmd, name, lo, hi, what,
+               [&target](std::int64_t v) { target = static_cast<int>(v); });
+}
+
+void add_whole_option(CLI::App* cmd, const std::string& name, std::optional<std::int64_t>& target,
+                      std::int64_t lo, std::int64_t hi, const std::string& what) {
+  whole_option(cmd, name, lo, hi, what, [&target](std::int64_t v) { target = v; });
+}
+
+void add_whole_option(CLI::App* cmd, const std::string& name, std::int64_t& target, std::int64_t lo,
+                      std::int64_t hi, const std::string& what) {
+  whole_option(cmd, name, lo, hi, what, [&target](std::int64_t v) { target = v; });
+}
+
+void add_whole_option(CLI::App* cmd, const std::string& name, std::optional<std::uint64_t>& target,
+                      std::int64_t lo, std::int64_t hi, const std::string& what) {
+  whole_option(cmd, name, lo, hi, what,
+               [&target](std::int64_t v) { target = static_cast<std::uint64_t>(v); });
+}
+
+void add_number_option(CLI::App* cmd, const std::string& name, double& target, double lo, double hi,
+                       const std::string& what) {
+  const std::string range = "[" + number_text(lo) + ", " + number_text(hi) + "]";
+  cmd->add_option_function<std::string>(
+         name,
+         [name, lo, hi, range, &target](const std::string& text) {
+           char* end = nullptr;
+           const double v = std::strtod(text.c_str(), &end);
+           if (text.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) {
+             throw CLI::ValidationError(name,
+                                        "expected a number in " + range + ", found " + shown(text));
+           }
+           target = v;
+         },
+         what)
+      ->type_name("NUMBER in " + range);
+}
 
 CLI::App* add_command(CLI::App& app, const std::string& name, const std::string& description,
                       const std::string& footer) {
@@ -15,7 +93,7 @@ void add_input_file(CLI::App* cmd, const std::string& name, std::string& target,
 }
 
 void add_episodes_option(CLI::App* cmd, std::optional<int>& target, const std::string& what) {
-  cmd->add_option("--episodes", target, what)->check(CLI::PositiveNumber);
+  add_whole_option(cmd, "--episodes", target, 1, kMaxCount, what);
 }
 
 void add_quiet_flag(CLI::App* cmd, bool& target) {

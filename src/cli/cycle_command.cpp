@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "cli/command_options.hpp"
 #include "config/vehicle_file.hpp"
 #include "powertrain/cycle_simulation.hpp"
 #include "results/cycle_results.hpp"
@@ -11,6 +12,7 @@
 #include "util/errors.hpp"
 #include "util/text_file.hpp"
 #include "util/utc_time.hpp"
+#include "util/whole_numbers.hpp"
 
 namespace ecosim {
 namespace {
@@ -73,8 +75,8 @@ std::function<int()> add_cycle_command(CLI::App& app, const std::string& command
   cmd->add_option("--out", opt->out,
                   "SQLite results database to append the run and its per-step trace to "
                   "(created if missing)");
-  cmd->add_option("--soc", opt->soc_start_pct, "State of charge at the start, % (default 90)")
-      ->check(CLI::Range(0.0, 100.0));
+  add_number_option(cmd, "--soc", opt->soc_start_pct, 0, 100,
+                    "State of charge at the start, % (default 90)");
 
   return [opt, command_line]() {
     const std::string started = utc_now_iso8601();

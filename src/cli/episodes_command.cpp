@@ -1,11 +1,13 @@
 #include "cli/episodes_command.hpp"
 
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <optional>
 
 #include "cli/command_options.hpp"
 #include "results/episode_listing.hpp"
+#include "util/whole_numbers.hpp"
 
 namespace ecosim {
 namespace {
@@ -63,12 +65,13 @@ std::function<int()> add_episodes_command(CLI::App& app) {
   CLI::App* cmd =
       add_command(app, "episodes", "List the stored episodes of a results database", "");
   add_input_file(cmd, "RESULTS", o->db, "Results database (SQLite)");
-  cmd->add_option("--run", o->run, "Only this run");
+  add_whole_option(cmd, "--run", o->run, 1, std::numeric_limits<std::int64_t>::max(),
+                   "Only this run");
   cmd->add_flag("--collisions", o->collisions, "Only episodes that ended in an ego collision");
   cmd->add_option("--kind", o->kind, "Only ego collisions of this kind")
       ->check(CLI::IsMember({"rear_end", "merge", "lane_swap", "pass_through"}));
   cmd->add_flag("--recorded", o->recorded, "Only episodes recorded with steps (replayable)");
-  cmd->add_option("--limit", o->limit, "Rows to show (default 50)")->check(CLI::PositiveNumber);
+  add_whole_option(cmd, "--limit", o->limit, 1, kMaxCount, "Rows to show (default 50)");
   return [o]() { return execute(*o); };
 }
 

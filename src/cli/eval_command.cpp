@@ -14,6 +14,7 @@
 #include "jobs/distributed.hpp"
 #include "plan/command_inputs.hpp"
 #include "util/errors.hpp"
+#include "util/whole_numbers.hpp"
 
 namespace ecosim {
 namespace {
@@ -152,16 +153,14 @@ std::function<int()> add_eval_command(CLI::App& app, const std::string& command_
       "fails, and a JUnit XML report is written.");
   add_input_file(cmd, "CAMPAIGN", o->campaign,
                  "Campaign YAML (e.g. sumo_scenarios/highway3/paper-campaign.yaml)");
-  cmd->add_option("--episodes-per-cell", o->episodes_per_cell,
-                  "Episodes in every cell (episodes_per_cell; the paper's 10,000 by default)")
-      ->check(CLI::Range(1, 2147483647));
+  add_whole_option(cmd, "--episodes-per-cell", o->episodes_per_cell, 1, kMaxCount,
+                   "Episodes in every cell (episodes_per_cell; the paper's 10,000 by default)");
   cmd->add_option("--out", o->out, "Results database (record.out)");
   cmd->add_option("--record", o->record, "Per-step rows: all or none (record.steps; default none)")
       ->check(CLI::IsMember({"all", "none"}));
-  cmd->add_option("--workers", o->workers,
-                  "Processes on this machine, each with its own SUMO (default 1); results do not "
-                  "depend on it")
-      ->check(CLI::Range(1, 256));
+  add_whole_option(cmd, "--workers", o->workers, 1, 256,
+                   "Processes on this machine, each with its own SUMO (default 1); results do "
+                   "not depend on it");
   cmd->add_option(
       "--shard", o->shard,
       "Run only episodes k with k mod N == I (I/N) of every cell, for several machines");

@@ -1,10 +1,12 @@
 #include "cli/replay_command.hpp"
 
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "cli/command_options.hpp"
 #include "replay/traci_replay.hpp"
+#include "util/whole_numbers.hpp"
 
 namespace ecosim {
 namespace {
@@ -55,20 +57,21 @@ std::function<int()> add_replay_command(CLI::App& app) {
       "must be unchanged. `ecosim episodes RESULTS.db` lists the episodes. Colours: ego "
       "red, level-0 grey, level-1 yellow, level-2 blue; the view follows the ego.");
   add_input_file(cmd, "RESULTS", o->db, "Results database (SQLite)");
-  cmd->add_option("--episode", o->episode, "Episode to replay")
-      ->required()
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--run", o->run, "Run holding the episode (default: the newest run that has it)");
-  cmd->add_option("--delay", o->replay.delay_ms, "sumo-gui delay per step in ms (default 100)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--begin", o->replay.begin_s, "First second shown (default 0)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--end", o->replay.end_s, "Last second shown (default: the episode's end)");
+  add_whole_option(cmd, "--episode", o->episode, 0, kMaxCount, "Episode to replay");
+  cmd->get_option("--episode")->required();
+  add_whole_option(cmd, "--run", o->run, 1, std::numeric_limits<std::int64_t>::max(),
+                   "Run holding the episode (default: the newest run that has it)");
+  add_whole_option(cmd, "--delay", o->replay.delay_ms, 0, 3600000,
+                   "sumo-gui delay per step in ms (default 100)");
+  add_whole_option(cmd, "--begin", o->replay.begin_s, 0, kMaxCount,
+                   "First second shown (default 0)");
+  add_whole_option(cmd, "--end", o->replay.end_s, 0, kMaxCount,
+                   "Last second shown (default: the episode's end)");
   cmd->add_option("--screenshots", o->screenshots, "Directory for PNG screenshots (GUI only)");
-  cmd->add_option("--every", o->replay.every, "A screenshot every K steps (default 10)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--zoom", o->replay.zoom, "View zoom in percent around the ego (default 300)")
-      ->check(CLI::PositiveNumber);
+  add_whole_option(cmd, "--every", o->replay.every, 1, kMaxCount,
+                   "A screenshot every K steps (default 10)");
+  add_number_option(cmd, "--zoom", o->replay.zoom, 1, 100000,
+                    "View zoom in percent around the ego (default 300)");
   cmd->add_flag("--headless", o->replay.headless,
                 "Use plain sumo instead of sumo-gui (tests, servers)");
   cmd->add_flag("--verify", o->replay.verify,

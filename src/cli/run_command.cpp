@@ -11,6 +11,7 @@
 #include "plan/command_inputs.hpp"
 #include "plan/plan.hpp"
 #include "util/errors.hpp"
+#include "util/whole_numbers.hpp"
 
 namespace ecosim {
 namespace {
@@ -110,20 +111,20 @@ std::function<int()> add_run_command(CLI::App& app, const std::string& command_l
   cmd->add_option("--config", o->config,
                   "Experiment YAML (default: experiment.yaml beside SCENARIO)");
   add_episodes_option(cmd, o->episodes, "Number of episodes (episodes)");
-  cmd->add_option("--seed", o->seed, "Run seed (seed); episode k draws from (seed, k)");
+  add_whole_option(cmd, "--seed", o->seed, 0, kMaxSeed,
+                   "Run seed (seed); episode k draws from (seed, k)");
   cmd->add_option("--out", o->out, "Results database (record.out)");
   cmd->add_option("--cars", o->cars, "Surrounding cars n_c: N or MIN-MAX (traffic.cars)");
-  cmd->add_option("--episode-steps", o->episode_steps, "1-s steps per episode (episode_steps)")
-      ->check(CLI::PositiveNumber);
+  add_whole_option(cmd, "--episode-steps", o->episode_steps, 1, kMaxCount,
+                   "1-s steps per episode (episode_steps)");
   cmd->add_option("--record", o->record, "Per-step rows: all or none (record.steps)")
       ->check(CLI::IsMember({"all", "none"}));
   cmd->add_option(
       "--ego-policy", o->ego_policy,
       "Ego policy: level0, random, constant:<action>, fsm or a policy file (ego.policy)");
-  cmd->add_option("--workers", o->workers,
-                  "Processes on this machine, each with its own SUMO (default 1); results do not "
-                  "depend on it")
-      ->check(CLI::Range(1, 256));
+  add_whole_option(cmd, "--workers", o->workers, 1, 256,
+                   "Processes on this machine, each with its own SUMO (default 1); results do "
+                   "not depend on it");
   cmd->add_option("--shard", o->shard,
                   "Run only episodes k with k mod N == I (I/N), for several machines writing "
                   "separate databases or one shared one");

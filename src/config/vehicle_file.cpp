@@ -7,6 +7,7 @@
 #include "util/errors.hpp"
 #include "util/number_text.hpp"
 #include "util/text_file.hpp"
+#include "util/whole_numbers.hpp"
 
 namespace ecosim {
 namespace {
@@ -113,8 +114,8 @@ VehicleFile load_vehicle_file(const std::filesystem::path& path) {
   const YamlReader batt = y.child("battery");
   batt.expect_keys({"cells_series", "cells_parallel", "cell_capacity_ah", "cell_ocv_map",
                     "cell_resistance_ohm"});
-  p.cells_series = static_cast<int>(batt.positive_integer("cells_series"));
-  p.cells_parallel = static_cast<int>(batt.positive_integer("cells_parallel"));
+  p.cells_series = static_cast<int>(batt.whole_number_in("cells_series", 1, kMaxCount));
+  p.cells_parallel = static_cast<int>(batt.whole_number_in("cells_parallel", 1, kMaxCount));
   p.cell_capacity_ah = batt.positive_number("cell_capacity_ah");
   p.cell_resistance_ohm = batt.number_in("cell_resistance_ohm", 0, 10);
   {

@@ -1,7 +1,9 @@
 #include "config/yaml_reader.hpp"
 
 #include <cmath>
+#include <map>
 
+#include "util/canonical_path.hpp"
 #include "util/errors.hpp"
 #include "util/number_text.hpp"
 #include "util/text_file.hpp"
@@ -12,6 +14,31 @@ namespace {
 std::string mark_text(const std::filesystem::path& file, const YAML::Mark& m) {
   if (m.is_null()) return file.string();
   return file.string() + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+// yaml-cpp keeps every pair of a map with a repeated key and finds the first: a value written
+// twice would be read silently from its first spelling. Any repetition, at any depth, is an error.
+void expect_unique_keys(const YAML::Node& node, const std::filesystem::path& file,
+                        const std::string& where) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      expect_unique_keys(node[i], file, where + "[" + std::to_string(i) + "]");
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, YAML::Mark> seen;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+    const std::string dotted = where.empty() ? key : where + "." + key;
+    const auto [first, fresh] = seen.emplace(key, kv.first.Mark());
+    if (!fresh) {
+      throw InputError(mark_text(file, kv.first.Mark()) + ": " + dotted +
+                       ": expected each key once, found it again (first at line " +
+                       std::to_string(first->second.line + 1) + ")");
+    }
+    expect_unique_keys(kv.second, file, dotted);
+  }
 }
 
 }  // namespace
@@ -51,6 +78,7 @@ YamlReader YamlReader::load_text(const std::string& text, const std::string& sou
                      ": expected a map of settings at the top level, found " +
                      describe_yaml_node(root));
   }
+  expect_unique_keys(root, *file, "");
   return r;
 }
 
@@ -240,7 +268,7 @@ std::string YamlReader::string_or(std::string_view key, const std::string& fallb
 
 std::filesystem::path YamlReader::file_path(std::string_view key) const {
   const std::filesystem::path p = string(key);
-  return (p.is_absolute() ? p : file_->parent_path() / p).lexically_normal();
+  return canonical_path(p.is_absolute() ? p : file_->parent_path() / p);
 }
 
 YamlReader YamlReader::child(std::string_view key) const {

@@ -12,12 +12,11 @@
 #include "util/errors.hpp"
 #include "util/number_text.hpp"
 #include "util/rng.hpp"
+#include "util/whole_numbers.hpp"
 
 namespace ecosim {
 namespace {
 
-constexpr std::int64_t kMaxInt = 2147483647;
-constexpr std::int64_t kMaxSeed = std::int64_t{1} << 53;  // as the experiment file's seed
 const std::vector<std::string> kLevels = {"level0", "level1", "level2"};
 
 // Fails unless `name` is one of `known` (the names defined in `section`).
@@ -194,10 +193,10 @@ Campaign load_campaign(const std::filesystem::path& path) {
   c.seed =
       static_cast<std::uint64_t>(root.has("seed") ? root.whole_number_in("seed", 0, kMaxSeed) : 1);
   if (root.has("episodes_per_cell")) {
-    c.episodes_per_cell = static_cast<int>(root.whole_number_in("episodes_per_cell", 1, kMaxInt));
+    c.episodes_per_cell = static_cast<int>(root.whole_number_in("episodes_per_cell", 1, kMaxCount));
   }
   if (root.has("episode_steps")) {
-    c.episode_steps = static_cast<int>(root.whole_number_in("episode_steps", 1, kMaxInt));
+    c.episode_steps = static_cast<int>(root.whole_number_in("episode_steps", 1, kMaxCount));
   }
   std::tie(c.soc_start_min_pct, c.soc_start_max_pct) =
       root.range_or("soc_start_pct", 0, 100, {c.soc_start_min_pct, c.soc_start_max_pct});

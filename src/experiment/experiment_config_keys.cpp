@@ -4,6 +4,7 @@
 
 #include "experiment/policy_factory.hpp"
 #include "util/number_text.hpp"
+#include "util/whole_numbers.hpp"
 
 namespace ecosim {
 namespace {
@@ -11,8 +12,6 @@ namespace {
 using Table = KeyTable<ExperimentConfig>;
 
 constexpr double kBig = 1e9;
-constexpr std::int64_t kMaxInt = std::numeric_limits<int>::max();
-constexpr std::int64_t kMaxSeed = std::int64_t{1} << 53;  // seeds were doubles: exact up to 2^53
 
 template <class F>
 void policy(Table& t, std::string name, F field, std::string type, std::string doc) {
@@ -31,8 +30,8 @@ void add_run_keys(Table& t) {
   t.path("scenario", ECOSIM_FIELD(sumocfg), "the .sumocfg; the command line's SCENARIO wins");
   t.whole("seed", 0, kMaxSeed, ECOSIM_FIELD(seed),
           "run seed; episode k draws from Rng::for_stream(seed, k)");
-  t.whole("episodes", 1, kMaxInt, ECOSIM_FIELD(episodes), "episodes 0 .. episodes-1");
-  t.whole("episode_steps", 1, kMaxInt, ECOSIM_FIELD(episode_steps),
+  t.whole("episodes", 1, kMaxCount, ECOSIM_FIELD(episodes), "episodes 0 .. episodes-1");
+  t.whole("episode_steps", 1, kMaxCount, ECOSIM_FIELD(episode_steps),
           "1-s decisions per episode (fewer after an ego collision)");
 }
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "config/vehicle_file.hpp"
+#include "util/canonical_path.hpp"
 #include "util/errors.hpp"
 
 namespace ecosim {
@@ -17,9 +18,9 @@ ExperimentConfig load_run_config(const std::filesystem::path& sumocfg,
         (config_file.empty() ? " beside " + sumocfg.string() + " (pass --config FILE)" : ""));
   }
   ExperimentConfig c = load_experiment_config(file);
-  c.sumocfg = std::filesystem::absolute(sumocfg).lexically_normal();
+  c.sumocfg = canonical_path(sumocfg);
   if (c.vehicle.empty()) c.vehicle = default_vehicle_path();
-  c.vehicle = std::filesystem::absolute(c.vehicle).lexically_normal();
+  c.vehicle = canonical_path(c.vehicle);
   return c;
 }
 

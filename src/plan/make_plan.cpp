@@ -2,6 +2,7 @@
 #include "plan/input_cache.hpp"
 #include "plan/plan.hpp"
 #include "sumo/sumo_traffic.hpp"
+#include "util/canonical_path.hpp"
 #include "util/errors.hpp"
 #include "util/utc_time.hpp"
 
@@ -15,7 +16,11 @@ void apply_overrides(const ConfigOverrides& o, ExperimentConfig& c) {
   if (o.cars) std::tie(c.cars_min, c.cars_max) = *o.cars;
   if (o.episode_steps) c.episode_steps = *o.episode_steps;
   if (o.record) c.record_steps = *o.record;
-  if (o.ego_policy) c.ego_policy = *o.ego_policy;
+  if (o.ego_policy) {
+    // A policy file on the command line is relative to the working directory.
+    c.ego_policy =
+        is_builtin_policy(*o.ego_policy) ? *o.ego_policy : canonical_path(*o.ego_policy).string();
+  }
 }
 
 // The inputs whose contents the results depend on, the configuration file first. The vehicle comes

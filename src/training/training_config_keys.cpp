@@ -3,24 +3,23 @@
 #include <limits>
 
 #include "experiment/experiment_config_keys.hpp"
+#include "util/whole_numbers.hpp"
 
 namespace ecosim {
 namespace {
 
 using Table = KeyTable<TrainingConfig>;
 
-constexpr std::int64_t kMaxInt = std::numeric_limits<int>::max();
-
 void add_training_keys(Table& t) {
   t.string("training.name", ECOSIM_FIELD(name), "the policy's name").required = true;
-  t.whole("training.observations", 1, kMaxInt, ECOSIM_FIELD(observations),
+  t.whole("training.observations", 1, kMaxCount, ECOSIM_FIELD(observations),
           "11 (level-k, AV w/o e) or 13 (AV w/ e)")
       .required = true;
   t.whole("training.min_visits", 0, 1000000000, ECOSIM_FIELD(min_visits),
           "n: observations visited fewer times are left to level-0");
-  t.whole("training.block_episodes", 1, kMaxInt, ECOSIM_FIELD(block_episodes),
+  t.whole("training.block_episodes", 1, kMaxCount, ECOSIM_FIELD(block_episodes),
           "episodes per learning-curve row");
-  t.whole("training.checkpoint_episodes", 1, kMaxInt, ECOSIM_FIELD(checkpoint_episodes),
+  t.whole("training.checkpoint_episodes", 1, kMaxCount, ECOSIM_FIELD(checkpoint_episodes),
           "episodes between checkpoints, a multiple of block_episodes");
   t.path("training.policy", ECOSIM_FIELD(policy_out), "the policy file written at the end")
       .required = true;
