@@ -46,6 +46,7 @@ add_executable(ecosim_tests
   training/training_config_test.cpp
   training/trainer_test.cpp
   replay/replay_test.cpp
+  replay/sumo_process_test.cpp
   eval/campaign_test.cpp
   eval/gates_test.cpp
   cli/eval_command_test.cpp

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <map>
 
+#include "replay/sumo_process.hpp"
 #include "traffic/network_description.hpp"
 #include "util/errors.hpp"
 #include "util/number_text.hpp"
@@ -36,8 +37,15 @@ void add_vehicle(const StoredPose& p, const RingRoad& road, const std::vector<st
 }  // namespace
 
 ReplayReport replay_episode(const StoredEpisode& e, const ReplayOptions& o) {
-  const int first = std::clamp(o.begin_s, 0, e.steps);
-  const int last = o.end_s < 0 ? e.steps : std::clamp(o.end_s, first, e.steps);
+  // A window outside the episode would replay nothing and succeed: an error instead.
+  if (o.begin_s > e.steps || (o.end_s >= 0 && (o.end_s > e.steps || o.end_s < o.begin_s))) {
+    throw InputError("replay: --begin " + std::to_string(o.begin_s) +
+                     (o.end_s >= 0 ? " --end " + std::to_string(o.end_s) : "") +
+                     ": expected 0 <= begin <= end <= " + std::to_string(e.steps) +
+                     " (the episode's " + std::to_string(e.steps) + " steps)");
+  }
+  const int first = o.begin_s;
+  const int last = o.end_s < 0 ? e.steps : o.end_s;
   const std::vector<std::string> cmd = sumo_command_line({.use = SumoUse::kReplay,
                                                           .sumocfg = e.sumocfg,
                                                           .gui = !o.headless,
@@ -45,11 +53,8 @@ ReplayReport replay_episode(const StoredEpisode& e, const ReplayOptions& o) {
                                                           .gui_settings = o.gui_settings});
   // The sumo binaries validate their XML against the schemas under SUMO_HOME (libsumo does not).
   setenv("SUMO_HOME", "/usr/share/sumo", 0);
-  try {
-    libtraci::Simulation::start(cmd);
-  } catch (const std::exception& ex) {
-    throw Error(std::string("replay: cannot start ") + cmd[0] + " through libtraci: " + ex.what());
-  }
+  SumoProcess sumo(cmd);
+  sumo.connect();
   ReplayReport report;
   try {
     const RingRoad road = discover_ring(e.sumocfg, o.scenario.lanes);

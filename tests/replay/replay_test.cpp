@@ -18,25 +18,30 @@ namespace ecosim {
 namespace {
 using ::testing::HasSubstr;
 
-// A run of `episodes` short episodes on a copy of the shipped scenario in `dir`.
-std::filesystem::path make_run(const test::TempDir& dir, const std::string& ego, int episodes = 2,
-                               const std::string& record = "all") {
+// A run of `episodes` short episodes on a copy of the shipped scenario in directory `d`.
+std::filesystem::path make_run_in(const std::filesystem::path& d, const std::string& ego,
+                                  int episodes = 2, const std::string& record = "all") {
   const auto src = test::shipped_scenario().parent_path();
+  std::filesystem::create_directories(d);
   for (const char* f :
        {"scenario.sumocfg", "ring.net.xml", "vehicles.rou.xml", "replay-view.xml"}) {
-    std::filesystem::copy_file(src / f, dir.path() / f,
-                               std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::copy_file(src / f, d / f, std::filesystem::copy_options::overwrite_existing);
   }
   std::string exp = read_text_file(test::level0_experiment());
   exp.replace(exp.find("../../data"), 10, (src.parent_path().parent_path() / "data").string());
-  dir.write("experiment.yaml", exp);
-  const auto db = dir.path() / "r.db";
-  EXPECT_EQ(test::run_ecosim({"run", (dir.path() / "scenario.sumocfg").string(), "--episodes",
+  std::ofstream(d / "experiment.yaml") << exp;
+  const auto db = d / "r.db";
+  EXPECT_EQ(test::run_ecosim({"run", (d / "scenario.sumocfg").string(), "--episodes",
                               std::to_string(episodes), "--episode-steps", "60", "--ego-policy",
                               ego, "--record", record, "--out", db.string(), "--quiet"})
                 .code,
             0);
   return db;
+}
+
+std::filesystem::path make_run(const test::TempDir& dir, const std::string& ego, int episodes = 2,
+                               const std::string& record = "all") {
+  return make_run_in(dir.path(), ego, episodes, record);
 }
 
 TEST(Replay, HeadlessReplayPutsEveryVehicleWithinOneCentimetreAndInItsLane) {
@@ -65,6 +70,28 @@ TEST(Replay, BeginAndEndSelectTheSteps) {
   const ReplayReport r = replay_episode(load_stored_episode(db, 0, 0), o);
   EXPECT_EQ(r.steps, 15);
   EXPECT_LT(r.max_position_error_m, 0.01);
+}
+
+// Any path `run` accepts, replay accepts: SUMO 1.15's libtraci start split the scenario's path
+// at the space (issue 12).
+TEST(Replay, AScenarioPathWithASpaceReplays) {
+  test::TempDir dir;
+  const auto db = make_run_in(dir.path() / "a space", "level0", 1);
+  ReplayOptions o;
+  o.headless = o.verify = true;
+  const ReplayReport r = replay_episode(load_stored_episode(db, 0, 0), o);
+  EXPECT_EQ(r.steps, 60);
+  EXPECT_LT(r.max_position_error_m, 0.01);
+}
+
+// A window outside the episode is an error, not a replay of nothing that exits 0.
+TEST(Replay, ABeginAfterTheEpisodesEndIsRefused) {
+  test::TempDir dir;
+  const auto db = make_run(dir, "level0", 1);
+  const test::CliResult r =
+      test::run_ecosim({"replay", db.string(), "--episode", "0", "--headless", "--begin", "500"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--begin 500: expected 0 <= begin <= end <= 60"));
 }
 
 TEST(Replay, EpisodeWithoutStepsIsRefused) {
