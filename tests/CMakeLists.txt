@@ -37,8 +37,10 @@ add_executable(ecosim_tests
   experiment/experiment_config_test.cpp
   experiment/policy_factory_test.cpp
   plan/input_cache_test.cpp
+  plan/command_inputs_test.cpp
   sumo/sumo_traffic_test.cpp
   cli/run_command_test.cpp
+  cli/command_options_test.cpp
   rl/jaakkola_learner_test.cpp
   rl/jaakkola_dense_test.cpp
   policy/fsm_controller_test.cpp

@@ -1,10 +1,12 @@
 #include "plan/command_inputs.hpp"
 
-#include <cstdio>
+#include <optional>
+#include <string_view>
 
 #include "config/vehicle_file.hpp"
 #include "util/canonical_path.hpp"
 #include "util/errors.hpp"
+#include "util/whole_numbers.hpp"
 
 namespace ecosim {
 
@@ -24,26 +26,41 @@ ExperimentConfig load_run_config(const std::filesystem::path& sumocfg,
   return c;
 }
 
+namespace {
+
+// "A<sep>B" with whole numbers A and B, nothing before, between or after; or "A" alone if
+// `single` (then B = A).
+std::optional<std::pair<std::int64_t, std::int64_t>> whole_pair(const std::string& text, char sep,
+                                                                bool single) {
+  const auto at = text.find(sep);
+  if (at == std::string::npos) {
+    const auto v = single ? parse_whole_number(text) : std::nullopt;
+    if (!v) return std::nullopt;
+    return std::make_pair(*v, *v);
+  }
+  const auto a = parse_whole_number(std::string_view(text).substr(0, at));
+  const auto b = parse_whole_number(std::string_view(text).substr(at + 1));
+  if (!a || !b) return std::nullopt;
+  return std::make_pair(*a, *b);
+}
+
+}  // namespace
+
 std::pair<int, int> parse_cars(const std::string& text) {
-  int lo = 0, hi = 0;
-  char dash = 0;
-  const int n = std::sscanf(text.c_str(), "%d%c%d", &lo, &dash, &hi);
-  if (n == 1) hi = lo;
-  if (!((n == 1) || (n == 3 && dash == '-')) || lo < 0 || hi < lo || hi > 200) {
+  const auto v = whole_pair(text, '-', true);
+  if (!v || v->first < 0 || v->second < v->first || v->second > 200) {
     throw InputError("--cars: expected N or MIN-MAX (0..200), found '" + text + "'");
   }
-  return {lo, hi};
+  return {static_cast<int>(v->first), static_cast<int>(v->second)};
 }
 
 std::pair<int, int> parse_shard(const std::string& text) {
-  int i = 0, n = 1;
-  char slash = 0;
   if (text.empty()) return {0, 1};
-  if (std::sscanf(text.c_str(), "%d%c%d", &i, &slash, &n) != 3 || slash != '/' || n < 1 || i < 0 ||
-      i >= n) {
+  const auto v = whole_pair(text, '/', false);
+  if (!v || v->second < 1 || v->second > kMaxCount || v->first < 0 || v->first >= v->second) {
     throw InputError("--shard: expected I/N with 0 <= I < N, found '" + text + "'");
   }
-  return {i, n};
+  return {static_cast<int>(v->first), static_cast<int>(v->second)};
 }
 
 }  // namespace ecosim
