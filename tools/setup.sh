@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package ecosim needs (idempotent: only missing packages are installed, with
 # no prompts), then configures and builds one CMake preset (default: release).
-#   tools/setup.sh [release|debug|asan]
+#   tools/setup.sh [release|debug|asan|fuzz]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -12,6 +12,7 @@ packages=(
   libsqlite3-dev sqlite3                       # results
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   clang-format                                 # style check in tools/test.sh
+  clang libclang-rt-14-dev                     # tools/fuzz.sh: clang++ and libFuzzer (libclang_rt.fuzzer)
   zlib1g-dev                                   # CRC-32 of policy files
   python3-matplotlib                           # ecosim report, tools/plot_training.py
   slurm-wlm munge                              # tools/slurm (a one-node Slurm in the tests)

@@ -1,0 +1,11 @@
+// libFuzzer target: the checkpoint reader (what it is fed: fuzz/feed/checkpoint_feed.hpp).
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz/feed/checkpoint_feed.hpp"
+#include "fuzz/feed/fuzz_input.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  ecosim::fuzz::feed_checkpoint(ecosim::fuzz::as_text(data, size));
+  return 0;
+}
