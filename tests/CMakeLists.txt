@@ -47,14 +47,17 @@ add_executable(ecosim_tests
   policy/policy_file_test.cpp
   training/training_config_test.cpp
   training/trainer_test.cpp
+  training/checkpoint_test.cpp
   replay/replay_test.cpp
   replay/sumo_process_test.cpp
   eval/campaign_test.cpp
   eval/gates_test.cpp
   cli/eval_command_test.cpp
   cli/merge_command_test.cpp
-  golden/golden_results_test.cpp)
-target_include_directories(ecosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  golden/golden_results_test.cpp
+  fuzz/fuzz_regressions_test.cpp)
+# PROJECT_SOURCE_DIR: the fuzz targets' feeds (fuzz/feed/*_feed.hpp), shared with the fuzz test.
+target_include_directories(ecosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 find_package(PNG REQUIRED)
 target_link_libraries(ecosim_tests PRIVATE ecosim_cli GTest::gtest_main GTest::gmock PNG::PNG)
 ecosim_warnings(ecosim_tests)

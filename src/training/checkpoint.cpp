@@ -11,6 +11,9 @@ namespace {
 constexpr char kMagic[8] = {'E', 'C', 'O', 'S', 'I', 'M', 'C', 'K'};
 // Version 2 adds the Rbar-correction masses and the lazy policy-step state of every entry.
 constexpr std::uint32_t kVersion = 2;
+// Bytes of one table entry as write_checkpoint writes it.
+constexpr std::size_t kEntryBytes = 4 + 8 + 8 + 8 * kActionCount + 8 * kActionCount +
+                                    4 * kActionCount + 8 + 8 + 8 * kActionCount + 8 + 1;
 }  // namespace
 
 void write_checkpoint(const std::filesystem::path& path, const std::string& identity,
@@ -62,6 +65,13 @@ std::optional<std::uint64_t> read_checkpoint(const std::filesystem::path& path,
   const auto t = r.get<std::uint64_t>("the step count");
   const auto reward_sum = r.get<double>("the reward sum");
   const auto n = r.get<std::uint64_t>("the entry count");
+  // Checked before anything is allocated for the entries: a corrupt count must not reserve
+  // memory for billions of them.
+  if (n != r.remaining() / kEntryBytes || r.remaining() % kEntryBytes != 0) {
+    r.fail("the header announces " + std::to_string(n) + " entries, the file holds " +
+           std::to_string(r.remaining()) + " bytes of entries (" + std::to_string(kEntryBytes) +
+           " each)");
+  }
   std::unordered_map<std::uint32_t, JaakkolaLearner::Entry> table;
   table.reserve(n);
   for (std::uint64_t i = 0; i < n; ++i) {
@@ -77,7 +87,14 @@ std::optional<std::uint64_t> read_checkpoint(const std::filesystem::path& path,
     for (double& m : e.m_a) m = r.get<double>("M(o, a)");
     e.t_pi = r.get<std::uint64_t>("the policy step");
     e.greedy = r.get<std::int8_t>("the greedy action");
-    table.emplace(o, e);
+    if (e.greedy < -1 || e.greedy >= kActionCount) {
+      r.fail("entry " + std::to_string(i) + ": greedy action " + std::to_string(e.greedy) +
+             ", expected -1 (none) or an action 0.." + std::to_string(kActionCount - 1));
+    }
+    if (!table.emplace(o, e).second) {
+      r.fail("entry " + std::to_string(i) + ": observation " + std::to_string(o) +
+             " appears twice");
+    }
   }
   r.expect_end();
   learner.restore(t, reward_sum, std::move(table));
