@@ -115,7 +115,7 @@ std::function<int()> add_run_command(CLI::App& app, const std::string& command_l
                    "Run seed (seed); episode k draws from (seed, k)");
   cmd->add_option("--out", o->out, "Results database (record.out)");
   cmd->add_option("--cars", o->cars, "Surrounding cars n_c: N or MIN-MAX (traffic.cars)");
-  add_whole_option(cmd, "--episode-steps", o->episode_steps, 1, kMaxCount,
+  add_whole_option(cmd, "--episode-steps", o->episode_steps, 1, kMaxEpisodeSteps,
                    "1-s steps per episode (episode_steps)");
   cmd->add_option("--record", o->record, "Per-step rows: all or none (record.steps)")
       ->check(CLI::IsMember({"all", "none"}));

@@ -196,7 +196,7 @@ Campaign load_campaign(const std::filesystem::path& path) {
     c.episodes_per_cell = static_cast<int>(root.whole_number_in("episodes_per_cell", 1, kMaxCount));
   }
   if (root.has("episode_steps")) {
-    c.episode_steps = static_cast<int>(root.whole_number_in("episode_steps", 1, kMaxCount));
+    c.episode_steps = static_cast<int>(root.whole_number_in("episode_steps", 1, kMaxEpisodeSteps));
   }
   std::tie(c.soc_start_min_pct, c.soc_start_max_pct) =
       root.range_or("soc_start_pct", 0, 100, {c.soc_start_min_pct, c.soc_start_max_pct});

@@ -31,7 +31,7 @@ void add_run_keys(Table& t) {
   t.whole("seed", 0, kMaxSeed, ECOSIM_FIELD(seed),
           "run seed; episode k draws from Rng::for_stream(seed, k)");
   t.whole("episodes", 1, kMaxCount, ECOSIM_FIELD(episodes), "episodes 0 .. episodes-1");
-  t.whole("episode_steps", 1, kMaxCount, ECOSIM_FIELD(episode_steps),
+  t.whole("episode_steps", 1, kMaxEpisodeSteps, ECOSIM_FIELD(episode_steps),
           "1-s decisions per episode (fewer after an ego collision)");
 }
 

@@ -35,7 +35,9 @@ EpisodeWork run_episode_work(const Plan& plan, const TrafficFactory& make_traffi
 }
 
 std::unique_ptr<Traffic> make_sumo_traffic(const Plan& plan) {
-  return std::make_unique<SumoTraffic>(SumoOptions{plan.config.sumocfg, plan.config.seed});
+  SumoOptions o{plan.config.sumocfg, plan.config.seed};
+  o.route_length_m = plan.config.episode_steps * plan.config.kinematics.speed_max_mps;
+  return std::make_unique<SumoTraffic>(o);
 }
 
 RunJob::RunJob(const Plan& plan, std::pair<int, int> shard)

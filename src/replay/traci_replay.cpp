@@ -61,7 +61,9 @@ ReplayReport replay_episode(const StoredEpisode& e, const ReplayOptions& o) {
     std::vector<std::string> routes;
     for (std::size_t k = 0; k < road.edges.size(); ++k) {
       routes.push_back(ring_route_id(road, k));
-      libtraci::Route::add(routes.back(), ring_route_edges(road, k));
+      // Stored speeds never exceed 100 m/s, the upper bound of kinematics.speed_max_mps.
+      libtraci::Route::add(routes.back(),
+                           ring_route_edges(road, k, route_laps(road, 100.0 * e.steps)));
     }
     for (const auto& p : e.poses[static_cast<std::size_t>(first)]) {
       add_vehicle(p, road, routes, o.scenario);

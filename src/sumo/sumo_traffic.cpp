@@ -57,7 +57,8 @@ SumoTraffic::SumoTraffic(const SumoOptions& options) : options_(options) {
     }
     for (std::size_t e = 0; e < road_.edges.size(); ++e) {
       routes_.push_back(ring_route_id(road_, e));
-      libsumo::Route::add(routes_.back(), ring_route_edges(road_, e));
+      libsumo::Route::add(routes_.back(),
+                          ring_route_edges(road_, e, route_laps(road_, options.route_length_m)));
     }
   } catch (...) {
     libsumo::Simulation::close();

@@ -13,8 +13,9 @@ namespace ecosim {
 
 struct SumoOptions {
   std::filesystem::path sumocfg;
-  std::uint64_t seed = 0;   // SUMO's --seed; fully commanded runs do not depend on it
-  SumoScenario scenario{};  // lanes and vehicle types the scenario must have
+  std::uint64_t seed = 0;     // SUMO's --seed; fully commanded runs do not depend on it
+  SumoScenario scenario{};    // lanes and vehicle types the scenario must have
+  double route_length_m = 0;  // the farthest a vehicle drives in one episode (route_laps)
 };
 
 class SumoTraffic final : public Traffic {

@@ -1,6 +1,7 @@
 #include "traffic/sumo_scenario.hpp"
 
 #include <charconv>
+#include <cmath>
 
 namespace ecosim {
 namespace {
@@ -28,11 +29,18 @@ std::string ring_route_id(const RingRoad& road, std::size_t edge) {
   return "ecosim_from_" + road.edges[edge];
 }
 
-std::vector<std::string> ring_route_edges(const RingRoad& road, std::size_t edge) {
+int route_laps(const RingRoad& road, double distance_m) {
+  // One lap more for the start anywhere on the first lap.
+  const double laps = std::ceil(distance_m / road.circumference_m) + 1;
+  return laps > kRouteLaps ? static_cast<int>(laps) : kRouteLaps;
+}
+
+std::vector<std::string> ring_route_edges(const RingRoad& road, std::size_t edge, int laps) {
   const std::size_t m = road.edges.size();
+  const std::size_t n = m * static_cast<std::size_t>(laps);
   std::vector<std::string> edges;
-  edges.reserve(m * kRouteLaps);
-  for (std::size_t k = 0; k < m * kRouteLaps; ++k) edges.push_back(road.edges[(edge + k) % m]);
+  edges.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) edges.push_back(road.edges[(edge + k) % m]);
   return edges;
 }
 

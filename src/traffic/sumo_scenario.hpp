@@ -20,8 +20,14 @@ struct SumoScenario {
   std::string ego_type = "ego";  // vType of the ego; the same length as car_type
 };
 
-// Laps a ring route covers: 200 s at 27.22 m/s is 5.4 km; far more than any episode drives.
+// Laps a ring route covers at least: 200 s at 27.22 m/s is 5.4 km; far more than the paper's
+// episodes drive. Longer episodes get longer routes (route_laps): a vehicle at the end of its
+// route leaves the simulation, and an episode of 1,200 s failed half-way with "Vehicle 'car0' is
+// not known".
 inline constexpr int kRouteLaps = 40;
+// The laps a route needs to cover `distance_m` from anywhere on the ring, and never fewer than
+// kRouteLaps.
+int route_laps(const RingRoad& road, double distance_m);
 
 // SUMO id of the vehicle at `index` in an episode's placement list (the ego is index 0): "ego",
 // then "car0", "car1", ...
@@ -30,9 +36,10 @@ std::string vehicle_id(int index);
 int vehicle_index(std::string_view id);
 
 // The route that starts at the beginning of edge `edge` (an index into road.edges) and goes
-// kRouteLaps times round the ring: its id and its edges in driving order.
+// `laps` times round the ring: its id and its edges in driving order.
 std::string ring_route_id(const RingRoad& road, std::size_t edge);
-std::vector<std::string> ring_route_edges(const RingRoad& road, std::size_t edge);
+std::vector<std::string> ring_route_edges(const RingRoad& road, std::size_t edge,
+                                          int laps = kRouteLaps);
 
 enum class SumoUse {
   kCosimulation,  // libsumo in-process: ecosim commands every vehicle (spec section 1)

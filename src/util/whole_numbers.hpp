@@ -11,6 +11,9 @@ namespace ecosim {
 
 // The largest count (episodes, steps, ...): counts are stored in `int`.
 constexpr std::int64_t kMaxCount = std::numeric_limits<int>::max();
+// The longest episode, in 1-s steps (a day): routes are made long enough for it
+// (traffic/sumo_scenario.hpp, route_laps).
+constexpr std::int64_t kMaxEpisodeSteps = 86400;
 // The largest seed: seeds were doubles once, exact up to 2^53.
 constexpr std::int64_t kMaxSeed = std::int64_t{1} << 53;
 

@@ -213,6 +213,43 @@ TEST(RunCommand, AKilledRunLeavesWholeEpisodesAndResumesToTheSameResult) {
   EXPECT_EQ(all_tables(db), all_tables(fresh));
 }
 
+// The run's identity does not depend on how the paths are spelled (issue 12: relative, absolute
+// and "from another directory" made three runs and repeated the work).
+TEST(RunCommand, OneRunWhateverThePathsSpelling) {
+  test::TempDir dir;
+  const auto db = dir.path() / "r.db";
+  const auto scenario = test::shipped_scenario();
+  const auto config = test::level0_experiment();
+  const std::filesystem::path winding =
+      scenario.parent_path() / ".." / scenario.parent_path().filename() / "." / "scenario.sumocfg";
+  std::filesystem::create_directory_symlink(config.parent_path(), dir.path() / "link");
+  const auto here = std::filesystem::current_path();
+  std::filesystem::current_path(scenario.parent_path());
+  auto args = run_args(db, 1);
+  args[1] = "scenario.sumocfg";  // relative to the working directory
+  EXPECT_EQ(test::run_ecosim(args).code, 0);
+  std::filesystem::current_path(here);
+  args = run_args(db, 2);
+  args[1] = winding.string();
+  args[3] = (dir.path() / "link" / config.filename()).string();  // through a symbolic link
+  EXPECT_EQ(test::run_ecosim(args).code, 0);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM runs"), 1);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM episodes"), 2);
+}
+
+// Routes are as long as the longest episode drives (issue 12: 1,200 steps failed half-way with
+// "Vehicle 'car0' is not known").
+TEST(RunCommand, LongEpisodesRunToTheirEnd) {
+  test::TempDir dir;
+  const auto db = dir.path() / "r.db";
+  auto args = run_args(db, 1);
+  args[7] = "1200";
+  args.insert(args.end(), {"--cars", "5", "--record", "none"});
+  const auto r = test::run_ecosim(args);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM episodes WHERE steps = 1200"), 1);
+}
+
 TEST(RunCommand, ANetworkThatIsNotAThreeLaneRingExitsWithTwo) {
   test::TempDir dir;
   const auto cfg = test::build_straight_scenario(dir);
