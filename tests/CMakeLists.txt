@@ -21,6 +21,7 @@ add_executable(ecosim_tests
   config/config_keys_docs_test.cpp
   config/vehicle_file_test.cpp
   results/cycle_results_test.cpp
+  results/sqlite_db_test.cpp
   results/campaign_records_test.cpp
   cli/cycle_command_test.cpp
   traffic/ring_check_test.cpp
@@ -105,3 +106,18 @@ if(TARGET ecosim_mpi)
     ENVIRONMENT "ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data;SUMO_HOME=/usr/share/sumo"
     TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
+
+# Reliability with the real binary (tests/reliability): bad inputs refused with exit code and
+# message, the results database left as it was; kill -9 at random points and the rerun equal to an
+# uninterrupted run (tools/kill-soak.sh runs the same with many kills).
+add_test(NAME reliability_bad_inputs
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/reliability/bad_inputs.py
+                 --ecosim $<TARGET_FILE:ecosim>)
+set_tests_properties(reliability_bad_inputs PROPERTIES
+  ENVIRONMENT "ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data;SUMO_HOME=/usr/share/sumo" TIMEOUT 120)
+add_test(NAME reliability_kill_resume
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/reliability/kill_resume.py
+                 --ecosim $<TARGET_FILE:ecosim> --kills 2)
+set_tests_properties(reliability_kill_resume PROPERTIES
+  ENVIRONMENT "ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data;SUMO_HOME=/usr/share/sumo"
+  TIMEOUT 180 RUN_SERIAL TRUE)

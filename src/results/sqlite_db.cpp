@@ -1,12 +1,50 @@
 #include "results/sqlite_db.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
 
 #include "util/errors.hpp"
 
 namespace ecosim {
 
+namespace {
+
+// The first 16 bytes of every SQLite database file.
+bool looks_like_sqlite(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec) || std::filesystem::file_size(path, ec) == 0) return true;
+  std::ifstream in(path, std::ios::binary);
+  char head[16] = {};
+  in.read(head, sizeof head);
+  return in.gcount() == 16 && std::memcmp(head, "SQLite format 3", 16) == 0;
+}
+
+// `path` for a file: URI: absolute, with the characters URIs reserve percent-encoded.
+std::string uri_path(const std::filesystem::path& path) {
+  std::string out;
+  for (const char ch : std::filesystem::absolute(path).string()) {
+    if (ch == '%' || ch == '?' || ch == '#' || ch == ' ') {
+      char buf[4];
+      std::snprintf(buf, sizeof buf, "%%%02X", static_cast<unsigned char>(ch));
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 SqliteDb SqliteDb::open_for_writing(const std::filesystem::path& path) {
+  // Another program's file is never touched: not switched to WAL, not given our tables.
+  if (!looks_like_sqlite(path)) {
+    throw InputError(path.string() +
+                     ": expected a results database (SQLite), found a file that is not an SQLite "
+                     "database; it was left as it was");
+  }
   if (path.has_parent_path()) {
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);
@@ -25,6 +63,19 @@ SqliteDb SqliteDb::open_for_writing(const std::filesystem::path& path) {
     throw Error(path.string() + ": the results database is read-only; nothing was written");
   }
   sqlite3_busy_timeout(raw, 30000);
+  {
+    // An ecosim database has user_version >= 1 once it has tables; one with tables and version 0
+    // belongs to someone else.
+    SqliteStatement v(db, "PRAGMA user_version");
+    const bool ours = v.step() && v.column_int(0) > 0;
+    SqliteStatement t(db, "SELECT name FROM sqlite_master WHERE type = 'table' LIMIT 1");
+    if (!ours && t.step()) {
+      throw InputError(path.string() +
+                       ": expected an ecosim results database, found an SQLite database of "
+                       "another schema (table '" +
+                       t.column_text(0) + "'); it was left as it was");
+    }
+  }
   db.exec("PRAGMA journal_mode=WAL");
   db.exec("PRAGMA foreign_keys=ON");
   return db;
@@ -39,7 +90,26 @@ SqliteDb SqliteDb::open_read_only(const std::filesystem::path& path) {
   SqliteDb db(raw, path);
   if (rc != SQLITE_OK) db.fail("cannot open the results database");
   sqlite3_busy_timeout(raw, 30000);  // a writer may hold the lock
-  return db;
+  if (sqlite3_exec(raw, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr) ==
+      SQLITE_OK) {
+    return db;
+  }
+  // A WAL database needs its -shm file, which SQLite cannot create in a read-only directory. With
+  // no write-ahead log left (a writer that closed checkpointed it), the main file holds
+  // everything and can be read as immutable.
+  std::error_code ec;
+  const std::filesystem::path wal = path.string() + "-wal";
+  if (std::filesystem::exists(wal, ec) && std::filesystem::file_size(wal, ec) > 0) {
+    db.fail("cannot read the results database (its write-ahead log " + wal.string() +
+            " is not yet merged and the directory is not writable)");
+  }
+  sqlite3* frozen = nullptr;
+  const std::string uri = "file:" + uri_path(path) + "?immutable=1";
+  const int rc2 =
+      sqlite3_open_v2(uri.c_str(), &frozen, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
+  SqliteDb db2(frozen, path);
+  if (rc2 != SQLITE_OK) db2.fail("cannot open the results database");
+  return db2;
 }
 
 SqliteDb SqliteDb::open_memory(const std::string& name) {

@@ -1,0 +1,67 @@
+// Opening results databases: another program's file is left untouched, and a finished WAL
+// database reads in a read-only directory (issue 12, items 7 and 10).
+#include "results/sqlite_db.hpp"
+
+#include <sys/stat.h>
+
+#include "support/error_matchers.hpp"
+#include "support/temp_dir.hpp"
+#include "support/unprivileged.hpp"
+#include "util/errors.hpp"
+#include "util/text_file.hpp"
+
+namespace ecosim {
+namespace {
+using ::testing::HasSubstr;
+
+TEST(SqliteDb, AFileThatIsNotSqliteIsLeftAsItWas) {
+  test::TempDir dir;
+  const auto f = dir.write("notes.txt", "my notes, not a database\n");
+  EXPECT_THROW_MSG(SqliteDb::open_for_writing(f), InputError,
+                   HasSubstr("notes.txt: expected a results database (SQLite), found a file that "
+                             "is not an SQLite database"));
+  EXPECT_EQ(read_text_file(f), "my notes, not a database\n");
+}
+
+TEST(SqliteDb, ADatabaseOfAnotherSchemaIsLeftAsItWas) {
+  test::TempDir dir;
+  const auto f = dir.path() / "other.db";
+  {
+    sqlite3* raw = nullptr;
+    sqlite3_open(f.c_str(), &raw);
+    sqlite3_exec(raw, "CREATE TABLE foo(a); INSERT INTO foo VALUES (1)", nullptr, nullptr, nullptr);
+    sqlite3_close(raw);
+  }
+  const std::string before = read_text_file(f);
+  EXPECT_THROW_MSG(SqliteDb::open_for_writing(f), InputError,
+                   HasSubstr("found an SQLite database of another schema (table 'foo')"));
+  EXPECT_EQ(read_text_file(f), before);  // not switched to WAL, no tables added
+}
+
+TEST(SqliteDb, AWalDatabaseReadsInAReadOnlyDirectory) {
+  test::TempDir dir;
+  const auto sub = dir.path() / "ro";
+  std::filesystem::create_directory(sub);
+  const auto f = sub / "r.db";
+  {
+    SqliteDb db = SqliteDb::open_for_writing(f);  // WAL
+    db.exec("PRAGMA user_version = 4");
+    db.exec("CREATE TABLE t(a); INSERT INTO t VALUES (1), (2)");
+  }
+  chmod(f.c_str(), 0444);
+  chmod(sub.c_str(), 0555);
+  const int code = test::run_unprivileged([&] {
+    try {
+      SqliteDb db = SqliteDb::open_read_only(f);
+      SqliteStatement s(db, "SELECT count(*) FROM t");
+      return s.step() && s.column_int(0) == 2 ? 0 : 1;
+    } catch (const Error&) {
+      return 2;
+    }
+  });
+  chmod(sub.c_str(), 0755);
+  EXPECT_EQ(code, 0) << "1: wrong rows; 2: could not read";
+}
+
+}  // namespace
+}  // namespace ecosim
