@@ -6,6 +6,7 @@
 
 #include "cli/command_options.hpp"
 #include "cli/progress.hpp"
+#include "jobs/interrupt.hpp"
 #include "jobs/run_job.hpp"
 #include "training/trainer.hpp"
 
@@ -30,6 +31,8 @@ int execute(const TrainCliOptions& o, const std::string& command_line) {
   opt.restart = o.restart;
   opt.progress = [&progress](int done, int) { progress.update(done); };
   opt.make_traffic = make_sumo_traffic;
+  const InterruptFlag interrupt;
+  opt.interrupt = interrupt.flag();
   if (!o.quiet) {
     std::fprintf(stderr, "ecosim train: %s, %d episodes (seed %llu), curves in %s\n",
                  c.name.c_str(), x.episodes, static_cast<unsigned long long>(x.seed),
@@ -37,6 +40,13 @@ int execute(const TrainCliOptions& o, const std::string& command_line) {
   }
   const TrainingSummary s = train(plan, c, opt);
   progress.finish();
+  if (s.interrupted) {
+    std::fprintf(stderr,
+                 "ecosim train: interrupted; checkpoint at episode %d of %d in %s; run the same "
+                 "command again to continue\n",
+                 s.checkpoint_episodes, s.episodes, c.checkpoint.c_str());
+    return 130;
+  }
   if (!o.quiet) {
     std::printf("policy       %s: %s\n", c.name.c_str(), c.policy_out.c_str());
     std::printf("episodes     %d (%d in this call%s), %llu steps\n", s.episodes,

@@ -1,5 +1,6 @@
 #include "jobs/worker_pool.hpp"
 
+#include <signal.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,6 +12,7 @@
 #include <new>
 #include <thread>
 
+#include "jobs/interrupt.hpp"
 #include "util/errors.hpp"
 
 namespace ecosim {
@@ -60,6 +62,7 @@ bool run_in_workers(
     const pid_t pid = fork();
     if (pid < 0) throw Error("cannot start worker process");
     if (pid == 0) {
+      interrupt_as_worker();
       int code = 0;
       try {
         work(share, [&done, w](int n) { done.set(w, n); });
@@ -73,7 +76,15 @@ bool run_in_workers(
     pids.push_back(pid);
   }
   bool ok = true;
+  bool passed_on = false;
   while (!pids.empty()) {
+    if (!passed_on && interrupt_requested()) {
+      // The workers stop after their episodes in progress, as on Ctrl-C (which reaches them too:
+      // they inherited the handler, and a second signal would end them at once, so it is sent
+      // once only).
+      for (const pid_t pid : pids) kill(pid, SIGTERM);
+      passed_on = true;
+    }
     for (auto it = pids.begin(); it != pids.end();) {
       int status = 0;
       if (waitpid(*it, &status, WNOHANG) == *it) {

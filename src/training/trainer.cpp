@@ -65,6 +65,9 @@ class TrainingMonitor final : public EpisodeSink {
       : db_(db), run_id_(run_id), c_(c), plan_(plan), ego_(ego), opt_(opt), next_(first_episode) {}
   void on_episode(const EpisodeResult& r) override;
   int episodes_run() const { return run_; }
+  // Raised at the end of a block once an interrupt was asked for; the checkpoint is written.
+  const std::atomic<bool>* stopped() const { return &stopped_; }
+  int finished() const { return next_; }
 
  private:
   struct Block {
@@ -84,6 +87,7 @@ class TrainingMonitor final : public EpisodeSink {
   int next_;     // the episode index this call is at
   int run_ = 0;  // episodes run in this call
   Block block_;
+  std::atomic<bool> stopped_{false};
 };
 
 void TrainingMonitor::write_block(int finished) {
@@ -118,10 +122,13 @@ void TrainingMonitor::on_episode(const EpisodeResult& r) {
   const int finished = ++next_;
   const int total = plan_.config.episodes;
   if (finished % c_.block_episodes == 0 || finished == total) write_block(finished);
-  if (finished % c_.checkpoint_episodes == 0) {
+  const bool block_end = finished % c_.block_episodes == 0;
+  const bool stop = block_end && finished < total && opt_.interrupt && opt_.interrupt->load();
+  if (finished % c_.checkpoint_episodes == 0 || stop) {
     write_checkpoint(c_.checkpoint, *plan_.run.run_key, static_cast<std::uint64_t>(finished),
                      ego_.learner());
   }
+  if (stop) stopped_ = true;
   ++run_;
   if (opt_.progress) opt_.progress(finished, total);
 }
@@ -210,8 +217,14 @@ TrainingSummary train(const Plan& plan, const TrainingConfig& c, const TrainingO
     SinkList sinks({&ego, &monitor});  // the learner first: blocks see every update
     std::vector<int> todo;
     for (auto k = static_cast<int>(done); k < episodes; ++k) todo.push_back(k);
-    run_episodes(*traffic, plan, ego, todo, sinks);
+    run_episodes(*traffic, plan, ego, todo, sinks, monitor.stopped());
     sum.episodes_this_call = monitor.episodes_run();
+    if (monitor.stopped()->load()) {
+      sum.interrupted = true;
+      sum.checkpoint_episodes = monitor.finished();
+      sum.episodes = episodes;
+      return sum;
+    }
     write_checkpoint(c.checkpoint, *plan.run.run_key, static_cast<std::uint64_t>(episodes),
                      learner);
   }

@@ -4,6 +4,7 @@
 // left out of the policy file, so that they get the level-0 policy. The episodes run in the one
 // episode loop (src/episode) on whatever Traffic the caller supplies: SUMO for `ecosim train`,
 // FakeTraffic in tests.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -20,6 +21,9 @@ struct TrainingOptions {
   std::function<void(int done, int total)> progress;  // after every episode
   // Made only if there are episodes to run.
   std::function<std::unique_ptr<Traffic>(const Plan&)> make_traffic;
+  // Once true (Ctrl-C, SIGTERM), the training stops at the end of the learning-curve block in
+  // progress and writes a checkpoint there; rerunning resumes from it.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 struct TrainingSummary {
@@ -33,6 +37,8 @@ struct TrainingSummary {
   std::size_t states_kept = 0;  // visited at least min_visits times
   double average_reward = 0;
   bool resumed = false;
+  bool interrupted = false;     // stopped at a checkpoint before `episodes`; no policy file written
+  int checkpoint_episodes = 0;  // where the interrupted training's checkpoint is
 };
 
 // The plan of a training configuration (`episodes` overridden if given).

@@ -213,6 +213,23 @@ TEST(RunCommand, AKilledRunLeavesWholeEpisodesAndResumesToTheSameResult) {
   EXPECT_EQ(all_tables(db), all_tables(fresh));
 }
 
+// SIGTERM to the parent alone stops a run with workers like Ctrl-C: whole episodes, exit 130, and
+// the same command finishes it (issue 12: SIGTERM should behave like SIGINT).
+TEST(RunCommand, SigtermStopsAfterWholeEpisodesAndResumes) {
+  test::TempDir dir;
+  const auto db = dir.path() / "stopped.db";
+  auto args = run_args(db, 60);
+  args.insert(args.end(), {"--workers", "2"});
+  const int status = test::signal_once_episodes_stored(args, db, 2, SIGTERM);
+  ASSERT_TRUE(WIFEXITED(status)) << status;
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_LT(count_rows(db, "SELECT count(*) FROM episodes"), 60);
+  ASSERT_EQ(test::run_ecosim(args).code, 0);
+  const auto fresh = dir.path() / "fresh.db";
+  ASSERT_EQ(test::run_ecosim(run_args(fresh, 60)).code, 0);
+  EXPECT_EQ(all_tables(db), all_tables(fresh));
+}
+
 // The run's identity does not depend on how the paths are spelled (issue 12: relative, absolute
 // and "from another directory" made three runs and repeated the work).
 TEST(RunCommand, OneRunWhateverThePathsSpelling) {

@@ -14,8 +14,13 @@ namespace ecosim::test {
 
 bool kill_once_episodes_stored(const std::vector<std::string>& args,
                                const std::filesystem::path& db, long long min_episodes) {
+  return WIFSIGNALED(signal_once_episodes_stored(args, db, min_episodes, SIGKILL));
+}
+
+int signal_once_episodes_stored(const std::vector<std::string>& args,
+                                const std::filesystem::path& db, long long min_episodes, int sig) {
   const pid_t pid = fork();
-  if (pid < 0) return false;
+  if (pid < 0) return -1;
   if (pid == 0) _exit(run_ecosim_plain(args));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline) {
@@ -27,10 +32,10 @@ bool kill_once_episodes_stored(const std::vector<std::string>& args,
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  kill(pid, SIGKILL);
+  kill(pid, sig);
   int status = 0;
   waitpid(pid, &status, 0);
-  return WIFSIGNALED(status);
+  return status;
 }
 
 }  // namespace ecosim::test

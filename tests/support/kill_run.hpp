@@ -10,5 +10,8 @@ namespace ecosim::test {
 
 bool kill_once_episodes_stored(const std::vector<std::string>& args,
                                const std::filesystem::path& db, long long min_episodes);
+// The same with signal `sig` (SIGTERM, SIGINT); returns the child's wait status.
+int signal_once_episodes_stored(const std::vector<std::string>& args,
+                                const std::filesystem::path& db, long long min_episodes, int sig);
 
 }  // namespace ecosim::test

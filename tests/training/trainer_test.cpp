@@ -2,6 +2,12 @@
 #include "training/trainer.hpp"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include "policy/policy_file.hpp"
 #include "results/sqlite_db.hpp"
@@ -92,6 +98,51 @@ TEST(Trainer, AResumedTrainingEqualsAnUninterruptedOne) {
   // Running the finished training again changes nothing.
   ASSERT_EQ(test::run_ecosim({"train", cfg_b.string(), "--quiet"}).code, 0);
   EXPECT_EQ(read_policy_file(b.path() / "level1.policy").states.size(), pb.states.size());
+}
+
+// SIGTERM (as Ctrl-C) stops a training at the end of its learning-curve block with a checkpoint
+// there and exit code 130; the same command then finishes it to the uninterrupted result (issue
+// 12: train had no signal handling and lost up to 999 episodes).
+TEST(Trainer, SigtermCheckpointsAtTheBlockAndResumesToTheSameResult) {
+  test::TempDir a, b;
+  ASSERT_EQ(test::run_ecosim({"train", level1_config(a, 200, 10, 1000).string(), "--quiet"}).code,
+            0);
+  const auto cfg_b = level1_config(b, 200, 10, 1000);
+  const auto curves = b.path() / "curves.db";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) _exit(test::run_ecosim_plain({"train", cfg_b.string(), "--quiet"}));
+  // Once the first block is stored the handler is installed; then signal.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline &&
+         !(std::filesystem::exists(curves.string() + "-wal") &&
+           test::count_rows(curves,
+                            "SELECT count(*) FROM sqlite_master WHERE name = "
+                            "'training_blocks'") == 1 &&
+           test::count_rows(curves, "SELECT count(*) FROM training_blocks") >= 1)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_TRUE(std::filesystem::exists(b.path() / "level1.policy.checkpoint"));
+  EXPECT_FALSE(std::filesystem::exists(b.path() / "level1.policy"));
+  const long long blocks = test::count_rows(curves, "SELECT count(*) FROM training_blocks");
+  EXPECT_LT(blocks, 20) << "finished before the signal: the test proves nothing";
+  const auto resumed = test::run_ecosim({"train", cfg_b.string()});
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("resumed from the checkpoint"), std::string::npos) << resumed.out;
+  const auto pa = read_policy_file(a.path() / "level1.policy");
+  const auto pb = read_policy_file(b.path() / "level1.policy");
+  ASSERT_EQ(pa.states.size(), pb.states.size());
+  for (std::size_t i = 0; i < pa.states.size(); ++i) {
+    EXPECT_EQ(pa.states[i].visits, pb.states[i].visits);
+    EXPECT_EQ(pa.states[i].pi, pb.states[i].pi);
+  }
+  EXPECT_EQ(test::dump_table(a.path() / "curves.db", "training_blocks", "block"),
+            test::dump_table(curves, "training_blocks", "block"));
 }
 
 TEST(Trainer, ACheckpointOfAnotherConfigurationIsRefused) {
