@@ -6,6 +6,9 @@
 #include "util/number_text.hpp"
 
 namespace ecosim {
+namespace {
+constexpr double kMaxCycleSpeedMps = 100;
+}  // namespace
 
 DriveCycle drive_cycle_from_csv(const CsvTable& csv, const std::string& name) {
   const auto ct = csv.column("time_s");
@@ -20,8 +23,10 @@ DriveCycle drive_cycle_from_csv(const CsvTable& csv, const std::string& name) {
   for (std::size_t r = 0; r < csv.rows(); ++r) {
     const double t = csv.at(r, ct);
     const double v = csv.at(r, cv);
-    if (v < 0) {
-      throw InputError(csv.where(r) + ": speed_mps: expected a speed >= 0, found " +
+    // 100 m/s (360 km/h) is far above any drive cycle; beyond it the powertrain has no answer
+    // (a 1e30 speed failed inside the pack model with exit 1).
+    if (!(v >= 0 && v <= kMaxCycleSpeedMps)) {
+      throw InputError(csv.where(r) + ": speed_mps: expected a speed in [0, 100] m/s, found " +
                        number_text(v));
     }
     if (r > 0) {

@@ -37,7 +37,13 @@ TEST(DriveCycle, BackwardsTimeIsAnError) {
 
 TEST(DriveCycle, NegativeSpeedIsAnError) {
   EXPECT_THROW_MSG(parse("time_s,speed_mps\n0,0\n1,-0.5\n"), InputError,
-                   HasSubstr("c.csv:3: speed_mps: expected a speed >= 0, found -0.5"));
+                   HasSubstr("c.csv:3: speed_mps: expected a speed in [0, 100] m/s, found -0.5"));
+}
+
+// Issue 12: a 1e30 speed reached the pack model and failed there with exit 1.
+TEST(DriveCycle, AnAbsurdSpeedIsAnError) {
+  EXPECT_THROW_MSG(parse("time_s,speed_mps\n0,0\n1,1e30\n"), InputError,
+                   HasSubstr("c.csv:3: speed_mps: expected a speed in [0, 100] m/s, found 1e+30"));
 }
 
 TEST(DriveCycle, MissingColumnOrTooShortIsAnError) {
