@@ -1,0 +1,449 @@
+#!/usr/bin/python3
+"""Bad inputs to the real ecosim binary: each must be refused with the right exit code and message,
+and must leave the results database it was pointed at as it was.
+
+Every row of CASES breaks one thing: a file written into a fresh directory (a copy of the shipped
+scenario sumo_scenarios/highway3 or of its experiment.yaml with one thing broken, a truncated policy
+file, a cycle CSV, ...), or one command-line option. The case's results database is a copy of a
+small database made once per suite run (`ecosim run ... --episodes 2 --record none`). After the
+command the suite checks:
+  - the exit code and a fragment of stderr;
+  - the database: `pragma integrity_check` is ok, every table has the row count it had, and
+    (mode "bytes", the default) the file is byte-identical: input errors are found before the
+    database is opened for writing.
+
+Rows with an `issue12` field are defects being fixed now (issue 12, items numbered in the order of
+the brief); they are printed in a section of their own and count like the others.
+
+As root, cases that need file permissions (read-only database, read-only directory) run the binary
+as user and group 65534 (nobody), since root ignores mode 0444.
+
+    /usr/bin/python3 tests/reliability/bad_inputs.py [--ecosim PATH] [--only NAME]... [--keep]
+
+Exit 0 when every case passes, 1 otherwise, 2 when the suite could not set itself up.
+"""
+import argparse
+import hashlib
+import os
+import pathlib
+import re
+import shutil
+import sqlite3
+import subprocess
+import sys
+import tempfile
+import time
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+SCENARIO_DIR = REPO / "sumo_scenarios" / "highway3"
+SCENARIO = SCENARIO_DIR / "scenario.sumocfg"
+LEVEL0_EXPERIMENT = REPO / "tests" / "data" / "level0-experiment.yaml"
+EGO_POLICY = REPO / "policies" / "av_with_e.policy"
+NOBODY = 65534
+SMALL = ["--episodes", "2", "--episode-steps", "20", "--record", "none", "--quiet"]
+RUN = ["run", "{scn}", "--out", "{db}"]
+
+
+# ---- files the cases write ----------------------------------------------------------------------
+
+def absolute_experiment_text(extra="", replace=()):
+    """The shipped experiment.yaml with its relative paths made absolute, `replace` applied (pairs
+    of regular expression and replacement, each must match) and `extra` appended."""
+    text = (SCENARIO_DIR / "experiment.yaml").read_text()
+    text = text.replace("../../", f"{REPO}/")
+    for pattern, new in replace:
+        text, n = re.subn(pattern, new, text, flags=re.M)
+        if n == 0:
+            raise RuntimeError(f"experiment.yaml: no match for {pattern!r}")
+    return text + extra
+
+
+def write_experiment(extra="", replace=()):
+    def setup(d):
+        (d / "exp.yaml").write_text(absolute_experiment_text(extra, replace))
+    return setup
+
+
+def copy_scenario(d):
+    """d/highway3: the shipped scenario, its experiment.yaml with absolute paths."""
+    dst = d / "highway3"
+    shutil.copytree(SCENARIO_DIR, dst)
+    (dst / "experiment.yaml").write_text(absolute_experiment_text())
+    return dst
+
+
+def two_lane_network(d):
+    """The copy's ring with lane 2 of every edge removed (a valid 2-lane SUMO network)."""
+    net = copy_scenario(d) / "ring.net.xml"
+    text = net.read_text()
+    text = re.sub(r'\n\s*<lane id="e\d_2"[^\n]*/>', "", text)
+    text = re.sub(r'\n\s*<connection [^\n]*fromLane="2"[^\n]*/>', "", text)
+    text = re.sub(r'\n\s*<request index="2"[^\n]*/>', "", text)
+    text = re.sub(r' e\d_2"', '"', text)
+    text = text.replace('response="000" foes="000"', 'response="00" foes="00"')
+    net.write_text(text)
+
+
+def sumocfg_not_xml(d):
+    (copy_scenario(d) / "scenario.sumocfg").write_text("this is not XML\n")
+
+
+def truncated_policy(d):
+    data = EGO_POLICY.read_bytes()
+    (d / "trunc.policy").write_bytes(data[: len(data) // 2])
+    write_experiment(replace=[(r"^  policy: \S+", "  policy: trunc.policy")])(d)
+
+
+def cycle_with_huge_speed(d):
+    (d / "huge.csv").write_text("time_s,speed_mps\n0,0\n1,10\n2,1e30\n3,0\n")
+
+
+def not_a_database(d):
+    (d / "db.db").write_text("hello, this is a text file and not a database\n" * 20)
+
+
+def foreign_database(d):
+    con = sqlite3.connect(d / "db.db")
+    con.execute("CREATE TABLE foo (x)")
+    con.execute("INSERT INTO foo VALUES (1), (2)")
+    con.commit()
+    con.close()
+
+
+def campaign_with_unknown_key(d):
+    (d / "campaign.yaml").write_text(
+        f"name: tiny\nscenario: {SCENARIO}\nexperiment: {LEVEL0_EXPERIMENT}\n"
+        "episodes_per_cell: 2\nepisode_steps: 20\ncars: [0, 5]\nbogus: 1\n"
+        "policies: {a: level0}\n"
+        "environments: {level0: {mix: {level0: 1, level1: 0, level2: 0}}}\n"
+        "cells: [{policies: [a], environments: [level0]}]\n")
+
+
+# ---- the table ----------------------------------------------------------------------------------
+# name, setup(d) or None, argv (placeholders: {ecosim} is implied; {scn} shipped scenario, {dir}
+# the case's directory, {<db>} a database of `dbs`), code (int or tuple), err (a fragment, a tuple of alternatives, or a
+# dict code -> fragment), dbs ({placeholder: template}, template "base", "other", "rec60" or "own":
+# written by setup), unchanged ("bytes", "rows", "integrity", or a dict code -> mode), journal
+# (the journal_mode the database must still have), absent (paths that must not exist after),
+# unprivileged, issue12, runs_same (the `runs` row count must not change).
+BASE = {"db": "base"}
+CASES = [
+    dict(name="missing_scenario", argv=["run", "{dir}/nosuch.sumocfg", "--out", "{db}"] + SMALL,
+         code=2, err="File does not exist", dbs=BASE),
+    dict(name="two_lane_network", setup=two_lane_network,
+         argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
+         err="found edge 'e0' with 2 lanes", dbs=BASE, unchanged="integrity"),
+    dict(name="sumocfg_not_xml", setup=sumocfg_not_xml,
+         argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
+         err="SUMO could not load the scenario", dbs=BASE),
+    dict(name="yaml_unknown_key", setup=write_experiment("bogus_key: 1\n"),
+         argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2,
+         err="found unknown key 'bogus_key'", dbs=BASE),
+    dict(name="yaml_malformed", setup=write_experiment("traffic: {cars: 25\n"),
+         argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2, err="expected valid YAML",
+         dbs=BASE),
+    dict(name="yaml_wrong_type", setup=write_experiment(replace=[(r"^episodes: 10", "episodes: ten")]),
+         argv=RUN + ["--config", "{dir}/exp.yaml"], code=2,
+         err="episodes: expected a whole number in [1, 2147483647], found 'ten'", dbs=BASE),
+    dict(name="truncated_ego_policy", setup=truncated_policy,
+         argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2, err="truncated or corrupt",
+         dbs=BASE),
+    dict(name="missing_ego_policy",
+         setup=write_experiment(replace=[(r"^  policy: \S+", "  policy: missing.policy")]),
+         argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2,
+         err="ego.policy: expected a policy", dbs=BASE),
+    dict(name="read_only_database", setup=lambda d: os.chmod(d / "db.db", 0o444),
+         argv=RUN + SMALL, code=2, err="{db}", dbs=BASE, unprivileged=True),
+    dict(name="record_unknown_value", argv=RUN + ["--record", "bogus", "--episodes", "2"], code=2,
+         err="--record", dbs=BASE),
+    dict(name="shard_3_of_2", argv=RUN + SMALL + ["--shard", "3/2"], code=2,
+         err="--shard: expected I/N", dbs=BASE),
+    dict(name="episodes_0", argv=RUN + ["--episodes", "0"], code=2,
+         err="--episodes: expected a whole number in [1, 2147483647]", dbs=BASE),
+    dict(name="workers_0", argv=RUN + SMALL + ["--workers", "0"], code=2,
+         err="--workers: expected a whole number", dbs=BASE),
+    dict(name="eval_campaign_unknown_key", setup=campaign_with_unknown_key,
+         argv=["eval", "{dir}/campaign.yaml", "--out", "{db}", "--quiet"], code=2,
+         err="found unknown key 'bogus'", dbs=BASE),
+    dict(name="merge_different_configurations",
+         argv=["merge", "{dir}/merged.db", "{in1}", "{in2}"], code=2,
+         err="not shards of one command", dbs={"in1": "base", "in2": "other"},
+         absent=["{dir}/merged.db"]),
+    # ---- issue 12: defects being fixed now ----
+    dict(name="yaml_episodes_2_pow_32_plus_1", issue12="1",
+         setup=write_experiment(replace=[(r"^episodes: 10", "episodes: 4294967297")]),
+         argv=RUN + ["--config", "{dir}/exp.yaml", "--episode-steps", "20", "--record", "none"],
+         code=2, err="episodes: expected a whole number in [1, 2147483647]", dbs=BASE),
+    dict(name="option_episodes_2_pow_32_plus_1", issue12="2",
+         argv=RUN + ["--episodes", "4294967297", "--episode-steps", "20", "--record", "none"],
+         code=2, err="--episodes: expected a whole number in [1, 2147483647]", dbs=BASE),
+    dict(name="seed_negative", issue12="3", argv=RUN + SMALL + ["--seed", "-1"], code=2,
+         err="--seed: expected a whole number", dbs=BASE),
+    dict(name="cars_trailing_garbage", issue12="4", argv=RUN + SMALL + ["--cars", "21-30x"],
+         code=2, err="--cars", dbs=BASE),
+    dict(name="yaml_duplicate_key", issue12="5", setup=write_experiment("seed: 2\n"),
+         argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2, err="expected each key once",
+         dbs=BASE),
+    dict(name="cycle_soc_nan", issue12="6", argv=["cycle", "udds", "--soc", "nan"], code=2,
+         err="--soc: expected a number"),
+    dict(name="cycle_speed_1e30", issue12="7", setup=cycle_with_huge_speed,
+         argv=["cycle", "{dir}/huge.csv", "--out", "{db}"], code=2, err="speed", dbs=BASE),
+    dict(name="out_not_sqlite", issue12="8", setup=not_a_database, argv=RUN + SMALL, code=2,
+         err="not an SQLite database", dbs={"db": "own"}),
+    dict(name="out_foreign_schema", issue12="9", setup=foreign_database, argv=RUN + SMALL,
+         code=2, err="{db}", dbs={"db": "own"}, journal="delete"),
+    # Item 10 was fixed by making long episodes run (routes as long as the episode, commit a17dea6)
+    # and bounding episode_steps to 86400: 1200 steps now succeed, 86401 are refused.
+    dict(name="episode_steps_1200_runs", issue12="10",
+         argv=RUN + ["--episodes", "2", "--episode-steps", "1200", "--record", "none", "--quiet"],
+         code=0, err=None, dbs=BASE, unchanged="integrity"),
+    dict(name="episode_steps_86401", issue12="10",
+         argv=RUN + ["--episodes", "2", "--episode-steps", "86401", "--record", "none", "--quiet"],
+         code=2, err="--episode-steps: expected a whole number in [1, 86400]", dbs=BASE),
+    dict(name="cars_50_72", issue12="11", argv=RUN + SMALL + ["--cars", "50-72"], code=(0, 2),
+         err={2: "--cars"}, dbs=BASE, unchanged={0: "integrity", 2: "bytes"}),
+    dict(name="replay_begin_past_end", issue12="12",
+         argv=["replay", "{db}", "--episode", "0", "--begin", "500", "--headless", "--delay", "0"],
+         code=2, err="--begin", dbs={"db": "rec60"}),
+    dict(name="two_lane_network_no_run_row", issue12="13", setup=two_lane_network,
+         argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
+         err="2 lanes", dbs=BASE, unchanged="rows", runs_same=True),
+    dict(name="episodes_wal_read_only_dir", issue12="14", setup=lambda d: read_only_dir(d),
+         argv=["episodes", "{ro/db}"], code=0, err=None, dbs={"ro/db": "rec60"},
+         unprivileged=True),
+    dict(name="replay_wal_read_only_dir", issue12="14", setup=lambda d: read_only_dir(d),
+         argv=["replay", "{ro/db}", "--episode", "0", "--headless", "--delay", "0"], code=0,
+         err=None, dbs={"ro/db": "rec60"}, unprivileged=True),
+]
+
+
+def read_only_dir(d):
+    os.chmod(d / "ro" / "db.db", 0o444)
+    os.chmod(d / "ro", 0o555)
+
+
+# ---- databases ----------------------------------------------------------------------------------
+
+def sha256(path):
+    return hashlib.sha256(pathlib.Path(path).read_bytes()).hexdigest()
+
+
+def open_ro(path):
+    return sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+
+
+def db_state(path):
+    """Hash, integrity, journal mode and row counts of a database (counts None if it is not one)."""
+    state = {"sha": sha256(path), "counts": None, "integrity": None, "journal": None}
+    try:
+        con = open_ro(path)
+        tables = [r[0] for r in con.execute(
+            "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name")]
+        state["counts"] = {t: con.execute(f'SELECT count(*) FROM "{t}"').fetchone()[0]
+                           for t in tables}
+        state["integrity"] = con.execute("PRAGMA integrity_check").fetchone()[0]
+        state["journal"] = con.execute("PRAGMA journal_mode").fetchone()[0]
+        con.close()
+    except sqlite3.DatabaseError as e:
+        state["error"] = str(e)
+    return state
+
+
+def make_templates(ecosim, root):
+    """The small databases the cases copy, made once per suite run."""
+    scn = str(SCENARIO)
+    made = {
+        "base": ["run", scn, "--seed", "1"] + SMALL,
+        "other": ["run", scn, "--seed", "2"] + SMALL,
+        "rec60": ["run", scn, "--config", str(LEVEL0_EXPERIMENT), "--cars", "3", "--episodes", "1",
+                  "--episode-steps", "60", "--record", "all", "--quiet"],
+    }
+    templates = {}
+    for name, args in made.items():
+        path = root / f"{name}.db"
+        r = subprocess.run([ecosim] + args + ["--out", str(path)], capture_output=True, text=True,
+                           timeout=120)
+        if r.returncode != 0:
+            raise RuntimeError(f"making {name}.db failed ({r.returncode}): {r.stderr.strip()}")
+        templates[name] = (path, db_state(path))
+    steps = open_ro(templates["rec60"][0]).execute("SELECT steps FROM episodes").fetchone()[0]
+    if steps != 60:
+        raise RuntimeError(f"rec60.db: episode 0 has {steps} steps, not 60")
+    return templates
+
+
+# ---- one case -----------------------------------------------------------------------------------
+
+def expand(text, mapping):
+    for key, value in mapping.items():
+        text = text.replace("{" + key + "}", str(value))
+    return text
+
+
+def prepare(case, d, templates):
+    """Copies the case's databases, runs its setup; returns placeholders and the states before."""
+    mapping = {"scn": SCENARIO, "dir": d}
+    before = {}
+    for key, template in case.get("dbs", {}).items():
+        path = d / (key + ".db")
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if template != "own":
+            shutil.copyfile(templates[template][0], path)
+            before[key] = templates[template][1]
+        mapping[key] = path
+    if case.get("setup"):
+        case["setup"](d)
+    for key, template in case.get("dbs", {}).items():
+        if template == "own":
+            before[key] = db_state(mapping[key])
+    return mapping, before
+
+
+def run_binary(ecosim, argv, unprivileged):
+    kwargs = {}
+    if unprivileged and os.geteuid() == 0:
+        kwargs = dict(user=NOBODY, group=NOBODY, extra_groups=[])
+    try:
+        return subprocess.run([ecosim] + argv, capture_output=True, text=True, timeout=60,
+                              cwd="/", **kwargs)
+    except subprocess.TimeoutExpired as e:
+        return subprocess.CompletedProcess(argv, "timeout", e.stdout or "", e.stderr or "")
+
+
+def restore_permissions(d):
+    for dirpath, dirnames, filenames in os.walk(d):
+        os.chmod(dirpath, 0o755)
+        for f in filenames:
+            os.chmod(os.path.join(dirpath, f), 0o644)
+
+
+def by_code(value, code):
+    """A field that may depend on the exit code (a dict code -> value)."""
+    return value.get(code) if isinstance(value, dict) else value
+
+
+def check_db(name, path, before, mode, journal, runs_same):
+    """Problems with one database after the case, as text."""
+    problems = []
+    if not path.exists():
+        return [f"{name}: deleted"]
+    if mode == "bytes" and sha256(path) != before["sha"]:
+        problems.append(f"{path.name}: bytes changed")
+    after = db_state(path)
+    if before["counts"] is not None:
+        if after["integrity"] != "ok":
+            problems.append(f"{path.name}: integrity_check {after['integrity'] or after.get('error')}")
+        if mode in ("bytes", "rows") and after["counts"] != before["counts"]:
+            diff = [f"{t} {before['counts'].get(t)} -> {n}" for t, n in (after["counts"] or {}).items()
+                    if before["counts"].get(t) != n]
+            problems.append(f"{path.name}: rows changed ({', '.join(diff) or 'tables differ'})")
+    if journal and after["journal"] != journal:
+        problems.append(f"{path.name}: journal_mode {after['journal']}, expected {journal}")
+    if runs_same and (after["counts"] or {}).get("runs") != before["counts"].get("runs"):
+        problems.append(f"runs: {before['counts'].get('runs')} -> {(after['counts'] or {}).get('runs')} rows")
+    return problems
+
+
+def check_case(case, result, mapping, before):
+    """The list of problems; empty when the case passed."""
+    problems = []
+    codes = case["code"] if isinstance(case["code"], tuple) else (case["code"],)
+    if result.returncode not in codes:
+        problems.append(f"exit {result.returncode}, expected {'/'.join(map(str, codes))}")
+    fragments = by_code(case.get("err"), result.returncode) or ()
+    fragments = [expand(f, mapping) for f in ((fragments,) if isinstance(fragments, str) else fragments)]
+    if fragments and not any(f in result.stderr for f in fragments):
+        problems.append("stderr lacks " + " or ".join(repr(f) for f in fragments))
+    mode = by_code(case.get("unchanged", "bytes"), result.returncode) or "bytes"
+    for key in case.get("dbs", {}):
+        problems += check_db(key, mapping[key], before[key], mode, case.get("journal"),
+                             case.get("runs_same"))
+    for p in case.get("absent", []):
+        if pathlib.Path(expand(p, mapping)).exists():
+            problems.append(f"{expand(p, mapping)} was created")
+    return problems
+
+
+def first_line(text):
+    lines = [l for l in text.splitlines() if l.strip()]
+    return lines[0].strip() if lines else "(no stderr)"
+
+
+def run_case(case, ecosim, root, templates):
+    d = root / case["name"]
+    d.mkdir()
+    os.chmod(d, 0o755)
+    mapping, before = prepare(case, d, templates)
+    argv = [expand(a, mapping) for a in case["argv"]]
+    result = run_binary(ecosim, argv, case.get("unprivileged", False))
+    restore_permissions(d)
+    return result, check_case(case, result, mapping, before)
+
+
+# ---- the suite ----------------------------------------------------------------------------------
+
+def parse_args():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--ecosim", default=str(REPO / "build" / "release" / "ecosim"))
+    p.add_argument("--only", action="append", help="run only this case (repeatable)")
+    p.add_argument("--keep", action="store_true", help="keep the temporary directory")
+    return p.parse_args()
+
+
+def selected(only):
+    names = {c["name"] for c in CASES}
+    for n in only or []:
+        if n not in names:
+            print(f"bad_inputs: no case named {n!r} (cases: {', '.join(sorted(names))})",
+                  file=sys.stderr)
+            sys.exit(2)
+    return [c for c in CASES if not only or c["name"] in only]
+
+
+def report(case, result, problems):
+    status = "PASS" if not problems else "FAIL"
+    tag = f" [issue 12 item {case['issue12']}]" if case.get("issue12") else ""
+    print(f"{status}  {case['name']}{tag}  exit {result.returncode}  {first_line(result.stderr)}")
+    for p in problems:
+        print(f"      {p}")
+    return not problems
+
+
+def main():
+    args = parse_args()
+    cases = selected(args.only)
+    root = pathlib.Path(tempfile.mkdtemp(prefix="ecosim-bad-inputs-"))
+    os.chmod(root, 0o755)
+    start = time.monotonic()
+    try:
+        # A private copy of the binary: a rebuild during the suite does not change it.
+        ecosim = str(root / "ecosim")
+        shutil.copy2(args.ecosim, ecosim)
+        try:
+            templates = make_templates(ecosim, root)
+        except (RuntimeError, subprocess.TimeoutExpired) as e:
+            print(f"bad_inputs: setup failed: {e}", file=sys.stderr)
+            return 2
+        results = {}
+        for section, issue in (("existing behaviour", False), ("issue 12 (defects being fixed)", True)):
+            part = [c for c in cases if bool(c.get("issue12")) == issue]
+            if part:
+                print(f"-- {section}")
+            for case in part:
+                results[case["name"]] = report(case, *run_case(case, ecosim, root, templates))
+        passed = sum(results.values())
+        issue = [c["name"] for c in cases if c.get("issue12")]
+        print(f"{len(results)} cases, {passed} passed "
+              f"(issue 12 rows: {sum(results[n] for n in issue)} of {len(issue)} passed; "
+              f"{time.monotonic() - start:.1f} s)")
+        return 0 if passed == len(results) else 1
+    finally:
+        if args.keep:
+            print(f"kept {root}")
+        else:
+            restore_permissions(root)
+            shutil.rmtree(root, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
