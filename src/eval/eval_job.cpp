@@ -79,6 +79,8 @@ EvalJob::EvalJob(const Campaign& campaign, const EvalOptions& options)
   row.started_at = utc_now_iso8601();
   ensure_results_schema(db_);
   campaign_id_ = open_campaign(db_, row);
+  claim_ = std::make_unique<RunClaim>(settings_.out, "campaign " + std::to_string(campaign_id_),
+                                      options.shard);
   const auto [shard, shards] = options.shard;
   std::set<std::int64_t> planned_runs;
   for (std::size_t i = 0; i < campaign.cells.size(); ++i) {

@@ -16,6 +16,7 @@
 #include "eval/campaign.hpp"
 #include "jobs/distributed.hpp"
 #include "jobs/episode_work.hpp"
+#include "jobs/run_claim.hpp"
 #include "jobs/run_job.hpp"
 #include "plan/plan.hpp"
 #include "results/campaign_records.hpp"
@@ -88,6 +89,7 @@ class EvalJob {
   // The files every cell's plan reads, loaded once (worker processes inherit them).
   std::shared_ptr<InputCache> inputs_ = std::make_shared<InputCache>();
   SqliteDb db_;
+  std::unique_ptr<RunClaim> claim_;  // held while this process may write the campaign's runs
   std::int64_t campaign_id_ = 0;
   bool resumed_ = false;
   std::vector<std::int64_t> run_of_cell_;  // cell i's run

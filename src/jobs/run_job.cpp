@@ -44,6 +44,7 @@ RunJob::RunJob(const Plan& plan, std::pair<int, int> shard)
     : plan_(plan), db_(SqliteDb::open_for_writing(plan.config.out)) {
   const RunHandle h = open_run(db_, plan.run);
   run_id_ = h.run_id;
+  claim_ = std::make_unique<RunClaim>(plan.config.out, "run " + std::to_string(run_id_), shard);
   resumed_ = h.resumed;
   const auto [i, n] = shard;
   for (int k = 0; k < plan.config.episodes; ++k) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "jobs/distributed.hpp"
+#include "jobs/run_claim.hpp"
 #include "plan/plan.hpp"
 #include "results/run_summary.hpp"
 #include "results/sqlite_db.hpp"
@@ -49,6 +50,7 @@ class RunJob {
  private:
   const Plan& plan_;
   SqliteDb db_;
+  std::unique_ptr<RunClaim> claim_;  // held while this process may write the run
   std::int64_t run_id_ = 0;
   bool resumed_ = false;
   std::vector<int> todo_;

@@ -230,6 +230,34 @@ TEST(RunCommand, SigtermStopsAfterWholeEpisodesAndResumes) {
   EXPECT_EQ(all_tables(db), all_tables(fresh));
 }
 
+// Two processes on one run: the second says so before working (issue 12: it did all its work,
+// then died with a raw UNIQUE-constraint error). Another shard of the same run may write beside.
+TEST(RunCommand, ASecondWriterOfTheSameRunIsRefusedBeforeWorking) {
+  test::TempDir dir;
+  const auto db = dir.path() / "shared.db";
+  const auto args = run_args(db, 60);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) _exit(test::run_ecosim_plain(args));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline &&
+         !(std::filesystem::exists(db.string() + "-wal") &&
+           count_rows(db, "SELECT count(*) FROM sqlite_master WHERE name = 'episodes'") == 1 &&
+           count_rows(db, "SELECT count(*) FROM episodes") >= 1)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  const auto second = test::run_ecosim(args);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_EQ(second.code, 2);
+  EXPECT_THAT(second.err, HasSubstr("run 1 is being written by another ecosim process (pid"));
+  const auto fresh = dir.path() / "fresh.db";
+  ASSERT_EQ(test::run_ecosim(run_args(fresh, 60)).code, 0);
+  EXPECT_EQ(all_tables(db), all_tables(fresh));
+}
+
 // The run's identity does not depend on how the paths are spelled (issue 12: relative, absolute
 // and "from another directory" made three runs and repeated the work).
 TEST(RunCommand, OneRunWhateverThePathsSpelling) {

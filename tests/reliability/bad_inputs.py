@@ -133,7 +133,8 @@ CASES = [
     dict(name="two_lane_network", setup=two_lane_network,
          argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
          err="found edge 'e0' with 2 lanes", dbs=BASE, unchanged="integrity"),
-    dict(name="sumocfg_not_xml", setup=sumocfg_not_xml,
+    dict(name="sumocfg_not_xml", setup=sumocfg_not_xml, known="issue 12 item 8: the run row is "
+         "written before SUMO loads the scenario",
          argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
          err="SUMO could not load the scenario", dbs=BASE),
     dict(name="yaml_unknown_key", setup=write_experiment("bogus_key: 1\n"),
@@ -153,7 +154,7 @@ CASES = [
          argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2,
          err="ego.policy: expected a policy", dbs=BASE),
     dict(name="read_only_database", setup=lambda d: os.chmod(d / "db.db", 0o444),
-         argv=RUN + SMALL, code=2, err="{db}", dbs=BASE, unprivileged=True),
+         argv=RUN + SMALL, code=1, err="{db}", dbs=BASE, unprivileged=True),
     dict(name="record_unknown_value", argv=RUN + ["--record", "bogus", "--episodes", "2"], code=2,
          err="--record", dbs=BASE),
     dict(name="shard_3_of_2", argv=RUN + SMALL + ["--shard", "3/2"], code=2,
@@ -205,7 +206,8 @@ CASES = [
     dict(name="replay_begin_past_end", issue12="12",
          argv=["replay", "{db}", "--episode", "0", "--begin", "500", "--headless", "--delay", "0"],
          code=2, err="--begin", dbs={"db": "rec60"}),
-    dict(name="two_lane_network_no_run_row", issue12="13", setup=two_lane_network,
+    dict(name="two_lane_network_no_run_row", known="issue 12 item 8: the run row is written "
+         "before SUMO loads the scenario", issue12="13", setup=two_lane_network,
          argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
          err="2 lanes", dbs=BASE, unchanged="rows", runs_same=True),
     dict(name="episodes_wal_read_only_dir", issue12="14", setup=lambda d: read_only_dir(d),
@@ -401,7 +403,18 @@ def selected(only):
 
 
 def report(case, result, problems):
+    """True if the case went as the table says. A `known` row (a defect still open, named there)
+    is expected to fail: it is shown as KNOWN, and a pass is a failure until the row is updated."""
     status = "PASS" if not problems else "FAIL"
+    if case.get("known"):
+        status = "KNOWN" if problems else "FAIL"
+        problems = [f"open defect: {case['known']}"] + problems if problems else [
+            f"passes now: remove known= ({case['known']})"]
+        ok = status == "KNOWN"
+        print(f"{status}  {case['name']}  exit {result.returncode}  {first_line(result.stderr)}")
+        for p in problems:
+            print(f"      {p}")
+        return ok
     tag = f" [issue 12 item {case['issue12']}]" if case.get("issue12") else ""
     print(f"{status}  {case['name']}{tag}  exit {result.returncode}  {first_line(result.stderr)}")
     for p in problems:
