@@ -97,6 +97,7 @@ int execute(const EvalCliOptions& o, const std::string& command_line) {
     ranks->work(eval_episode_work(campaign, eval_settings(campaign, opts), make_sumo_traffic));
     return 0;
   }
+  check_scenario(make_cell_plan(campaign, campaign.cells.front(), eval_settings(campaign, opts)));
   EvalJob job(campaign, opts);
   if (!o.quiet) {
     char where[64];

@@ -72,7 +72,9 @@ int execute(const RunOptions& o, const std::string& command_line) {
     ranks->work(run_episode_work(plan, make_sumo_traffic));
     return 0;
   }
-  RunJob job(plan, parse_shard(o.shard));
+  const auto shard = parse_shard(o.shard);
+  check_scenario(plan);
+  RunJob job(plan, shard);
   if (!o.quiet) {
     std::fprintf(stderr,
                  "ecosim run: %s, run %lld%s: %zu of %d episodes to run (seed %llu, %d %s)\n",

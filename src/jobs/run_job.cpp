@@ -40,6 +40,8 @@ std::unique_ptr<Traffic> make_sumo_traffic(const Plan& plan) {
   return std::make_unique<SumoTraffic>(o);
 }
 
+void check_scenario(const Plan& plan) { make_sumo_traffic(plan).reset(); }
+
 RunJob::RunJob(const Plan& plan, std::pair<int, int> shard)
     : plan_(plan), db_(SqliteDb::open_for_writing(plan.config.out)) {
   const RunHandle h = open_run(db_, plan.run);

@@ -21,6 +21,10 @@ using TrafficFactory = std::function<std::unique_ptr<Traffic>(const Plan&)>;
 
 // SUMO, in-process through libsumo, on the plan's scenario.
 std::unique_ptr<Traffic> make_sumo_traffic(const Plan& plan);
+// Starts SUMO on the plan's scenario and stops it again (about 0.1 s): a scenario SUMO cannot
+// load, or one that is not a 3-lane ring with the two vehicle types, fails here with exit 2,
+// before the command writes a run row (issue 12: bad scenarios left empty unfinished runs).
+void check_scenario(const Plan& plan);
 
 // How any process runs the plan's episodes (one group, 0); needs no database.
 EpisodeWork run_episode_work(const Plan& plan, const TrafficFactory& make_traffic);

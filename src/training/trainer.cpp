@@ -204,6 +204,9 @@ TrainingSummary train(const Plan& plan, const TrainingConfig& c, const TrainingO
   const std::uint64_t done = resume_point(c, plan, opt.restart, learner);
   const int episodes = plan.config.episodes;
 
+  // SUMO first: a scenario it cannot use fails before the run row is written.
+  const std::unique_ptr<Traffic> traffic =
+      done < static_cast<std::uint64_t>(episodes) ? opt.make_traffic(plan) : nullptr;
   SqliteDb db = SqliteDb::open_for_writing(plan.config.out);
   const RunHandle h = open_run(db, plan.run);
   TrainingSummary sum;
@@ -211,8 +214,7 @@ TrainingSummary train(const Plan& plan, const TrainingConfig& c, const TrainingO
   sum.resumed = done > 0;
   const auto t0 = std::chrono::steady_clock::now();
   const std::uint64_t steps_before = learner.steps();
-  if (done < static_cast<std::uint64_t>(episodes)) {
-    const std::unique_ptr<Traffic> traffic = opt.make_traffic(plan);
+  if (traffic) {
     TrainingMonitor monitor(db, h.run_id, c, plan, ego, opt, static_cast<int>(done));
     SinkList sinks({&ego, &monitor});  // the learner first: blocks see every update
     std::vector<int> todo;

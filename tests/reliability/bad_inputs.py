@@ -133,8 +133,7 @@ CASES = [
     dict(name="two_lane_network", setup=two_lane_network,
          argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
          err="found edge 'e0' with 2 lanes", dbs=BASE, unchanged="integrity"),
-    dict(name="sumocfg_not_xml", setup=sumocfg_not_xml, known="issue 12 item 8: the run row is "
-         "written before SUMO loads the scenario",
+    dict(name="sumocfg_not_xml", setup=sumocfg_not_xml,
          argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
          err="SUMO could not load the scenario", dbs=BASE),
     dict(name="yaml_unknown_key", setup=write_experiment("bogus_key: 1\n"),
@@ -206,8 +205,7 @@ CASES = [
     dict(name="replay_begin_past_end", issue12="12",
          argv=["replay", "{db}", "--episode", "0", "--begin", "500", "--headless", "--delay", "0"],
          code=2, err="--begin", dbs={"db": "rec60"}),
-    dict(name="two_lane_network_no_run_row", known="issue 12 item 8: the run row is written "
-         "before SUMO loads the scenario", issue12="13", setup=two_lane_network,
+    dict(name="two_lane_network_no_run_row", issue12="13", setup=two_lane_network,
          argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
          err="2 lanes", dbs=BASE, unchanged="rows", runs_same=True),
     dict(name="episodes_wal_read_only_dir", issue12="14", setup=lambda d: read_only_dir(d),
