@@ -1,6 +1,7 @@
 #include "jobs/run_job.hpp"
 
 #include "episode/episode_loop.hpp"
+#include "experiment/episode_setup.hpp"
 #include "jobs/worker_pool.hpp"
 #include "results/episode_results.hpp"
 #include "results/results_sink.hpp"
@@ -40,7 +41,10 @@ std::unique_ptr<Traffic> make_sumo_traffic(const Plan& plan) {
   return std::make_unique<SumoTraffic>(o);
 }
 
-void check_scenario(const Plan& plan) { make_sumo_traffic(plan).reset(); }
+void check_scenario(const Plan& plan) {
+  const std::unique_ptr<Traffic> t = make_sumo_traffic(plan);
+  check_ring_capacity(plan.config, t->road(), t->vehicle_length_m());
+}
 
 RunJob::RunJob(const Plan& plan, std::pair<int, int> shard)
     : plan_(plan), db_(SqliteDb::open_for_writing(plan.config.out)) {

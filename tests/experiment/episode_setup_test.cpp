@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "support/ring_states.hpp"
 #include "util/errors.hpp"
@@ -72,10 +73,60 @@ TEST(EpisodeSetup, RespectsRangesAndGaps) {
   EXPECT_NEAR(levels[2] / total, 0.30, 0.03);
 }
 
+// Every vehicle's same-lane bumper gap is at least the minimum (up to rounding).
+void expect_gaps(const EpisodeSpec& e, double spacing) {
+  for (std::size_t i = 0; i < e.placements.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      const auto& p = e.placements[i];
+      const auto& q = e.placements[j];
+      if (q.lane == p.lane) {
+        ASSERT_GE(std::abs(ring_delta(q.s, p.s, test::kRing)), spacing - 1e-9) << i << " " << j;
+      }
+    }
+  }
+}
+
 TEST(EpisodeSetup, ImpossiblePackingIsAnInputError) {
   auto c = config();
   c.cars_min = c.cars_max = 120;  // 121 cars need 121 * 16 m > 3 * 500 m
   EXPECT_THROW(draw(c, 1, 0), InputError);
+  EXPECT_EQ(ring_capacity(test::ring3(), test::kCar, 10), 93);  // 3 lanes x floor(500 / 16)
+  c.cars_min = 0;
+  c.cars_max = 93;
+  try {
+    check_ring_capacity(c, test::ring3(), test::kCar);
+    FAIL() << "93 cars and the ego accepted on a ring for 93";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("traffic.cars: expected at most 92 cars"),
+              std::string::npos)
+        << e.what();
+  }
+  c.cars_max = 92;
+  EXPECT_NO_THROW(check_ring_capacity(c, test::ring3(), test::kCar));
+}
+
+// Placing one vehicle at a time jams at about 71 of the 93 that fit (issue 12: `--cars 50-72`
+// failed in the ninth episode); the redraw places any number that fits, up to full lanes.
+TEST(EpisodeSetup, PlacesAnyNumberOfVehiclesThatFits) {
+  auto c = config();
+  for (const int cars : {72, 85, 92}) {
+    c.cars_min = c.cars_max = cars;
+    for (int k = 0; k < 30; ++k) {
+      const auto e = draw(c, 3, k);
+      ASSERT_EQ(e.placements.size(), static_cast<std::size_t>(cars) + 1);
+      EXPECT_TRUE(e.placements[0].ego);
+      for (std::size_t i = 1; i < e.placements.size(); ++i) EXPECT_FALSE(e.placements[i].ego);
+      for (const auto& p : e.placements) {
+        ASSERT_GE(p.s, 0);
+        ASSERT_LT(p.s, test::kRing);
+        ASSERT_GE(p.speed, 20);
+        ASSERT_LE(p.speed, 25);
+      }
+      expect_gaps(e, test::kCar + 10.0);
+      const auto again = draw(c, 3, k);  // deterministic as ever
+      EXPECT_EQ(again.placements[5].s, e.placements[5].s);
+    }
+  }
 }
 
 }  // namespace

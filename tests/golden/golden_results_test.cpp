@@ -110,16 +110,16 @@ class GoldenResults : public ::testing::Test {
 
 TEST_F(GoldenResults, RunTrainAndTrainedPolicyHashToTheStoredValues) {
   const auto db = dir_.path() / "golden.db";
-  // Run 1: random ego, level-1 cars random, level-2 cars always moving left: lane changes and
-  // collisions of every kind of driver.
+  // Run 1: level-0 ego (the default), level-1 cars random, level-2 cars always moving left: lane
+  // changes and collisions of every kind of driver. (This configuration once had a second `ego:`
+  // map with `policy: random`, which YAML read silently as the first; duplicate keys are errors
+  // now, and the line that never took effect is gone: the stored hashes are those of what ran.)
   const auto run_cfg = dir_.write(
       "golden.yaml",
       experiment_head(5, 4, 60) +
           "traffic: {cars: [24, 30], mix: {level0: 0.3, level1: 0.4, level2: 0.3}, policies: "
           "{level0: level0, level1: random, level2: 'constant:move_left'}}\n"
-          "ego: {policy: random, vehicle: " +
-          (data_dir() / "vehicles/leaf40/vehicle.yaml").string() +
-          "}\nrecord: {steps: all, out: golden.db}\n");
+          "record: {steps: all, out: golden.db}\n");
   const std::string scenario = test::shipped_scenario().string();
   ASSERT_EQ(test::run_ecosim({"run", scenario, "--config", run_cfg.string(), "--quiet"}).code, 0);
   // Run 2: the FSM ego in the same traffic, on 2 workers.
