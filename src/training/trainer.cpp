@@ -10,6 +10,7 @@
 #include "results/training_blocks.hpp"
 #include "training/checkpoint.hpp"
 #include "training/learning_ego.hpp"
+#include "util/binary_io.hpp"
 #include "util/errors.hpp"
 #include "util/utc_time.hpp"
 #include "util/version.hpp"
@@ -204,7 +205,10 @@ TrainingSummary train(const Plan& plan, const TrainingConfig& c, const TrainingO
   const std::uint64_t done = resume_point(c, plan, opt.restart, learner);
   const int episodes = plan.config.episodes;
 
-  // SUMO first: a scenario it cannot use fails before the run row is written.
+  // Outputs and SUMO first: an unwritable policy or checkpoint path, or a scenario SUMO cannot
+  // use, fails before the run row is written and before any episode.
+  check_can_write(c.policy_out, "policy file");
+  check_can_write(c.checkpoint, "checkpoint");
   const std::unique_ptr<Traffic> traffic =
       done < static_cast<std::uint64_t>(episodes) ? opt.make_traffic(plan) : nullptr;
   SqliteDb db = SqliteDb::open_for_writing(plan.config.out);

@@ -1,7 +1,12 @@
 #include "util/binary_io.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
 #include <zlib.h>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 
 #include "util/errors.hpp"
@@ -19,17 +24,60 @@ void ByteWriter::put_string(const std::string& s) {
   out_ += s;
 }
 
+namespace {
+
+void make_parent(const std::filesystem::path& path) {
+  if (!path.has_parent_path()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(path.parent_path(), ec);
+  if (ec) {
+    throw Error(path.parent_path().string() + ": cannot create the directory: " + ec.message());
+  }
+}
+
+// Writes `bytes` to `tmp` and syncs it; on failure removes `tmp` and throws with errno's reason.
+void write_whole(const std::string& tmp, const std::string& bytes) {
+  const int fd = open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error(tmp + ": cannot create: " + std::strerror(errno));
+  std::size_t done = 0;
+  int err = 0;
+  while (done < bytes.size() && err == 0) {
+    const ssize_t n = write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno != EINTR) err = errno;
+    if (n > 0) done += static_cast<std::size_t>(n);
+  }
+  if (err == 0 && fsync(fd) != 0) err = errno;
+  if (close(fd) != 0 && err == 0) err = errno;
+  if (err != 0) {
+    unlink(tmp.c_str());
+    throw Error(tmp + ": cannot write: " + std::strerror(err));
+  }
+}
+
+}  // namespace
+
+void check_can_write(const std::filesystem::path& path, const std::string& what) {
+  try {
+    make_parent(path);
+    const std::string probe = path.string() + ".tmp";
+    write_whole(probe, "");
+    unlink(probe.c_str());
+  } catch (const Error& e) {
+    throw Error("cannot write the " + what + " " + path.string() +
+                " (checked before any work): " + e.what());
+  }
+}
+
 void ByteWriter::write_with_checksum(const std::filesystem::path& path) {
   put(crc32_of(out_.data(), out_.size()));
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  make_parent(path);
   const auto tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f.write(out_.data(), static_cast<std::streamsize>(out_.size()));
-    f.flush();
-    if (!f) throw Error(tmp + ": cannot write");
+  write_whole(tmp, out_);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    unlink(tmp.c_str());
+    throw Error(path.string() + ": cannot replace: " + std::strerror(e));
   }
-  std::filesystem::rename(tmp, path);
 }
 
 ByteReader::ByteReader(const std::filesystem::path& path, const char* kind, const char magic[8])

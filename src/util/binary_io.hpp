@@ -8,6 +8,11 @@
 
 namespace ecosim {
 
+// Throws Error (naming `what`, the path and the system's reason) unless a file can be written at
+// `path`: its directory is made if missing, and a temporary file is created and removed there.
+// Lets a long job find an unwritable output before its work, not after.
+void check_can_write(const std::filesystem::path& path, const std::string& what);
+
 class ByteWriter {
  public:
   template <typename T>
@@ -18,7 +23,9 @@ class ByteWriter {
   }
   void put_string(const std::string& s);
   void put_bytes(const char* p, std::size_t n) { out_.append(p, n); }
-  // Appends the CRC-32 of everything so far and writes the file atomically (temp + rename).
+  // Appends the CRC-32 of everything so far and writes the file atomically (temp + rename). On
+  // failure throws Error with the system's reason and leaves no temporary file; an existing file
+  // at `path` is then unchanged.
   void write_with_checksum(const std::filesystem::path& path);
 
  private:
