@@ -99,7 +99,7 @@ TEST(ExperimentConfig, OutOfRangeValuesNameKeyRangeAndValue) {
   fails("episodes: 3000000000\n",
         "episodes: expected a whole number in [1, 2147483647], found 3000000000");
   fails("episode_steps: many\n",
-        "episode_steps: expected a whole number in [1, 2147483647], found 'many'");
+        "episode_steps: expected a whole number in [1, 86400], found 'many'");
   fails("traffic: {cars: 201}\n",
         "traffic.cars: expected a number or a range [lo, hi] within [0, 200], found [201, 201]");
   fails("traffic: {cars: [20.5, 30]}\n",
