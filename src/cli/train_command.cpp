@@ -73,7 +73,8 @@ std::function<int()> add_train_command(CLI::App& app, const std::string& command
       "CONFIG is an experiment configuration with a `training` section (docs/training.md; the "
       "shipped ones are in policies/). A checkpoint is written every training.checkpoint_episodes "
       "episodes; running the same command again resumes from it and gives the same policy as an "
-      "uninterrupted run.");
+      "uninterrupted run. Ctrl-C or SIGTERM stops at the end of the learning-curve block in "
+      "progress with a checkpoint there (exit 130); a second signal stops at once.");
   add_input_file(cmd, "CONFIG", o->config, "Training configuration YAML");
   add_episodes_option(cmd, o->episodes, "Training episodes (episodes)");
   cmd->add_flag("--restart", o->restart, "Ignore an existing checkpoint and train from scratch");

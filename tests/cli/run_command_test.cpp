@@ -194,6 +194,15 @@ TEST(RunCommand, WorkersAndShardsGiveTheSameTables) {
   EXPECT_EQ(all_tables(dir.path() / "one.db"), all_tables(dir.path() / "shards.db"));
 }
 
+// Running `args` again (into `db`) ends with the tables of an uninterrupted run of `episodes`.
+void expect_resumes_to_a_fresh_run(const test::TempDir& dir, const std::vector<std::string>& args,
+                                   const std::filesystem::path& db, int episodes) {
+  ASSERT_EQ(test::run_ecosim(args).code, 0);
+  const auto fresh = dir.path() / "fresh.db";
+  ASSERT_EQ(test::run_ecosim(run_args(fresh, episodes)).code, 0);
+  EXPECT_EQ(all_tables(db), all_tables(fresh));
+}
+
 TEST(RunCommand, AKilledRunLeavesWholeEpisodesAndResumesToTheSameResult) {
   test::TempDir dir;
   const auto db = dir.path() / "killed.db";
@@ -207,10 +216,7 @@ TEST(RunCommand, AKilledRunLeavesWholeEpisodesAndResumesToTheSameResult) {
                        "ego_steps s WHERE s.episode = e.episode) OR cars + 1 <> (SELECT count(*) "
                        "FROM vehicle_steps v WHERE v.episode = e.episode AND v.step = 0)"),
             0);
-  ASSERT_EQ(test::run_ecosim(args).code, 0);
-  const auto fresh = dir.path() / "fresh.db";
-  ASSERT_EQ(test::run_ecosim(run_args(fresh, 40)).code, 0);
-  EXPECT_EQ(all_tables(db), all_tables(fresh));
+  expect_resumes_to_a_fresh_run(dir, args, db, 40);
 }
 
 // SIGTERM to the parent alone stops a run with workers like Ctrl-C: whole episodes, exit 130, and
@@ -224,14 +230,11 @@ TEST(RunCommand, SigtermStopsAfterWholeEpisodesAndResumes) {
   ASSERT_TRUE(WIFEXITED(status)) << status;
   EXPECT_EQ(WEXITSTATUS(status), 130);
   EXPECT_LT(count_rows(db, "SELECT count(*) FROM episodes"), 60);
-  ASSERT_EQ(test::run_ecosim(args).code, 0);
-  const auto fresh = dir.path() / "fresh.db";
-  ASSERT_EQ(test::run_ecosim(run_args(fresh, 60)).code, 0);
-  EXPECT_EQ(all_tables(db), all_tables(fresh));
+  expect_resumes_to_a_fresh_run(dir, args, db, 60);
 }
 
 // Two processes on one run: the second says so before working (issue 12: it did all its work,
-// then died with a raw UNIQUE-constraint error). Another shard of the same run may write beside.
+// then died with a raw UNIQUE-constraint error).
 TEST(RunCommand, ASecondWriterOfTheSameRunIsRefusedBeforeWorking) {
   test::TempDir dir;
   const auto db = dir.path() / "shared.db";
@@ -239,13 +242,7 @@ TEST(RunCommand, ASecondWriterOfTheSameRunIsRefusedBeforeWorking) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) _exit(test::run_ecosim_plain(args));
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (std::chrono::steady_clock::now() < deadline &&
-         !(std::filesystem::exists(db.string() + "-wal") &&
-           count_rows(db, "SELECT count(*) FROM sqlite_master WHERE name = 'episodes'") == 1 &&
-           count_rows(db, "SELECT count(*) FROM episodes") >= 1)) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
+  test::wait_for_rows(db, "episodes", 1);
   const auto second = test::run_ecosim(args);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -253,9 +250,7 @@ TEST(RunCommand, ASecondWriterOfTheSameRunIsRefusedBeforeWorking) {
   EXPECT_EQ(WEXITSTATUS(status), 0);
   EXPECT_EQ(second.code, 2);
   EXPECT_THAT(second.err, HasSubstr("run 1 is being written by another ecosim process (pid"));
-  const auto fresh = dir.path() / "fresh.db";
-  ASSERT_EQ(test::run_ecosim(run_args(fresh, 60)).code, 0);
-  EXPECT_EQ(all_tables(db), all_tables(fresh));
+  expect_resumes_to_a_fresh_run(dir, args, db, 60);  // adds nothing: it was complete
 }
 
 // The run's identity does not depend on how the paths are spelled (issue 12: relative, absolute

@@ -12,8 +12,9 @@ command the suite checks:
     (mode "bytes", the default) the file is byte-identical: input errors are found before the
     database is opened for writing.
 
-Rows with an `issue12` field are defects being fixed now (issue 12, items numbered in the order of
-the brief); they are printed in a section of their own and count like the others.
+Rows with an `issue12` field are the defects issue 12 lists (its item numbers), fixed since; they
+are printed in a section of their own and count like the others. A row with `known` is a defect
+still open: it is expected to fail, and fails the suite once it passes, until the row is updated.
 
 As root, cases that need file permissions (read-only database, read-only directory) run the binary
 as user and group 65534 (nobody), since root ignores mode 0444.
@@ -170,51 +171,51 @@ CASES = [
          err="not shards of one command", dbs={"in1": "base", "in2": "other"},
          absent=["{dir}/merged.db"]),
     # ---- issue 12: defects being fixed now ----
-    dict(name="yaml_episodes_2_pow_32_plus_1", issue12="1",
+    dict(name="yaml_episodes_2_pow_32_plus_1", issue12="2",
          setup=write_experiment(replace=[(r"^episodes: 10", "episodes: 4294967297")]),
          argv=RUN + ["--config", "{dir}/exp.yaml", "--episode-steps", "20", "--record", "none"],
          code=2, err="episodes: expected a whole number in [1, 2147483647]", dbs=BASE),
     dict(name="option_episodes_2_pow_32_plus_1", issue12="2",
          argv=RUN + ["--episodes", "4294967297", "--episode-steps", "20", "--record", "none"],
          code=2, err="--episodes: expected a whole number in [1, 2147483647]", dbs=BASE),
-    dict(name="seed_negative", issue12="3", argv=RUN + SMALL + ["--seed", "-1"], code=2,
+    dict(name="seed_negative", issue12="10", argv=RUN + SMALL + ["--seed", "-1"], code=2,
          err="--seed: expected a whole number", dbs=BASE),
-    dict(name="cars_trailing_garbage", issue12="4", argv=RUN + SMALL + ["--cars", "21-30x"],
+    dict(name="cars_trailing_garbage", issue12="10", argv=RUN + SMALL + ["--cars", "21-30x"],
          code=2, err="--cars", dbs=BASE),
-    dict(name="yaml_duplicate_key", issue12="5", setup=write_experiment("seed: 2\n"),
+    dict(name="yaml_duplicate_key", issue12="10", setup=write_experiment("seed: 2\n"),
          argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2, err="expected each key once",
          dbs=BASE),
-    dict(name="cycle_soc_nan", issue12="6", argv=["cycle", "udds", "--soc", "nan"], code=2,
+    dict(name="cycle_soc_nan", issue12="10", argv=["cycle", "udds", "--soc", "nan"], code=2,
          err="--soc: expected a number"),
-    dict(name="cycle_speed_1e30", issue12="7", setup=cycle_with_huge_speed,
+    dict(name="cycle_speed_1e30", issue12="10", setup=cycle_with_huge_speed,
          argv=["cycle", "{dir}/huge.csv", "--out", "{db}"], code=2, err="speed", dbs=BASE),
-    dict(name="out_not_sqlite", issue12="8", setup=not_a_database, argv=RUN + SMALL, code=2,
+    dict(name="out_not_sqlite", issue12="10", setup=not_a_database, argv=RUN + SMALL, code=2,
          err="not an SQLite database", dbs={"db": "own"}),
-    dict(name="out_foreign_schema", issue12="9", setup=foreign_database, argv=RUN + SMALL,
+    dict(name="out_foreign_schema", issue12="10", setup=foreign_database, argv=RUN + SMALL,
          code=2, err="{db}", dbs={"db": "own"}, journal="delete"),
     # Item 10 was fixed by making long episodes run (routes as long as the episode, commit a17dea6)
     # and bounding episode_steps to 86400: 1200 steps now succeed, 86401 are refused.
-    dict(name="episode_steps_1200_runs", issue12="10",
+    dict(name="episode_steps_1200_runs", issue12="4",
          argv=RUN + ["--episodes", "2", "--episode-steps", "1200", "--record", "none", "--quiet"],
          code=0, err=None, dbs=BASE, unchanged="integrity"),
-    dict(name="episode_steps_86401", issue12="10",
+    dict(name="episode_steps_86401", issue12="4",
          argv=RUN + ["--episodes", "2", "--episode-steps", "86401", "--record", "none", "--quiet"],
          code=2, err="--episode-steps: expected a whole number in [1, 86400]", dbs=BASE),
-    dict(name="cars_50_72", issue12="11",
+    dict(name="cars_50_72", issue12="5",
          argv=RUN + ["--episodes", "30", "--episode-steps", "2", "--record", "none", "--quiet",
                      "--cars", "50-72"], code=0, dbs=BASE, unchanged="integrity"),
-    dict(name="cars_over_capacity", issue12="11", argv=RUN + SMALL + ["--cars", "93"], code=2,
+    dict(name="cars_over_capacity", issue12="5", argv=RUN + SMALL + ["--cars", "93"], code=2,
          err="traffic.cars: expected at most 92 cars", dbs=BASE),
-    dict(name="replay_begin_past_end", issue12="12",
+    dict(name="replay_begin_past_end", issue12="10",
          argv=["replay", "{db}", "--episode", "0", "--begin", "500", "--headless", "--delay", "0"],
          code=2, err="--begin", dbs={"db": "rec60"}),
-    dict(name="two_lane_network_no_run_row", issue12="13", setup=two_lane_network,
+    dict(name="two_lane_network_no_run_row", issue12="8", setup=two_lane_network,
          argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
          err="2 lanes", dbs=BASE, unchanged="rows", runs_same=True),
-    dict(name="episodes_wal_read_only_dir", issue12="14", setup=lambda d: read_only_dir(d),
+    dict(name="episodes_wal_read_only_dir", issue12="7", setup=lambda d: read_only_dir(d),
          argv=["episodes", "{ro/db}"], code=0, err=None, dbs={"ro/db": "rec60"},
          unprivileged=True),
-    dict(name="replay_wal_read_only_dir", issue12="14", setup=lambda d: read_only_dir(d),
+    dict(name="replay_wal_read_only_dir", issue12="7", setup=lambda d: read_only_dir(d),
          argv=["replay", "{ro/db}", "--episode", "0", "--headless", "--delay", "0"], code=0,
          err=None, dbs={"ro/db": "rec60"}, unprivileged=True),
 ]
@@ -439,7 +440,7 @@ def main():
             print(f"bad_inputs: setup failed: {e}", file=sys.stderr)
             return 2
         results = {}
-        for section, issue in (("existing behaviour", False), ("issue 12 (defects being fixed)", True)):
+        for section, issue in (("existing behaviour", False), ("issue 12 (the defects it lists, by item)", True)):
             part = [c for c in cases if bool(c.get("issue12")) == issue]
             if part:
                 print(f"-- {section}")

@@ -10,6 +10,9 @@ namespace ecosim::test {
 
 bool kill_once_episodes_stored(const std::vector<std::string>& args,
                                const std::filesystem::path& db, long long min_episodes);
+// Waits (up to 60 s) until `table` of the database `db`, being written by another process, holds
+// at least `min_rows` rows; false if it never did.
+bool wait_for_rows(const std::filesystem::path& db, const std::string& table, long long min_rows);
 // The same with signal `sig` (SIGTERM, SIGINT); returns the child's wait status.
 int signal_once_episodes_stored(const std::vector<std::string>& args,
                                 const std::filesystem::path& db, long long min_episodes, int sig);

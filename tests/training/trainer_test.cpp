@@ -13,6 +13,7 @@
 #include "results/sqlite_db.hpp"
 #include "support/cli_runner.hpp"
 #include "support/db_dump.hpp"
+#include "support/kill_run.hpp"
 #include "support/scenario_builder.hpp"
 #include "support/temp_dir.hpp"
 #include "traffic/fake_traffic.hpp"
@@ -113,15 +114,7 @@ TEST(Trainer, SigtermCheckpointsAtTheBlockAndResumesToTheSameResult) {
   ASSERT_GE(pid, 0);
   if (pid == 0) _exit(test::run_ecosim_plain({"train", cfg_b.string(), "--quiet"}));
   // Once the first block is stored the handler is installed; then signal.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (std::chrono::steady_clock::now() < deadline &&
-         !(std::filesystem::exists(curves.string() + "-wal") &&
-           test::count_rows(curves,
-                            "SELECT count(*) FROM sqlite_master WHERE name = "
-                            "'training_blocks'") == 1 &&
-           test::count_rows(curves, "SELECT count(*) FROM training_blocks") >= 1)) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
+  test::wait_for_rows(curves, "training_blocks", 1);
   kill(pid, SIGTERM);
   int status = 0;
   waitpid(pid, &status, 0);
