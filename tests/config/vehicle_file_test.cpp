@@ -49,8 +49,9 @@ TEST_F(VehicleCopy, UnknownKeyIsRejected) {
 }
 
 TEST_F(VehicleCopy, WrongTypeIsRejected) {
-  EXPECT_THROW_MSG(load_vehicle_file(with("cells_series: 96", "cells_series: many")), InputError,
-                   HasSubstr("battery.cells_series: expected a whole number in [1, 2147483647], found 'many'"));
+  EXPECT_THROW_MSG(
+      load_vehicle_file(with("cells_series: 96", "cells_series: many")), InputError,
+      HasSubstr("battery.cells_series: expected a whole number in [1, 2147483647], found 'many'"));
 }
 
 TEST_F(VehicleCopy, MalformedYamlIsRejected) {
