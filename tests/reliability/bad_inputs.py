@@ -120,6 +120,20 @@ def campaign_with_unknown_key(d):
         "cells: [{policies: [a], environments: [level0]}]\n")
 
 
+def training_with_read_only_policy_dir(d):
+    """A 2-episode copy of policies/level1.train.yaml whose policy and checkpoint go to d/ro, a
+    directory its user may not write (the case runs as user 65534), curves into the case's db."""
+    text = (REPO / "policies" / "level1.train.yaml").read_text()
+    text = re.sub(r"^scenario: .*$", f"scenario: {SCENARIO}", text, flags=re.M)
+    text = re.sub(r"^  vehicle: .*$", f"  vehicle: {REPO}/data/vehicles/leaf40/vehicle.yaml", text,
+                  flags=re.M)
+    text = re.sub(r"^  out: .*$", f"  out: {d}/db.db", text, flags=re.M)
+    text = re.sub(r"^  policy: level1.policy", f"  policy: {d}/ro/level1.policy", text, flags=re.M)
+    (d / "ro").mkdir()
+    os.chmod(d / "ro", 0o555)
+    (d / "train.yaml").write_text(text)
+
+
 # ---- the table ----------------------------------------------------------------------------------
 # name, setup(d) or None, argv (placeholders: {ecosim} is implied; {scn} shipped scenario, {dir}
 # the case's directory, {<db>} a database of `dbs`), code (int or tuple), err (a fragment, a tuple of alternatives, or a
@@ -209,6 +223,9 @@ CASES = [
     dict(name="replay_begin_past_end", issue12="10",
          argv=["replay", "{db}", "--episode", "0", "--begin", "500", "--headless", "--delay", "0"],
          code=2, err="--begin", dbs={"db": "rec60"}),
+    dict(name="train_policy_dir_read_only", issue12="9", setup=training_with_read_only_policy_dir,
+         argv=["train", "{dir}/train.yaml", "--episodes", "2", "--quiet"], code=1,
+         err=("cannot write the policy file", "Permission denied"), dbs=BASE, unprivileged=True),
     dict(name="two_lane_network_no_run_row", issue12="8", setup=two_lane_network,
          argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
          err="2 lanes", dbs=BASE, unchanged="rows", runs_same=True),
