@@ -2,6 +2,7 @@
 
 #include <signal.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -53,6 +54,7 @@ bool run_in_workers(
   SharedCounters done(workers);
   std::vector<pid_t> pids;
   std::fflush(nullptr);
+  const pid_t parent = getpid();
   for (int w = 0; w < workers; ++w) {
     std::vector<int> share;
     for (std::size_t j = static_cast<std::size_t>(w); j < todo.size();
@@ -63,6 +65,11 @@ bool run_in_workers(
     if (pid < 0) throw Error("cannot start worker process");
     if (pid == 0) {
       interrupt_as_worker();
+      // A parent killed outright (kill -9) leaves no one to store the job's end or to hear of the
+      // workers: they stop after their episodes in progress, as on SIGTERM, instead of writing on
+      // as orphans that hold the run's claim.
+      prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (getppid() != parent) raise(SIGTERM);  // the parent died before prctl
       int code = 0;
       try {
         work(share, [&done, w](int n) { done.set(w, n); });
