@@ -16,10 +16,10 @@
 #include "eval/campaign.hpp"
 #include "jobs/distributed.hpp"
 #include "jobs/episode_work.hpp"
-#include "jobs/run_claim.hpp"
 #include "jobs/run_job.hpp"
 #include "plan/plan.hpp"
 #include "results/campaign_records.hpp"
+#include "results/run_claim.hpp"
 #include "results/sqlite_db.hpp"
 
 namespace ecosim {

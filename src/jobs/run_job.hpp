@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "jobs/distributed.hpp"
-#include "jobs/run_claim.hpp"
 #include "plan/plan.hpp"
+#include "results/run_claim.hpp"
 #include "results/run_summary.hpp"
 #include "results/sqlite_db.hpp"
 #include "traffic/traffic.hpp"

@@ -7,6 +7,7 @@
 #include "episode/episode_loop.hpp"
 #include "policy/policy_file.hpp"
 #include "results/episode_results.hpp"
+#include "results/run_claim.hpp"
 #include "results/training_blocks.hpp"
 #include "training/checkpoint.hpp"
 #include "training/learning_ego.hpp"
@@ -213,6 +214,8 @@ TrainingSummary train(const Plan& plan, const TrainingConfig& c, const TrainingO
       done < static_cast<std::uint64_t>(episodes) ? opt.make_traffic(plan) : nullptr;
   SqliteDb db = SqliteDb::open_for_writing(plan.config.out);
   const RunHandle h = open_run(db, plan.run);
+  // One training per run: a second would race for the checkpoint and the policy file.
+  const RunClaim claim(plan.config.out, "run " + std::to_string(h.run_id), {0, 1});
   TrainingSummary sum;
   sum.run_id = h.run_id;
   sum.resumed = done > 0;

@@ -138,6 +138,24 @@ TEST(Trainer, SigtermCheckpointsAtTheBlockAndResumesToTheSameResult) {
             test::dump_table(curves, "training_blocks", "block"));
 }
 
+// A second process on the same training is refused before it works (it would race the first
+// for the checkpoint and the policy file).
+TEST(Trainer, ASecondTrainingOfTheSameRunIsRefused) {
+  test::TempDir dir;
+  const auto cfg = level1_config(dir, 200, 10, 1000);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) _exit(test::run_ecosim_plain({"train", cfg.string(), "--quiet"}));
+  test::wait_for_rows(dir.path() / "curves.db", "training_blocks", 1);
+  const auto second = test::run_ecosim({"train", cfg.string(), "--quiet"});
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  EXPECT_EQ(second.code, 2);
+  EXPECT_NE(second.err.find("is being written by another ecosim process"), std::string::npos)
+      << second.err;
+}
+
 TEST(Trainer, ACheckpointOfAnotherConfigurationIsRefused) {
   test::TempDir dir;
   const auto cfg = level1_config(dir, 20, 10, 10);

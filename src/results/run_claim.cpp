@@ -1,4 +1,4 @@
-#include "jobs/run_claim.hpp"
+#include "results/run_claim.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
