@@ -15,8 +15,11 @@ std::string shown(const std::string& text) {
   return "'" + (text.size() > 40 ? text.substr(0, 40) + "..." : text) + "'";
 }
 
-void whole_option(CLI::App* cmd, const std::string& name, std::int64_t lo, std::int64_t hi,
-                  const std::string& what, std::function<void(std::int64_t)> set) {
+}  // namespace
+
+void detail::add_whole_option(CLI::App* cmd, const std::string& name, std::int64_t lo,
+                              std::int64_t hi, const std::string& what,
+                              std::function<void(std::int64_t)> set) {
   const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   cmd->add_option_function<std::string>(
          name,
@@ -30,36 +33,6 @@ void whole_option(CLI::App* cmd, const std::string& name, std::int64_t lo, std::
          },
          what)
       ->type_name("INT in " + range);
-}
-
-}  // namespace
-
-void add_whole_option(CLI::App* cmd, const std::string& name, int& target, std::int64_t lo,
-                      std::int64_t hi, const std::string& what) {
-  whole_option(cmd, name, lo, hi, what,
-               [&target](std::int64_t v) { target = static_cast<int>(v); });
-}
-
-void add_whole_option(CLI::App* cmd, const std::string& name, std::optional<int>& target,
-                      std::int64_t lo, std::int64_t hi, const std::string& what) {
-  whole_option(cmd, name, lo, hi, what,
-               [&target](std::int64_t v) { target = static_cast<int>(v); });
-}
-
-void add_whole_option(CLI::App* cmd, const std::string& name, std::optional<std::int64_t>& target,
-                      std::int64_t lo, std::int64_t hi, const std::string& what) {
-  whole_option(cmd, name, lo, hi, what, [&target](std::int64_t v) { target = v; });
-}
-
-void add_whole_option(CLI::App* cmd, const std::string& name, std::int64_t& target, std::int64_t lo,
-                      std::int64_t hi, const std::string& what) {
-  whole_option(cmd, name, lo, hi, what, [&target](std::int64_t v) { target = v; });
-}
-
-void add_whole_option(CLI::App* cmd, const std::string& name, std::optional<std::uint64_t>& target,
-                      std::int64_t lo, std::int64_t hi, const std::string& what) {
-  whole_option(cmd, name, lo, hi, what,
-               [&target](std::int64_t v) { target = static_cast<std::uint64_t>(v); });
 }
 
 void add_number_option(CLI::App* cmd, const std::string& name, double& target, double lo, double hi,

@@ -94,7 +94,7 @@ EpisodeSpec draw_episode(const ExperimentConfig& c, const RingRoad& road, double
   }
   e.soc_start_pct = rng.uniform(c.soc_start_min_pct, c.soc_start_max_pct);
   const double spacing = L + c.initial_min_gap_m;
-  const int capacity = road.lanes * lane_capacity(road, spacing);
+  const int capacity = ring_capacity(road, L, c.initial_min_gap_m);
   if (e.cars + 1 > capacity) throw InputError(capacity_error(c, e.cars + 1, capacity));
   constexpr int kAttempts = 100000;
   bool jammed = false;

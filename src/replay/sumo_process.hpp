@@ -21,7 +21,6 @@ class SumoProcess {
   SumoProcess(const SumoProcess&) = delete;
   SumoProcess& operator=(const SumoProcess&) = delete;
 
-  int port() const { return port_; }
   // Connects libtraci to it; throws Error with the child's output if it exits first or does not
   // accept within `timeout_s`.
   void connect(double timeout_s = 60);

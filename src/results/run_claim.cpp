@@ -37,15 +37,15 @@ RunClaim::RunClaim(const std::filesystem::path& db, const std::string& what,
                                          : "") +
                        " is being written by another ecosim process" +
                        (n > 0 ? " (pid " + std::string(pid) + ")" : "") +
-                       "; nothing was done. Wait for it to finish, or give this one another "
-                       "--shard");
+                       "; nothing was done: wait for it to finish");
     }
     throw Error(name + ": cannot lock: " + std::strerror(e));
   }
+  // The pid is only for the message of a second process; the lock is what counts, so a failed
+  // write is ignored.
   const std::string me = std::to_string(getpid());
-  if (ftruncate(fd_, 0) != 0 || pwrite(fd_, me.data(), me.size(), 0) < 0) {
-    // The pid is only for the message of a second process; the lock is what counts.
-  }
+  [[maybe_unused]] const bool noted =
+      ftruncate(fd_, 0) == 0 && pwrite(fd_, me.data(), me.size(), 0) >= 0;
 }
 
 RunClaim::~RunClaim() {

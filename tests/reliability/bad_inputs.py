@@ -235,6 +235,11 @@ CASES = [
     dict(name="replay_wal_read_only_dir", issue12="7", setup=lambda d: read_only_dir(d),
          argv=["replay", "{ro/db}", "--episode", "0", "--headless", "--delay", "0"], code=0,
          err=None, dbs={"ro/db": "rec60"}, unprivileged=True),
+    # The report (Python) reads as the binary does: the database is read (a run database has no
+    # campaign: exit 2 saying so), not refused with "attempt to write a readonly database".
+    dict(name="report_wal_read_only_dir", issue12="7", setup=lambda d: read_only_dir(d),
+         argv=["report", "{ro/db}", "--out", "{dir}/report"], code=2,
+         err="no campaign", dbs={"ro/db": "rec60"}, unprivileged=True),
 ]
 
 

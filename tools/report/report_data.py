@@ -3,17 +3,35 @@ cell_metrics view), the missing cells, paired per-episode data for the findings,
 import os
 import re
 import sqlite3
+import urllib.parse
 
 
 class ReportError(Exception):
     """Bad input: the report exits 2 with this message."""
 
 
+def open_read_only(db):
+    """The database opened read-only, as ecosim's reading commands open it (SqliteDb::
+    open_read_only): a finished WAL database in a directory it may not write (SQLite cannot make
+    the -shm file there) is opened as immutable, which is exact once no write-ahead log is left."""
+    uri = "file:" + urllib.parse.quote(os.path.abspath(db))
+    con = sqlite3.connect(uri + "?mode=ro", uri=True)
+    try:
+        con.execute("SELECT count(*) FROM sqlite_master").fetchone()
+        return con
+    except sqlite3.OperationalError:
+        wal = db + "-wal"
+        if os.path.exists(wal) and os.path.getsize(wal) > 0:
+            raise
+        con.close()
+        return sqlite3.connect(uri + "?mode=ro&immutable=1", uri=True)
+
+
 def connect(db):
     if not os.path.exists(db):
         raise ReportError(f"{db}: no such results database")
     try:
-        con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+        con = open_read_only(db)
         con.execute("SELECT count(*) FROM sqlite_master").fetchone()
     except sqlite3.DatabaseError as e:
         raise ReportError(f"{db}: not an SQLite results database ({e})")
@@ -124,7 +142,7 @@ def training_curves(db):
     policy name in a training-curves database, or {} if there is none."""
     if not db or not os.path.exists(db):
         return {}
-    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    con = open_read_only(db)
     runs = {}
     for run_id, text in con.execute(
             "SELECT run_id, config_text FROM runs WHERE kind = 'train' ORDER BY run_id"):
