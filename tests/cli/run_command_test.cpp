@@ -226,7 +226,7 @@ TEST(RunCommand, SigtermStopsAfterWholeEpisodesAndResumes) {
   const auto db = dir.path() / "stopped.db";
   auto args = run_args(db, 60);
   args.insert(args.end(), {"--workers", "2"});
-  const int status = test::signal_once_episodes_stored(args, db, 2, SIGTERM);
+  const int status = test::signal_once_rows_stored(args, db, "episodes", 2, SIGTERM);
   ASSERT_TRUE(WIFEXITED(status)) << status;
   EXPECT_EQ(WEXITSTATUS(status), 130);
   EXPECT_LT(count_rows(db, "SELECT count(*) FROM episodes"), 60);

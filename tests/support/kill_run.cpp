@@ -28,15 +28,15 @@ bool wait_for_rows(const std::filesystem::path& db, const std::string& table, lo
 
 bool kill_once_episodes_stored(const std::vector<std::string>& args,
                                const std::filesystem::path& db, long long min_episodes) {
-  return WIFSIGNALED(signal_once_episodes_stored(args, db, min_episodes, SIGKILL));
+  return WIFSIGNALED(signal_once_rows_stored(args, db, "episodes", min_episodes, SIGKILL));
 }
 
-int signal_once_episodes_stored(const std::vector<std::string>& args,
-                                const std::filesystem::path& db, long long min_episodes, int sig) {
+int signal_once_rows_stored(const std::vector<std::string>& args, const std::filesystem::path& db,
+                            const std::string& table, long long min_rows, int sig) {
   const pid_t pid = fork();
   if (pid < 0) return -1;
   if (pid == 0) _exit(run_ecosim_plain(args));
-  wait_for_rows(db, "episodes", min_episodes);
+  wait_for_rows(db, table, min_rows);
   kill(pid, sig);
   int status = 0;
   waitpid(pid, &status, 0);

@@ -110,14 +110,9 @@ TEST(Trainer, SigtermCheckpointsAtTheBlockAndResumesToTheSameResult) {
             0);
   const auto cfg_b = level1_config(b, 200, 10, 1000);
   const auto curves = b.path() / "curves.db";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) _exit(test::run_ecosim_plain({"train", cfg_b.string(), "--quiet"}));
   // Once the first block is stored the handler is installed; then signal.
-  test::wait_for_rows(curves, "training_blocks", 1);
-  kill(pid, SIGTERM);
-  int status = 0;
-  waitpid(pid, &status, 0);
+  const int status = test::signal_once_rows_stored({"train", cfg_b.string(), "--quiet"}, curves,
+                                                   "training_blocks", 1, SIGTERM);
   ASSERT_TRUE(WIFEXITED(status));
   ASSERT_EQ(WEXITSTATUS(status), 130);
   EXPECT_TRUE(std::filesystem::exists(b.path() / "level1.policy.checkpoint"));
