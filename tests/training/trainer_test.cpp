@@ -48,6 +48,24 @@ double mean_reward(const std::filesystem::path& db, const std::string& policy_li
   return q.step() ? q.column_double(0) : 0.0;
 }
 
+// The trainings in directories `a` and `b` ended alike: the same policy table (observation,
+// visits, probabilities) and the same learning curve. (The files differ in the training
+// configuration text, which names each temp dir.)
+void expect_same_training(const test::TempDir& a, const test::TempDir& b) {
+  const auto pa = read_policy_file(a.path() / "level1.policy");
+  const auto pb = read_policy_file(b.path() / "level1.policy");
+  EXPECT_EQ(pa.header.episodes, pb.header.episodes);
+  EXPECT_EQ(pa.header.seed, pb.header.seed);
+  ASSERT_EQ(pa.states.size(), pb.states.size());
+  for (std::size_t i = 0; i < pa.states.size(); ++i) {
+    EXPECT_EQ(pa.states[i].observation, pb.states[i].observation);
+    EXPECT_EQ(pa.states[i].visits, pb.states[i].visits);
+    EXPECT_EQ(pa.states[i].pi, pb.states[i].pi);
+  }
+  EXPECT_EQ(test::dump_table(a.path() / "curves.db", "training_blocks", "block"),
+            test::dump_table(b.path() / "curves.db", "training_blocks", "block"));
+}
+
 TEST(Trainer, BriefLevelOneTrainingBeatsUniformRandomOnTheSameSeeds) {
   test::TempDir dir;
   const auto cfg = level1_config(dir, 400);
@@ -83,22 +101,11 @@ TEST(Trainer, AResumedTrainingEqualsAnUninterruptedOne) {
   ASSERT_EQ(resumed.code, 0);
   EXPECT_NE(resumed.out.find("20 in this call, resumed from the checkpoint"), std::string::npos)
       << resumed.out;
-  // The two files differ only in the training configuration text, which names each temp dir.
-  const auto pa = read_policy_file(a.path() / "level1.policy");
-  const auto pb = read_policy_file(b.path() / "level1.policy");
-  EXPECT_EQ(pa.header.episodes, pb.header.episodes);
-  EXPECT_EQ(pa.header.seed, pb.header.seed);
-  ASSERT_EQ(pa.states.size(), pb.states.size());
-  for (std::size_t i = 0; i < pa.states.size(); ++i) {
-    EXPECT_EQ(pa.states[i].observation, pb.states[i].observation);
-    EXPECT_EQ(pa.states[i].visits, pb.states[i].visits);
-    EXPECT_EQ(pa.states[i].pi, pb.states[i].pi);
-  }
-  EXPECT_EQ(test::dump_table(a.path() / "curves.db", "training_blocks", "block"),
-            test::dump_table(b.path() / "curves.db", "training_blocks", "block"));
+  expect_same_training(a, b);
   // Running the finished training again changes nothing.
+  const auto states = read_policy_file(b.path() / "level1.policy").states.size();
   ASSERT_EQ(test::run_ecosim({"train", cfg_b.string(), "--quiet"}).code, 0);
-  EXPECT_EQ(read_policy_file(b.path() / "level1.policy").states.size(), pb.states.size());
+  EXPECT_EQ(read_policy_file(b.path() / "level1.policy").states.size(), states);
 }
 
 // SIGTERM (as Ctrl-C) stops a training at the end of its learning-curve block with a checkpoint
@@ -122,15 +129,7 @@ TEST(Trainer, SigtermCheckpointsAtTheBlockAndResumesToTheSameResult) {
   const auto resumed = test::run_ecosim({"train", cfg_b.string()});
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_NE(resumed.out.find("resumed from the checkpoint"), std::string::npos) << resumed.out;
-  const auto pa = read_policy_file(a.path() / "level1.policy");
-  const auto pb = read_policy_file(b.path() / "level1.policy");
-  ASSERT_EQ(pa.states.size(), pb.states.size());
-  for (std::size_t i = 0; i < pa.states.size(); ++i) {
-    EXPECT_EQ(pa.states[i].visits, pb.states[i].visits);
-    EXPECT_EQ(pa.states[i].pi, pb.states[i].pi);
-  }
-  EXPECT_EQ(test::dump_table(a.path() / "curves.db", "training_blocks", "block"),
-            test::dump_table(curves, "training_blocks", "block"));
+  expect_same_training(a, b);
 }
 
 // A second process on the same training is refused before it works (it would race the first
@@ -204,15 +203,7 @@ TEST(Trainer, TrainsOnFakeTrafficDeterministicallyAndResumesToTheSameResult) {
   EXPECT_EQ(r.episodes_this_call, 20);
   EXPECT_EQ(r.steps, s.steps);
   EXPECT_EQ(r.average_reward, s.average_reward);
-  const auto pa = read_policy_file(a.path() / "level1.policy");
-  const auto pb = read_policy_file(b.path() / "level1.policy");
-  ASSERT_EQ(pa.states.size(), pb.states.size());
-  for (std::size_t i = 0; i < pa.states.size(); ++i) {
-    EXPECT_EQ(pa.states[i].observation, pb.states[i].observation);
-    EXPECT_EQ(pa.states[i].pi, pb.states[i].pi);
-  }
-  EXPECT_EQ(test::dump_table(a.path() / "curves.db", "training_blocks", "block"),
-            test::dump_table(b.path() / "curves.db", "training_blocks", "block"));
+  expect_same_training(a, b);
   // Finished: no traffic is made, nothing is trained again.
   FakeTraining again(cfg_b, 40);
   EXPECT_EQ(again.run().episodes_this_call, 0);
