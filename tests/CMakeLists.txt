@@ -49,6 +49,7 @@ add_executable(ecosim_tests
   policy/policy_file_test.cpp
   training/training_config_test.cpp
   training/trainer_test.cpp
+  training/learning_ego_test.cpp
   training/checkpoint_test.cpp
   replay/replay_test.cpp
   replay/sumo_process_test.cpp

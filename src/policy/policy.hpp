@@ -37,14 +37,13 @@ class Policy {
   }
 };
 
-// Uniformly random over the allowed actions.
+// Uniformly random over the seven actions, under the rule below: a drawn action that is not
+// allowed is carried out as Maintain.
 class UniformRandomPolicy final : public Policy {
  public:
   std::string name() const override { return "random"; }
   Action act(const Observation& obs, ActionMask mask, Rng& rng) const override;
-  PolicyChoice choose(const Observation& obs, ActionMask mask, Rng& rng) const override {
-    return {act(obs, mask, rng), 1.0 / mask.count()};
-  }
+  PolicyChoice choose(const Observation& obs, ActionMask mask, Rng& rng) const override;
 };
 
 // Always the same action, or Maintain when it is masked. For tests and baselines.
@@ -58,10 +57,22 @@ class ConstantPolicy final : public Policy {
   Action action_;
 };
 
-// Draws an action from probabilities p[0..6] restricted to the mask and renormalised; one uniform
-// number per call. Falls back to Maintain when no allowed action has mass.
-Action sample_masked(const float* p, ActionMask mask, Rng& rng);
-// The probability sample_masked gives `a`.
-double masked_probability(const float* p, ActionMask mask, Action a);
+// The one rule for every driver (spec section 2): an action is drawn from the policy's own
+// probabilities over all seven actions, and a drawn action that is not allowed is not carried out:
+// the vehicle keeps its speed and lane (what a saturated speed command does), so it counts as
+// Maintain. The probabilities are never renormalised over the mask: where the preferred action is
+// masked, what is left is near-zero mass, and a draw from it is noise (issue 18).
+//
+// What was carried out: `drawn` if the mask allows it, else Maintain.
+inline Action carried_out(Action drawn, ActionMask mask) {
+  return mask.allowed(drawn) ? drawn : Action::Maintain;
+}
+// Draws from p[0..6] (non-negative, positive sum; not necessarily normalised) with one uniform
+// number and returns what is carried out.
+Action sample_carried_out(const float* p, ActionMask mask, Rng& rng);
+// The probability that sample_carried_out carries out `a`: p[a] / sum(p) for an allowed action
+// other than Maintain, 0 for one not allowed, and for Maintain its own mass plus every masked
+// action's.
+double carried_out_probability(const float* p, ActionMask mask, Action a);
 
 }  // namespace ecosim

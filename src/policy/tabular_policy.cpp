@@ -13,7 +13,7 @@ TabularPolicy::TabularPolicy(std::string name, int observations,
 Action TabularPolicy::act(const Observation& obs, ActionMask mask, Rng& rng) const {
   const auto it = rows_.find(obs.index());
   if (it == rows_.end()) return fallback_->act(obs, mask, rng);
-  return sample_masked(it->second.data(), mask, rng);
+  return sample_carried_out(it->second.data(), mask, rng);
 }
 
 PolicyChoice TabularPolicy::choose(const Observation& obs, ActionMask mask, Rng& rng) const {
@@ -23,8 +23,8 @@ PolicyChoice TabularPolicy::choose(const Observation& obs, ActionMask mask, Rng&
     c.source = PolicySource::Fallback;
     return c;
   }
-  const Action a = sample_masked(it->second.data(), mask, rng);
-  return {a, masked_probability(it->second.data(), mask, a), PolicySource::Kept};
+  const Action a = sample_carried_out(it->second.data(), mask, rng);
+  return {a, carried_out_probability(it->second.data(), mask, a), PolicySource::Kept};
 }
 
 void TabularPolicy::set_row(std::uint32_t observation_index, const Row& p) {

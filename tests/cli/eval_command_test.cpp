@@ -230,10 +230,13 @@ TEST(EvalCommand, PoliciesMeetTheSameTrafficAtTheSameDensity) {
             kEpisodes);
   // The mixed traffic has level-1 cars that drive at random: their actions vary, yet each draws
   // from its own stream, so that a random ego (which draws every step) and a constant one (which
-  // draws nothing) leave them the same actions at every step both episodes reach.
+  // draws nothing) leave them the same draws at every step both episodes reach. What is recorded
+  // is what was carried out: where the ego's other path changed a car's mask (a car alongside, a
+  // speed at its bound), the same draw is carried out as maintain (0) in one of the two.
   const auto a = run_of(db, "a", "mixed", 8), b = run_of(db, "b", "mixed", 8);
   const std::string level1 =
-      "SELECT count(*), count(DISTINCT x.action), sum(x.action = y.action) FROM vehicle_steps x "
+      "SELECT count(*), count(DISTINCT x.action), sum(x.action = y.action OR x.action = 0 OR "
+      "y.action = 0) FROM vehicle_steps x "
       "JOIN vehicle_steps y ON y.episode = x.episode AND y.step = x.step AND y.vehicle = x.vehicle "
       "WHERE x.run_id = " +
       std::to_string(a) + " AND y.run_id = " + std::to_string(b) +

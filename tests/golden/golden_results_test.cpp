@@ -25,13 +25,15 @@ namespace ecosim {
 namespace {
 
 // Stored hashes (FNV-1a, 64 bits) of the golden outputs.
-constexpr const char* kGoldenEpisodes = "9be631d46af83529";
-// Steps changed on purpose with results schema 3 (issue 10): the collisions dump gained the
-// problem_scenario column; the episodes hash, every result number, did not move.
-constexpr const char* kGoldenSteps = "e96b96ef51d52430";
-constexpr const char* kGoldenRuns = "a0a6a4908b45b5ff";
-constexpr const char* kGoldenTraining = "a67f44b6b224228d";
-constexpr const char* kGoldenPolicy = "a9501a89ce23dca3";
+// Every hash changed on purpose with issue 18, part 1: a drawn action that is not allowed is
+// carried out as maintain instead of a draw renormalised over the allowed actions, so the random
+// and trained drivers act differently; run 1 has 6 episodes instead of 4, because under the rule
+// its level-0 ego collided only once in 4 and the fixture must hold several ego collisions.
+constexpr const char* kGoldenEpisodes = "72df0d60fa6409b7";
+constexpr const char* kGoldenSteps = "6a04eafd7a83f433";
+constexpr const char* kGoldenRuns = "21542126291c8e93";
+constexpr const char* kGoldenTraining = "73cbf0f1b709200b";
+constexpr const char* kGoldenPolicy = "040b57efae7f197a";
 
 std::string fnv1a(const std::string& s) {
   std::uint64_t h = 14695981039346656037ull;
@@ -116,7 +118,7 @@ TEST_F(GoldenResults, RunTrainAndTrainedPolicyHashToTheStoredValues) {
   // now, and the line that never took effect is gone: the stored hashes are those of what ran.)
   const auto run_cfg = dir_.write(
       "golden.yaml",
-      experiment_head(5, 4, 60) +
+      experiment_head(5, 6, 60) +
           "traffic: {cars: [24, 30], mix: {level0: 0.3, level1: 0.4, level2: 0.3}, policies: "
           "{level0: level0, level1: random, level2: 'constant:move_left'}}\n"
           "record: {steps: all, out: golden.db}\n");

@@ -36,17 +36,28 @@ TEST(Level0Policy, MaskedChoiceBecomesMaintain) {
   EXPECT_EQ(p.act(front(RangeCat::Close, RateCat::Approaching), m, rng), Action::Maintain);
 }
 
-TEST(UniformRandomPolicy, DrawsEveryAllowedActionAndNoOther) {
+TEST(UniformRandomPolicy, DrawsTheSevenAndCarriesOutAMaskedOneAsMaintain) {
   Rng rng(7);
   ActionMask m = ActionMask::all();
   m.forbid(Action::MoveLeft);
   m.forbid(Action::HardAccelerate);
   const UniformRandomPolicy p;
   std::map<Action, int> seen;
-  for (int i = 0; i < 5000; ++i) ++seen[p.act(Observation{}, m, rng)];
+  for (int i = 0; i < 7000; ++i) ++seen[p.act(Observation{}, m, rng)];
   EXPECT_EQ(seen.size(), 5u);
   EXPECT_EQ(seen.count(Action::MoveLeft), 0u);
-  for (const auto& [a, n] : seen) EXPECT_NEAR(n, 1000, 150) << action_name(a);
+  EXPECT_EQ(seen.count(Action::HardAccelerate), 0u);
+  // Maintain: its own seventh and the two masked sevenths.
+  EXPECT_NEAR(seen[Action::Maintain], 3000, 200);
+  for (const auto& [a, n] : seen) {
+    if (a != Action::Maintain) {
+      EXPECT_NEAR(n, 1000, 150) << action_name(a);
+    }
+  }
+  for (int i = 0; i < 50; ++i) {
+    const PolicyChoice c = p.choose(Observation{}, m, rng);
+    EXPECT_DOUBLE_EQ(c.probability, c.action == Action::Maintain ? 3.0 / 7 : 1.0 / 7);
+  }
 }
 
 TEST(ConstantPolicy, FallsBackToMaintainWhenMasked) {
@@ -59,21 +70,65 @@ TEST(ConstantPolicy, FallsBackToMaintainWhenMasked) {
   EXPECT_EQ(p.name(), "constant:move_left");
 }
 
-TEST(TabularPolicy, SamplesItsRowRenormalisedOverTheMask) {
+// The defect of issue 18: with the preferred action masked, the leftovers were renormalised and
+// a third action was drawn on their strength. Under the rule the masked mass is Maintain's.
+TEST(TabularPolicy, AMaskedPreferredActionIsCarriedOutAsMaintainNeverAsALeftover) {
+  TabularPolicy p("t", kLevelKObservations, std::make_shared<Level0Policy>());
+  const Observation o = front(RangeCat::Far, RateCat::Stable);
+  // Prefers decelerate (0.98); the leftovers are 0.01 maintain, 0.01 move left.
+  p.set_row(o.index(), {0.01f, 0.f, 0.98f, 0.f, 0.f, 0.01f, 0.f});
+  ActionMask m = ActionMask::all();
+  m.forbid(Action::Decelerate);  // at the speed floor
+  Rng rng(3);
+  int maintain = 0, left = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Action a = p.act(o, m, rng);
+    ASSERT_TRUE(a == Action::Maintain || a == Action::MoveLeft) << action_name(a);
+    (a == Action::Maintain ? maintain : left)++;
+  }
+  // Renormalised, move left would have been half the draws (10,000); here it keeps its 1 %.
+  EXPECT_NEAR(left, 200, 60);
+  EXPECT_NEAR(maintain, 19800, 60);
+}
+
+TEST(TabularPolicy, RecordsTheProbabilityOfWhatWasCarriedOut) {
   TabularPolicy p("t", kLevelKObservations, std::make_shared<Level0Policy>());
   const Observation o = front(RangeCat::Far, RateCat::Stable);
   p.set_row(o.index(), {0.5f, 0.25f, 0.f, 0.f, 0.f, 0.25f, 0.f});
   ActionMask m = ActionMask::all();
-  m.forbid(Action::MoveLeft);  // leaves 0.5 : 0.25, i.e. 2/3 : 1/3
+  m.forbid(Action::MoveLeft);
   Rng rng(3);
   int maintain = 0, accelerate = 0;
-  for (int i = 0; i < 9000; ++i) {
-    const Action a = p.act(o, m, rng);
-    ASSERT_TRUE(a == Action::Maintain || a == Action::Accelerate);
-    (a == Action::Maintain ? maintain : accelerate)++;
+  for (int i = 0; i < 8000; ++i) {
+    const PolicyChoice c = p.choose(o, m, rng);
+    EXPECT_EQ(c.source, PolicySource::Kept);
+    if (c.action == Action::Maintain) {
+      EXPECT_DOUBLE_EQ(c.probability, 0.75);  // 0.5 of its own, 0.25 of the masked move left
+      ++maintain;
+    } else {
+      ASSERT_EQ(c.action, Action::Accelerate);
+      EXPECT_DOUBLE_EQ(c.probability, 0.25);
+      ++accelerate;
+    }
   }
   EXPECT_NEAR(maintain, 6000, 250);
-  EXPECT_NEAR(accelerate, 3000, 250);
+  EXPECT_NEAR(accelerate, 2000, 250);
+  EXPECT_DOUBLE_EQ(carried_out_probability(p.row(o.index())->data(), m, Action::MoveLeft), 0.0);
+}
+
+TEST(CarriedOut, DrawsOneUniformAndIgnoresTheMaskForTheDraw) {
+  // The same stream with and without a mask draws the same actions; the mask only decides
+  // which of them are carried out.
+  const float row[kActionCount] = {0.1f, 0.2f, 0.1f, 0.1f, 0.2f, 0.2f, 0.1f};
+  ActionMask m = ActionMask::all();
+  m.forbid(Action::HardDecelerate);
+  m.forbid(Action::MoveRight);
+  Rng a(11), b(11);
+  for (int i = 0; i < 2000; ++i) {
+    const Action free = sample_carried_out(row, ActionMask::all(), a);
+    EXPECT_EQ(sample_carried_out(row, m, b), carried_out(free, m));
+  }
+  EXPECT_EQ(a.next(), b.next());
 }
 
 TEST(TabularPolicy, UnvisitedStatesUseTheFallback) {

@@ -105,7 +105,7 @@ double run_problem(JaakkolaLearner& l, Step step, Observe observe, int steps, in
   for (int t = 0; t < steps; ++t) {
     if (t % 200 == 0) l.begin_episode();
     const std::uint32_t o = observe(state);
-    const Action a = sample_masked(l.policy(o).data(), ActionMask::all(), rng);
+    const Action a = sample_carried_out(l.policy(o).data(), ActionMask::all(), rng);
     const auto [r, next] = step(state, a);
     l.update(o, a, r);
     state = next;
