@@ -80,6 +80,8 @@ class ResetTimer final : public ecosim::Traffic {
   explicit ResetTimer(ecosim::Traffic& t) : t_(t) {}
   const ecosim::RingRoad& road() const override { return t_.road(); }
   double vehicle_length_m() const override { return t_.vehicle_length_m(); }
+  double vehicle_width_m() const override { return t_.vehicle_width_m(); }
+  int lane_change_steps() const override { return t_.lane_change_steps(); }
   void reset(const std::vector<ecosim::Placement>& vehicles) override {
     const auto t0 = std::chrono::steady_clock::now();
     t_.reset(vehicles);

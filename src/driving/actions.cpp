@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 
 namespace ecosim {
 
@@ -39,11 +40,15 @@ int commanded_lane(int lane, Action a) {
 
 int ActionMask::count() const { return std::popcount(bits_); }
 
+int lane_change_steps(const Kinematics& k) {
+  return static_cast<int>(std::lround(k.lane_change_s / k.dt_s));
+}
+
 ActionMask action_mask(double speed, int lane, int lanes, bool left_occupied, bool right_occupied,
-                       const Kinematics& k) {
+                       const Kinematics& k, bool changing_lane) {
   ActionMask m = ActionMask::all();
-  if (lane >= lanes - 1 || left_occupied) m.forbid(Action::MoveLeft);
-  if (lane <= 0 || right_occupied) m.forbid(Action::MoveRight);
+  if (changing_lane || lane >= lanes - 1 || left_occupied) m.forbid(Action::MoveLeft);
+  if (changing_lane || lane <= 0 || right_occupied) m.forbid(Action::MoveRight);
   if (speed >= k.speed_max_mps) {
     m.forbid(Action::Accelerate);
     m.forbid(Action::HardAccelerate);

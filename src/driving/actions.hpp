@@ -25,7 +25,11 @@ struct Kinematics {
   double speed_max_mps = 27.22;  // [FSM17]
   double accel_mps2 = 2.5;       // [chosen] accelerate / decelerate
   double hard_accel_mps2 = 5.0;  // [chosen] hard accelerate / hard decelerate
+  double lane_change_s = 2.0;    // [FSM17] at constant lateral speed; 1 s: within the step
 };
+
+// Steps a lane change lasts: lane_change_s / dt_s, rounded (1 or 2; the configuration checks).
+int lane_change_steps(const Kinematics& k);
 
 double action_acceleration(Action a, const Kinematics& k);
 // v(t+1) = clamp(v(t) + a dt, v_min, v_max).
@@ -49,8 +53,10 @@ class ActionMask {
 
 // Masks (spec section 2): a lane change into a lane that does not exist or that holds a car
 // overlapping the vehicle longitudinally, and a speed action that cannot change the speed because
-// it is at the bound. Maintain is always allowed.
+// it is at the bound. Maintain is always allowed. A lane change is committed [chosen]: while one
+// is under way (`changing_lane`), neither move is allowed, so the driver chooses only its speed
+// and the change goes on.
 ActionMask action_mask(double speed, int lane, int lanes, bool left_occupied, bool right_occupied,
-                       const Kinematics& k);
+                       const Kinematics& k, bool changing_lane = false);
 
 }  // namespace ecosim

@@ -1,5 +1,6 @@
 #include "driving/collisions.hpp"
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -21,27 +22,23 @@ std::string_view collision_kind_name(CollisionKind k) {
 
 namespace {
 
-// A lane the vehicle occupied at the end of the step: its new lane, and its old one if it moved.
-bool occupies(const VehicleState& before, const VehicleState& after, int lane) {
-  return after.lane == lane || before.lane == lane;
-}
-
-int shared_lane(const VehicleState& b1, const VehicleState& a1, const VehicleState& b2,
-                const VehicleState& a2) {
-  // Prefer the lane they end up sharing, then any lane one of them left.
-  for (int lane : {a1.lane, a2.lane, b1.lane, b2.lane}) {
-    if (occupies(b1, a1, lane) && occupies(b2, a2, lane)) return lane;
-  }
-  return -1;
-}
-
-// The lanes a vehicle occupied during the step as bits; all bits for a lane index that does not
-// fit, so that such a pair gets the full check.
-std::uint64_t lane_bits(const VehicleState& before, const VehicleState& after) {
+// Bits of the lanes a footprint overlaps; all bits for a lane index that does not fit, so that such
+// a pair gets the full check.
+std::uint64_t lane_bits(const VehicleState& v) {
   const auto bit = [](int lane) {
     return lane >= 0 && lane < 64 ? std::uint64_t{1} << lane : ~std::uint64_t{0};
   };
-  return bit(before.lane) | bit(after.lane);
+  return bit(v.lane) | (changing_lane(v) ? bit(other_lane(v)) : 0);
+}
+
+// The lowest lane both overlap at the end, else at the start, else any either overlapped.
+int shared_lane(const VehicleState& b1, const VehicleState& a1, const VehicleState& b2,
+                const VehicleState& a2) {
+  for (std::uint64_t common : {lane_bits(a1) & lane_bits(a2), lane_bits(b1) & lane_bits(b2),
+                               (lane_bits(a1) | lane_bits(b1)) & (lane_bits(a2) | lane_bits(b2))}) {
+    if (common != 0 && common != ~std::uint64_t{0}) return std::countr_zero(common);
+  }
+  return a1.lane;
 }
 
 }  // namespace
@@ -49,13 +46,16 @@ std::uint64_t lane_bits(const VehicleState& before, const VehicleState& after) {
 std::vector<Collision> detect_collisions(const std::vector<VehicleState>& before,
                                          const std::vector<VehicleState>& after,
                                          const std::vector<char>& active, const RingRoad& road,
-                                         double L) {
+                                         double L, double w) {
   const double C = road.circumference_m;
+  const double W = road.lane_width_m;
   std::vector<Collision> out;
   const int n = static_cast<int>(after.size());
-  // A quick test before shared_lane: pairs that never shared a lane are most pairs.
+  // A quick test first: footprints that overlap laterally overlap a common lane, and pairs that
+  // never shared a lane during the step are most pairs.
   std::vector<std::uint64_t> bits(after.size());
-  for (std::size_t i = 0; i < after.size(); ++i) bits[i] = lane_bits(before[i], after[i]);
+  for (std::size_t i = 0; i < after.size(); ++i)
+    bits[i] = lane_bits(before[i]) | lane_bits(after[i]);
   for (int i = 0; i < n; ++i) {
     if (!active[static_cast<std::size_t>(i)]) continue;
     const VehicleState& bi = before[static_cast<std::size_t>(i)];
@@ -65,30 +65,32 @@ std::vector<Collision> detect_collisions(const std::vector<VehicleState>& before
       if ((bits[static_cast<std::size_t>(i)] & bits[static_cast<std::size_t>(j)]) == 0) continue;
       const VehicleState& bj = before[static_cast<std::size_t>(j)];
       const VehicleState& aj = after[static_cast<std::size_t>(j)];
-      const int lane = shared_lane(bi, ai, bj, aj);
-      if (lane < 0) continue;
-      const bool moved_i = ai.lane != bi.lane;
-      const bool moved_j = aj.lane != bj.lane;
-      const double d_after = ring_delta(ai.s, aj.s, C);
-      if (std::abs(d_after) < L) {
-        CollisionKind kind = CollisionKind::RearEnd;
-        if (moved_i && moved_j && ai.lane == bj.lane && aj.lane == bi.lane) {
-          kind = CollisionKind::LaneSwap;
-        } else if (moved_i || moved_j) {
-          kind = CollisionKind::Merge;
-        }
-        out.push_back({i, j, kind, lane});
+      const double dy_before = lateral_position_m(bj, W) - lateral_position_m(bi, W);
+      const double dy_after = lateral_position_m(aj, W) - lateral_position_m(ai, W);
+      const double ds_before = ring_delta(bi.s, bj.s, C);
+      const double ds_after = ring_delta(ai.s, aj.s, C);
+      // Speeds are far below C / 4 per step, so the shortest signed distances tell the order.
+      const bool near = std::abs(ds_before) < 0.25 * C && std::abs(ds_after) < 0.25 * C;
+      const bool at_end = std::abs(ds_after) < L && std::abs(dy_after) < w;
+      // Pass-through: side by side laterally at the start and at the end, no overlap at the end,
+      // and the order reversed.
+      if (!at_end && near && std::abs(dy_before) < w && std::abs(dy_after) < w &&
+          (ds_before > 0) != (ds_after > 0)) {
+        out.push_back({i, j, CollisionKind::PassThrough, shared_lane(bi, ai, bj, aj)});
         continue;
       }
-      // Pass-through: in one lane both before and after the step, and the order reversed. Speeds
-      // are far below C / 4 per step, so the shortest signed distance tells the order.
-      if (bi.lane == bj.lane && ai.lane == aj.lane && ai.lane == bi.lane) {
-        const double d_before = ring_delta(bi.s, bj.s, C);
-        const bool near = std::abs(d_before) < 0.25 * C && std::abs(d_after) < 0.25 * C;
-        if (near && (d_before > 0) != (d_after > 0)) {
-          out.push_back({i, j, CollisionKind::PassThrough, ai.lane});
-        }
+      const bool at_middle = near && std::abs(0.5 * (ds_before + ds_after)) < L &&
+                             std::abs(0.5 * (dy_before + dy_after)) < w;
+      if (!at_end && !at_middle) continue;
+      const bool moved_i = lateral_position_m(ai, W) != lateral_position_m(bi, W);
+      const bool moved_j = lateral_position_m(aj, W) != lateral_position_m(bj, W);
+      CollisionKind kind = CollisionKind::RearEnd;
+      if (moved_i && moved_j && dy_before * dy_after < 0) {
+        kind = CollisionKind::LaneSwap;
+      } else if (moved_i || moved_j) {
+        kind = CollisionKind::Merge;
       }
+      out.push_back({i, j, kind, shared_lane(bi, ai, bj, aj)});
     }
   }
   return out;

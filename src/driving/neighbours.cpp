@@ -114,8 +114,6 @@ NeighbourScan scan_neighbours(const std::vector<VehicleState>& states,
   for (std::size_t j = 0; j < states.size(); ++j) {
     if (!active[j] || static_cast<int>(j) == self) continue;
     const VehicleState& o = states[j];
-    const int side = o.lane - me.lane;  // +1 left, -1 right
-    if (side < -1 || side > 1) continue;
     // Equal lengths: front-to-front distance equals centre-to-centre distance.
     const double ahead = wrap_ring(o.s - me.s, C);  // [0, C)
     const double behind = ahead > 0 ? C - ahead : kNone;
@@ -126,12 +124,21 @@ NeighbourScan scan_neighbours(const std::vector<VehicleState>& states,
         slots.who[k] = static_cast<int>(j);
       }
     };
-    if (side == 0) {
-      consider(Neighbour::Front, ahead);
-    } else {
-      if (ahead < L || behind < L) (side > 0 ? out.left_overlap : out.right_overlap) = true;
-      consider(side > 0 ? Neighbour::FrontLeft : Neighbour::FrontRight, ahead);
-      consider(side > 0 ? Neighbour::RearLeft : Neighbour::RearRight, behind);
+    // Every lane o's footprint overlaps: its own, and while changing lane the one it came from.
+    const int lanes_of_o[2] = {o.lane, other_lane(o)};
+    for (int k = 0; k < (changing_lane(o) ? 2 : 1); ++k) {
+      const int lane = lanes_of_o[k];
+      const int side = lane - me.lane;  // +1 left, -1 right
+      if (side < -1 || side > 1) continue;
+      const bool overlap = ahead < L || behind < L;
+      if (side == 0) {
+        if (overlap) out.own_overlap = true;
+        consider(Neighbour::Front, ahead);
+      } else {
+        if (overlap) (side > 0 ? out.left_overlap : out.right_overlap) = true;
+        consider(side > 0 ? Neighbour::FrontLeft : Neighbour::FrontRight, ahead);
+        consider(side > 0 ? Neighbour::RearLeft : Neighbour::RearRight, behind);
+      }
     }
   }
   fill_scan(slots, states, me, L, horizon_m, out);
@@ -143,38 +150,48 @@ void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vec
                          std::vector<NeighbourScan>& out) {
   const double C = road.circumference_m;
   out.assign(states.size(), NeighbourScan{});
-  // Active vehicles sorted by lane, then ring position, then index.
-  std::vector<int> order;
-  order.reserve(states.size());
+  // Active vehicles in every lane their footprint overlaps, sorted by lane, then ring position,
+  // then index.
+  struct Entry {
+    int lane, vehicle;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(states.size() + 4);
   bool on_ring = true;
   for (std::size_t j = 0; j < states.size(); ++j) {
     if (!active[j]) continue;
-    order.push_back(static_cast<int>(j));
+    entries.push_back({states[j].lane, static_cast<int>(j)});
+    if (changing_lane(states[j])) entries.push_back({other_lane(states[j]), static_cast<int>(j)});
     const double s = states[j].s;
     on_ring = on_ring && s >= 0 && s < C;  // false for NaN too
   }
   if (!on_ring) {
     // The cyclic order of nearest_in_lane holds only for positions in [0, C).
-    for (int i : order)
-      out[static_cast<std::size_t>(i)] = scan_neighbours(states, active, i, road, L, horizon_m);
+    for (const Entry& e : entries) {
+      if (e.lane != states[static_cast<std::size_t>(e.vehicle)].lane) continue;
+      out[static_cast<std::size_t>(e.vehicle)] =
+          scan_neighbours(states, active, e.vehicle, road, L, horizon_m);
+    }
     return;
   }
   const auto& at = [&](int j) -> const VehicleState& {
     return states[static_cast<std::size_t>(j)];
   };
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    if (at(a).lane != at(b).lane) return at(a).lane < at(b).lane;
-    if (at(a).s != at(b).s) return at(a).s < at(b).s;
-    return a < b;
+  std::sort(entries.begin(), entries.end(), [&](const Entry& a, const Entry& b) {
+    if (a.lane != b.lane) return a.lane < b.lane;
+    if (at(a.vehicle).s != at(b.vehicle).s) return at(a.vehicle).s < at(b.vehicle).s;
+    return a.vehicle < b.vehicle;
   });
+  std::vector<int> order(entries.size());
+  for (std::size_t k = 0; k < entries.size(); ++k) order[k] = entries[k].vehicle;
   // Each lane's run in `order`; few lanes, so a linear list.
   struct LaneRun {
     int lane;
     std::size_t begin, end;
   };
   std::vector<LaneRun> runs;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const int lane = at(order[k]).lane;
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const int lane = entries[k].lane;
     if (runs.empty() || runs.back().lane != lane) runs.push_back({lane, k, k});
     runs.back().end = k + 1;
   }
@@ -184,11 +201,14 @@ void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vec
     }
     return std::span<const int>();
   };
-  for (int i : order) {
+  for (const Entry& e : entries) {
+    const int i = e.vehicle;
     const VehicleState& me = at(i);
+    if (e.lane != me.lane) continue;  // each vehicle scans once, from its own lane
     Slots slots;
     NeighbourScan& scan = out[static_cast<std::size_t>(i)];
     const LaneNearest own = nearest_in_lane(lane_vehicles(me.lane), states, i, me.s, C);
+    if (own.ahead < L || own.behind < L) scan.own_overlap = true;
     slots.best[slot_index(Neighbour::Front)] = own.ahead;
     slots.who[slot_index(Neighbour::Front)] = own.front;
     for (const int side : {+1, -1}) {

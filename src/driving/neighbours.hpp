@@ -2,6 +2,10 @@
 // The five neighbours a driver observes (spec section 3): the nearest vehicle in front in its own
 // lane, and the nearest in front of / behind it in each adjacent lane. "In front" in an adjacent
 // lane means a centre ahead of or level with the driver's centre; "behind" strictly behind.
+// A vehicle is in every lane its footprint overlaps: one changing lane is in both the lane it
+// left and its target (FSM17: the front-centre car is the nearest whose outline overlaps the
+// driver's lane, so one car cutting in can be front and front-right at once). The driver's own
+// lane is its lane index (its target, from the middle of a change of 2 s).
 #include <array>
 #include <vector>
 
@@ -22,6 +26,8 @@ struct NeighbourScan {
   std::array<NeighbourInfo, kNeighbourCount> n;
   bool left_overlap = false;  // a car in the left lane overlaps longitudinally (parallel)
   bool right_overlap = false;
+  bool own_overlap = false;  // another car in the own lane overlaps longitudinally (FSM: no room
+                             // left in the target of a change under way)
   const NeighbourInfo& operator[](Neighbour k) const { return n[static_cast<std::size_t>(k)]; }
 };
 

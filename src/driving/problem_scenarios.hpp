@@ -1,14 +1,19 @@
 #pragma once
 // The paper's two problem scenarios of an ego collision (spec section 7, "w/ filter"), decided
-// from the states at the start and the end of the fatal step:
-// (1) OuterLanesIntoMiddle: the ego and the other car start in the two outer lanes (right-most
-//     and left-most) with their front bumpers at most `same_position_m` apart along the ring, and
-//     both end the step in the middle lane;
-// (2) OvertakeCut: the other car is the ego's car in front at the start (the nearest vehicle ahead
-//     in the ego's lane, at most `front_range_m` ahead, bumper to bumper, the lowest index on a
-//     tie, as scan_neighbours chooses its front neighbour) and both change lane in the same
-//     direction in the step.
-// Everything else is None. The thresholds are [chosen]: docs/results-schema.md states them.
+// from the states at the start and the end of the fatal step. Each vehicle is judged by the lane
+// change it makes in that step (under way at its start, or started in it) and the lane that change
+// started from, so that manoeuvres overlapping in time are recognised (with changes of 2 s, two
+// cars rarely start in the same step):
+// (1) OuterLanesIntoMiddle: the ego and the other car started from the two outer lanes (right-most
+//     and left-most), their front bumpers at most `same_position_m` apart along the ring at the
+//     start of the step, and both move towards the middle lane in the step and overlap it at its
+//     end;
+// (2) OvertakeCut: the other car is the ego's car in front in the lane the ego's change started
+//     from (the nearest vehicle ahead overlapping that lane at the start of the step, at most
+//     `front_range_m` ahead, bumper to bumper, the lowest index on a tie) and both move sideways
+//     in the same direction in the step.
+// Everything else is None. A collision one step after the ego's change ended is not one of them.
+// The thresholds are [chosen]: docs/results-schema.md states them.
 #include <string_view>
 #include <vector>
 

@@ -9,6 +9,11 @@ namespace ecosim {
 
 EpisodeLoop::EpisodeLoop(Traffic& traffic, const Plan& plan, Driver& ego)
     : traffic_(traffic), plan_(plan), ego_(ego) {
+  if (traffic.lane_change_steps() != lane_change_steps(plan.config.kinematics)) {
+    throw Error("internal: the traffic's lane changes take " +
+                std::to_string(traffic.lane_change_steps()) + " steps, the plan's " +
+                std::to_string(lane_change_steps(plan.config.kinematics)));
+  }
   for (std::size_t k = 0; k < 3; ++k) {
     level_[k] = std::make_unique<PolicyDriver>(plan.level_policy[k], /*ego=*/false);
   }
@@ -56,13 +61,14 @@ void EpisodeLoop::command_all(EpisodeResult& out, Rng& rng) {
     if (!active_[i]) continue;
     const VehicleState& me = now_[i];
     const NeighbourScan& scan = scans_[i];
-    const ActionMask mask =
-        action_mask(me.speed, me.lane, road.lanes, scan.left_overlap, scan.right_overlap, kin);
+    const bool changing = changing_lane(me);
+    const ActionMask mask = action_mask(me.speed, me.lane, road.lanes, scan.left_overlap,
+                                        scan.right_overlap, kin, changing);
     const DriverView view{scan, me, road.lanes, battery_.soc_pct, mask, kin, op};
     Rng& r = plan_.vehicle_streams ? vehicle_rng_[i] : rng;
     const DriverCommand& c = command_[i] = driver_[i]->decide(view, r);
     if (i == 0 && c.mode >= 0) ++out.fsm_mode_steps[static_cast<std::size_t>(c.mode)];
-    if (c.lane != me.lane) {
+    if (c.lane != me.lane && !changing) {  // a change starts; one taken back is not another
       ++out.lane_changes_total;
       if (i == 0) ++out.ego_lane_changes;
     }
@@ -72,7 +78,8 @@ void EpisodeLoop::command_all(EpisodeResult& out, Rng& rng) {
 
 // Collisions by geometry, cross-checked against the simulator's own report.
 bool EpisodeLoop::settle_collisions(int t, EpisodeResult& out) {
-  found_ = detect_collisions(before_, now_, active_, traffic_.road(), traffic_.vehicle_length_m());
+  found_ = detect_collisions(before_, now_, active_, traffic_.road(), traffic_.vehicle_length_m(),
+                             traffic_.vehicle_width_m());
   auto reported = traffic_.reported_collisions();
   for (auto& [a, b] : reported) {
     if (a > b) std::swap(a, b);

@@ -73,6 +73,8 @@ void add_kinematics_keys(Table& t) {
            "accelerate / decelerate");
   t.number("kinematics.hard_accel_mps2", 0, 20, ECOSIM_FIELD(kinematics.hard_accel_mps2),
            "hard accelerate / hard decelerate");
+  t.number("kinematics.lane_change_s", 1, 2, ECOSIM_FIELD(kinematics.lane_change_s),
+           "duration of a lane change: 2 [FSM17] or 1 (within the step)");
 }
 
 void add_observation_keys(Table& t) {
@@ -122,6 +124,13 @@ void add_checks(Table& t) {
     if (!(m.speed_max_mps > m.speed_min_mps)) {
       root.child_or_empty("kinematics")
           .fail("speed_max_mps", "a value above speed_min_mps", number_text(m.speed_max_mps));
+    }
+    // SUMO moves a car exactly half a lane per step over 2 s (measured); other durations put
+    // it off the lane lines at step ends, which the observation cannot place.
+    if (m.lane_change_s != 1 && m.lane_change_s != 2) {
+      root.child_or_empty("kinematics")
+          .fail("lane_change_s", "1 or 2 (seconds, whole steps of 1 s)",
+                number_text(m.lane_change_s));
     }
   });
   t.check([](const YamlReader& root, ExperimentConfig& c) {

@@ -38,6 +38,7 @@ EpisodeWork run_episode_work(const Plan& plan, const TrafficFactory& make_traffi
 std::unique_ptr<Traffic> make_sumo_traffic(const Plan& plan) {
   SumoOptions o{plan.config.sumocfg, plan.config.seed};
   o.route_length_m = plan.config.episode_steps * plan.config.kinematics.speed_max_mps;
+  o.lane_change_steps = lane_change_steps(plan.config.kinematics);
   return std::make_unique<SumoTraffic>(o);
 }
 

@@ -46,7 +46,9 @@ double FsmController::acc_towards(const NeighbourInfo& n, double v) const {
 }
 
 FsmDecision FsmController::decide(const NeighbourScan& s, double v, int lane, int lanes,
-                                  const Kinematics& k) {
+                                  const Kinematics& k, int origin) {
+  const bool changing = origin >= 0;
+  const int moving = changing ? lane - origin : 0;  // +1 towards the left, -1 the right
   const NeighbourInfo& fc = s[Neighbour::Front];
   const double d_fc = gap_of(fc);
   const double a = acc_towards(fc, v);
@@ -63,9 +65,10 @@ FsmDecision FsmController::decide(const NeighbourScan& s, double v, int lane, in
   const bool p4r = gap_of(s[Neighbour::FrontRight]) > p_.t_win * v &&
                    gap_of(s[Neighbour::RearRight]) > p_.t_win * v;
   const bool p4c = d_fc > p_.t_win * v;
-  const bool p5 = true;  // lane changes complete within the step
-  const bool p6l = lane < lanes - 1 && !s.left_overlap;
-  const bool p6r = lane > 0 && !s.right_overlap;
+  const bool p5 = !changing;
+  // Mid-change, the target is the own lane and the origin a side lane.
+  const bool p6l = moving > 0 ? !s.own_overlap : lane < lanes - 1 && !s.left_overlap;
+  const bool p6r = moving < 0 ? !s.own_overlap : lane > 0 && !s.right_overlap;
 
   switch (mode_) {  // transitions at the start of the step
     case FsmMode::A:
@@ -93,7 +96,9 @@ FsmDecision FsmController::decide(const NeighbourScan& s, double v, int lane, in
         mode_ = FsmMode::P;
       break;
     case FsmMode::P:
-      if (p6r)
+      if (p5)
+        mode_ = FsmMode::A;  // [chosen]: P is entered mid-change and ends at a lane centre
+      else if (p6r)
         mode_ = FsmMode::R;
       else if (p6l)
         mode_ = FsmMode::L;
@@ -102,8 +107,16 @@ FsmDecision FsmController::decide(const NeighbourScan& s, double v, int lane, in
   double accel = a;
   int change = 0;
   if (mode_ == FsmMode::C) accel = p_.kc * (k.speed_max_mps - v);
-  if (mode_ == FsmMode::L) change = p6l ? +1 : 0;
-  if (mode_ == FsmMode::R) change = p6r ? -1 : 0;
+  if (!changing) {
+    if (mode_ == FsmMode::L) change = p6l ? +1 : 0;
+    if (mode_ == FsmMode::R) change = p6r ? -1 : 0;
+  } else if (mode_ == FsmMode::P) {
+    // Back to the origin if there is room there, else on (SUMO cannot hold a car on the line).
+    const bool origin_room = moving > 0 ? p6r : p6l;
+    change = origin_room ? -moving : 0;
+  } else if ((mode_ == FsmMode::L && moving < 0) || (mode_ == FsmMode::R && moving > 0)) {
+    change = -moving;  // heading back (P -> R after a left change, P -> L after a right one)
+  }
   accel = std::clamp(accel, -k.hard_accel_mps2, k.hard_accel_mps2);
   return {accel, change, mode_, nearest_action(accel, change, k)};
 }

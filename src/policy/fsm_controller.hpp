@@ -4,11 +4,17 @@
 // ASME DSCC 2017 (spec section 4). Five modes: A adaptive cruise, C cruise, L / R lane change,
 // P lane-change pause. Its acceleration is continuous, not one of the seven actions.
 //
-// Our reading on the discrete ring [chosen, docs/fsm.md]: a lane change completes within one step,
-// so "at a lane centre" (p5) holds at the start of every step and L / R last one step; "room on the
-// left / right" (p6) means the adjacent lane exists and holds no car alongside; a missing front car
-// is at infinite distance; a missing lane has a_l (a_r) = -infinity, so that it never makes the
-// other side look worse; the acceleration is clamped to +-hard_accel_mps2.
+// Our reading on the discrete ring [chosen, docs/fsm.md]: a lane change of 2 s puts the car on the
+// lane line after one step, so "at a lane centre" (p5) fails exactly there, and L / R last two
+// steps (one with a change of 1 s, where p5 always holds); "room on the left / right" (p6) means,
+// at a lane centre, that the adjacent lane exists and holds no car alongside, and in the middle of
+// a change, that the lane on that side (the target: now the car's own lane; or the origin) holds
+// no other car alongside. L -> P when the target's room vanishes mid-change; in P the car goes
+// back to its origin if there is room there (FSM17's P -> R after a left change) and else goes
+// on, since SUMO cannot hold a car on the line; P ends at the lane centre it reaches next step
+// (P -> A on p5). A missing front car is at infinite distance; a missing lane has a_l (a_r) =
+// -infinity, so that it never makes the other side look worse; the acceleration is clamped to
+// +-hard_accel_mps2, and L, R and P keep the adaptive-cruise acceleration [FSM17].
 #include <array>
 #include <string_view>
 
@@ -29,7 +35,8 @@ struct FsmParams {  // [FSM17]
 
 struct FsmDecision {
   double accel_mps2;
-  int lane_change;  // +1 left, -1 right, 0 none
+  int lane_change;  // the lane to head for, relative to the lane index: +1 left, -1 right, 0 none
+                    // (in the middle of a change: 0 goes on, towards the origin takes it back)
   FsmMode mode;     // the mode that produced this step
   Action nearest;   // the closest of the seven actions, for the reward's effort term and records
 };
@@ -38,8 +45,9 @@ class FsmController {
  public:
   explicit FsmController(FsmParams p = {}) : p_(p) {}
   void reset() { mode_ = FsmMode::A; }
+  // `origin`: the lane a change under way came from (other_lane of the car's state), else -1.
   FsmDecision decide(const NeighbourScan& scan, double speed, int lane, int lanes,
-                     const Kinematics& k);
+                     const Kinematics& k, int origin = -1);
   FsmMode mode() const { return mode_; }
 
  private:

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "traffic/network_description.hpp"
 #include "util/errors.hpp"
@@ -13,6 +14,24 @@ namespace ecosim {
 namespace {
 
 bool g_running = false;  // libsumo: one simulation per process
+
+// The ring's lane width, the same for every lane (a car's lateral position is lane * width plus
+// its offset, spec section 2).
+double lane_width(const RingRoad& road, const std::string& source) {
+  double width = 0;
+  for (const auto& edge : road.edges) {
+    for (int l = 0; l < road.lanes; ++l) {
+      const std::string lane = edge + "_" + std::to_string(l);
+      const double w = libsumo::Lane::getWidth(lane);
+      if (width == 0) width = w;
+      if (std::abs(w - width) > 1e-9) {
+        throw InputError(source + ": expected lanes of one width, found lane '" + lane + "' of " +
+                         number_text(w) + " m beside " + number_text(width) + " m");
+      }
+    }
+  }
+  return width;
+}
 
 [[noreturn]] void sumo_failed(const std::string& what, const std::exception& e) {
   throw Error("SUMO: " + what + ": " + e.what());
@@ -31,8 +50,10 @@ SumoTraffic::SumoTraffic(const SumoOptions& options) : options_(options) {
     throw InputError(options.sumocfg.string() + ": no such SUMO configuration file");
   }
   try {
-    libsumo::Simulation::start(sumo_command_line(
-        {.use = SumoUse::kCosimulation, .sumocfg = options.sumocfg, .seed = options.seed}));
+    libsumo::Simulation::start(sumo_command_line({.use = SumoUse::kCosimulation,
+                                                  .sumocfg = options.sumocfg,
+                                                  .seed = options.seed,
+                                                  .lane_change_steps = options.lane_change_steps}));
   } catch (const std::exception& e) {
     throw InputError(options.sumocfg.string() + ": SUMO could not load the scenario: " + e.what());
   }
@@ -49,12 +70,18 @@ SumoTraffic::SumoTraffic(const SumoOptions& options) : options_(options) {
       }
     }
     length_ = libsumo::VehicleType::getLength(scenario.car_type);
+    width_ = libsumo::VehicleType::getWidth(scenario.car_type);
     const double ego_length = libsumo::VehicleType::getLength(scenario.ego_type);
-    if (std::abs(ego_length - length_) > 1e-9) {
-      throw InputError(options.sumocfg.string() + ": expected vehicle types '" + scenario.car_type +
-                       "' and '" + scenario.ego_type + "' of equal length, found " +
-                       number_text(length_) + " m and " + number_text(ego_length) + " m");
+    const double ego_width = libsumo::VehicleType::getWidth(scenario.ego_type);
+    for (const auto& [what, car, ego] :
+         {std::tuple{"length", length_, ego_length}, std::tuple{"width", width_, ego_width}}) {
+      if (std::abs(ego - car) > 1e-9) {
+        throw InputError(options.sumocfg.string() + ": expected vehicle types '" +
+                         scenario.car_type + "' and '" + scenario.ego_type + "' of equal " + what +
+                         ", found " + number_text(car) + " m and " + number_text(ego) + " m");
+      }
     }
+    road_.lane_width_m = lane_width(road_, options.sumocfg.string());
     for (std::size_t e = 0; e < road_.edges.size(); ++e) {
       routes_.push_back(ring_route_id(road_, e));
       libsumo::Route::add(routes_.back(),
@@ -83,6 +110,8 @@ void SumoTraffic::reset(const std::vector<Placement>& vehicles) {
     last_lane_.clear();
     last_speed_.clear();
     lane_seen_.assign(vehicles.size(), {});
+    changing_.assign(vehicles.size(), 0);
+    last_lateral_.assign(vehicles.size(), 0.0);
     for (const auto& p : vehicles) {
       ids_.push_back(ecosim::vehicle_id(static_cast<int>(ids_.size())));  // not the member
       const auto [edge, pos] = road_.locate(p.s);
@@ -129,6 +158,7 @@ VehicleState SumoTraffic::state(int vehicle) {
         road_.circumference_m);
     s.lane = libsumo::Vehicle::getLaneIndex(id);
     s.speed = libsumo::Vehicle::getSpeed(id);
+    s.lateral_m = lateral_offset(vehicle);
     last_lane_[static_cast<std::size_t>(vehicle)] = s.lane;
     return s;
   } catch (const libsumo::TraCIException& e) {
@@ -156,11 +186,26 @@ void SumoTraffic::read_states(const std::vector<char>& active, std::vector<Vehic
                       road_.circumference_m);
       s.lane = seen.index;
       s.speed = libsumo::Vehicle::getSpeed(id);
+      s.lateral_m = lateral_offset(static_cast<int>(i));
       last_lane_[i] = s.lane;
     } catch (const libsumo::TraCIException& e) {
       sumo_failed("reading vehicle '" + id + "'", e);
     }
   }
+}
+
+double SumoTraffic::lateral_offset(int vehicle) {
+  const auto i = static_cast<std::size_t>(vehicle);
+  if (!changing_[i]) return 0.0;
+  double lat = libsumo::Vehicle::getLateralLanePosition(ids_[i]);
+  // A change of 2 steps is half a lane per step (measured): snap the rounding of SUMO's
+  // arithmetic, so that a car is exactly centred or exactly on the line.
+  const double half = 0.5 * road_.lane_width_m;
+  if (std::abs(lat) < 1e-6) lat = 0;
+  if (std::abs(std::abs(lat) - half) < 1e-6) lat = lat > 0 ? half : -half;
+  changing_[i] = lat != 0;
+  last_lateral_[i] = lat;
+  return lat;
 }
 
 VehiclePose SumoTraffic::pose(int vehicle) {
@@ -188,8 +233,25 @@ void SumoTraffic::command(int vehicle, double speed, int lane) {
       libsumo::Vehicle::setSpeed(id, speed);
       last = speed;
     }
-    if (lane != last_lane_[static_cast<std::size_t>(vehicle)]) {
-      libsumo::Vehicle::changeLane(id, lane, 1.0);  // lands within the step (probe)
+    const auto i = static_cast<std::size_t>(vehicle);
+    if (lane != last_lane_[i]) {
+      if (last_lateral_[i] != 0) {
+        // Back to the lane it came from, from the line: SUMO ignores a new changeLane until the
+        // change under way ends (measured), so the car is put back at its origin's centre at its
+        // position (moveTo keeps the speed), and the request below is turned to that lane so
+        // that SUMO does not resume the change.
+        const int origin = last_lane_[i] + (last_lateral_[i] > 0 ? 1 : -1);
+        if (lane != origin) {
+          throw Error("SUMO: vehicle '" + id + "' is changing from lane " + std::to_string(origin) +
+                      " to " + std::to_string(last_lane_[i]) +
+                      " and can only go on or back, not to lane " + std::to_string(lane));
+        }
+        const std::string origin_id = libsumo::Vehicle::getRoadID(id) + "_" + std::to_string(lane);
+        libsumo::Vehicle::moveTo(id, origin_id, libsumo::Vehicle::getLanePosition(id));
+      }
+      // 1 step: lands within the step; 2: on the line after one, centred after two (probe).
+      libsumo::Vehicle::changeLane(id, lane, options_.lane_change_steps);
+      changing_[i] = 1;
     }
   } catch (const libsumo::TraCIException& e) {
     sumo_failed("commanding vehicle '" + id + "'", e);

@@ -16,6 +16,7 @@ struct SumoOptions {
   std::uint64_t seed = 0;     // SUMO's --seed; fully commanded runs do not depend on it
   SumoScenario scenario{};    // lanes and vehicle types the scenario must have
   double route_length_m = 0;  // the farthest a vehicle drives in one episode (route_laps)
+  int lane_change_steps = 2;  // kinematics.lane_change_s: 1 or 2 steps of 1 s
 };
 
 class SumoTraffic final : public Traffic {
@@ -30,6 +31,8 @@ class SumoTraffic final : public Traffic {
 
   const RingRoad& road() const override { return road_; }
   double vehicle_length_m() const override { return length_; }
+  double vehicle_width_m() const override { return width_; }
+  int lane_change_steps() const override { return options_.lane_change_steps; }
   void reset(const std::vector<Placement>& vehicles) override;
   VehicleState state(int vehicle) override;
   // The same values as state(i), with three libsumo getters a vehicle instead of four: the edge
@@ -47,15 +50,21 @@ class SumoTraffic final : public Traffic {
 
  private:
   double edge_offset(const std::string& edge) const;
+  double lateral_offset(int vehicle);  // of a car changing lane, else 0
   int index_of(const std::string& id) const;
 
   SumoOptions options_;
   RingRoad road_;
   double length_ = 0;
+  double width_ = 0;
   std::vector<std::string> routes_;  // per edge: a route starting there and going round
   std::vector<std::string> ids_;
   std::vector<int> last_lane_;
   std::vector<double> last_speed_;  // the speed last sent with setSpeed
+  // Per vehicle: a lane change was commanded or is under way, so that its lateral offset must be
+  // read (the others are at their lane's centre: reading only these keeps the step's cost).
+  std::vector<char> changing_;
+  std::vector<double> last_lateral_;  // the offset at the last read
   // Per vehicle: the lane it was last read on, that lane's ring offset and index (read_states).
   struct LaneSeen {
     std::string lane_id;

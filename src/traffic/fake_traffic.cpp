@@ -17,8 +17,13 @@ RingRoad make_test_ring(double circumference_m, int lanes) {
   return r;
 }
 
-FakeTraffic::FakeTraffic(RingRoad road, double vehicle_length_m, double dt_s)
-    : road_(std::move(road)), length_(vehicle_length_m), dt_(dt_s) {}
+FakeTraffic::FakeTraffic(RingRoad road, double vehicle_length_m, int lane_change_steps,
+                         double vehicle_width_m, double dt_s)
+    : road_(std::move(road)),
+      length_(vehicle_length_m),
+      lane_change_steps_(lane_change_steps),
+      width_(vehicle_width_m),
+      dt_(dt_s) {}
 
 FakeTraffic::Car& FakeTraffic::car(int vehicle) {
   if (vehicle < 0 || vehicle >= static_cast<int>(cars_.size()) || !cars_[vehicle].present) {
@@ -31,7 +36,7 @@ void FakeTraffic::reset(const std::vector<Placement>& vehicles) {
   cars_.clear();
   for (const auto& p : vehicles) {
     cars_.push_back(
-        {{wrap_ring(p.s, road_.circumference_m), p.lane, p.speed}, p.speed, p.lane, true});
+        {{wrap_ring(p.s, road_.circumference_m), p.lane, p.speed, 0.0}, p.speed, p.lane, true});
   }
 }
 
@@ -40,8 +45,8 @@ VehicleState FakeTraffic::state(int vehicle) { return car(vehicle).now; }
 VehiclePose FakeTraffic::pose(int vehicle) {
   // Draw the ring as a circle, lane 0 outermost, so that poses are distinct and finite.
   const Car& c = car(vehicle);
-  const double radius =
-      road_.circumference_m / (2 * std::numbers::pi) + 3.6 * (road_.lanes - 1 - c.now.lane);
+  const double radius = road_.circumference_m / (2 * std::numbers::pi) +
+                        road_.lane_width_m * (road_.lanes - 1 - c.now.lane) - c.now.lateral_m;
   const double phi = c.now.s / road_.circumference_m * 2 * std::numbers::pi;
   return {radius * std::cos(phi), radius * std::sin(phi), 90.0 - phi * 180.0 / std::numbers::pi,
           road_.edges[0]};
@@ -58,6 +63,15 @@ void FakeTraffic::step() {
     if (!c.present) continue;
     c.now.s = wrap_ring(c.now.s + 0.5 * (c.now.speed + c.cmd_speed) * dt_, road_.circumference_m);
     c.now.speed = c.cmd_speed;
+    const int from = c.now.lane;
+    if (c.cmd_lane == from) {
+      c.now.lateral_m = 0;  // a change under way ends at its target's centre
+    } else if (changing_lane(c.now) || lane_change_steps_ == 1) {
+      c.now.lateral_m = 0;  // taken back to its origin from the line, or a change of one step
+    } else {
+      // The first half of a change of 2 steps: on the line, with the target's index.
+      c.now.lateral_m = (c.cmd_lane > from ? -0.5 : 0.5) * road_.lane_width_m;
+    }
     c.now.lane = c.cmd_lane;
   }
 }

@@ -10,6 +10,7 @@ namespace ecosim {
 struct RingRoad {
   double circumference_m = 0;
   int lanes = 0;                      // lane 0 is the right-most
+  double lane_width_m = 3.6;          // every lane's [FSM17]; SUMO's network gives it
   std::vector<std::string> edges;     // in driving order
   std::vector<double> edge_offset_m;  // ring coordinate of each edge's start
   std::vector<double> edge_length_m;

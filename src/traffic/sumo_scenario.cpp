@@ -59,11 +59,15 @@ std::vector<std::string> sumo_command_line(const SumoLaunch& launch) {
                                   "--no-warnings",
                                   "true"};
   if (!replay) {
-    cmd.insert(cmd.end(), {"--step-method.ballistic", "true", "--collision.action", "warn",
-                           "--collision.mingap-factor", "0", "--collision.check-junctions", "true",
-                           "--lanechange.duration", "0", "--emergencydecel.warning-threshold",
-                           "1000", "--duration-log.disable", "true", "--seed",
-                           std::to_string(launch.seed % 2147483647u)});
+    cmd.insert(cmd.end(),
+               {"--step-method.ballistic", "true", "--collision.action", "warn",
+                "--collision.mingap-factor", "0", "--collision.check-junctions", "true",
+                // 0 and 1 both land within the step (probe); 2 moves the car half
+                // a lane per step, exactly (measured, docs/cosim.md)
+                "--lanechange.duration",
+                launch.lane_change_steps > 1 ? std::to_string(launch.lane_change_steps) : "0",
+                "--emergencydecel.warning-threshold", "1000", "--duration-log.disable", "true",
+                "--seed", std::to_string(launch.seed % 2147483647u)});
     return cmd;
   }
   cmd.insert(cmd.end(), {"--collision.action", "none"});

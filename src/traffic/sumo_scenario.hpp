@@ -50,6 +50,7 @@ struct SumoLaunch {
   SumoUse use = SumoUse::kCosimulation;
   std::filesystem::path sumocfg{};
   std::uint64_t seed = 0;  // co-simulation: SUMO's --seed; fully commanded runs do not depend on it
+  int lane_change_steps = 2;  // co-simulation: --lanechange.duration (1: within the step)
   // Replay only:
   bool gui = false;  // sumo-gui instead of sumo
   int gui_delay_ms = 100;
@@ -58,8 +59,8 @@ struct SumoLaunch {
 
 // The program and options to start SUMO with, after the user's .sumocfg. Co-simulation: 1 s
 // ballistic steps, physical-overlap collisions reported but not acted on, no teleports, lane
-// changes within the step (spec section 1, SUMO probe). Replay: 1 s steps, no collision handling
-// and no teleports (positions come from the record).
+// changes of lane_change_steps steps (spec section 1, SUMO probe). Replay: 1 s steps, no collision
+// handling and no teleports (positions come from the record).
 std::vector<std::string> sumo_command_line(const SumoLaunch& launch);
 
 }  // namespace ecosim

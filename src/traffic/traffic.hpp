@@ -20,9 +20,29 @@ struct Placement {
 // What the controller reads of a vehicle each step.
 struct VehicleState {
   double s = 0;  // ring coordinate of the front bumper
-  int lane = 0;
+  int lane = 0;  // the simulator's lane index; a car changing lane has its target's from mid-way
   double speed = 0;
+  // Offset of the vehicle's centre from the centre of `lane`, + to the left. Zero at a lane
+  // centre. A lane change of 2 s (SUMO, measured) puts the centre on the lane line after its first
+  // second, with `lane` already the target: lateral_m = -+ lane_width / 2, towards the origin.
+  double lateral_m = 0;
 };
+
+// True while the vehicle is between two lane centres, i.e. in the middle of a lane change.
+inline bool changing_lane(const VehicleState& v) { return v.lateral_m != 0; }
+// The second lane the footprint overlaps while changing lane (the lane it came from), or -1. A
+// 2-m footprint whose centre is on the line between two 3.6-m lanes overlaps both.
+inline int other_lane(const VehicleState& v) {
+  return v.lateral_m > 0 ? v.lane + 1 : v.lateral_m < 0 ? v.lane - 1 : -1;
+}
+// Whether the footprint overlaps `lane`.
+inline bool overlaps_lane(const VehicleState& v, int lane) {
+  return v.lane == lane || other_lane(v) == lane;
+}
+// The centre's lateral position across the road, from the centre of lane 0, + to the left.
+inline double lateral_position_m(const VehicleState& v, double lane_width_m) {
+  return v.lane * lane_width_m + v.lateral_m;
+}
 
 // Where a vehicle is drawn, for recording and replay.
 struct VehiclePose {
@@ -35,6 +55,10 @@ class Traffic {
   virtual ~Traffic() = default;
   virtual const RingRoad& road() const = 0;
   virtual double vehicle_length_m() const = 0;
+  virtual double vehicle_width_m() const = 0;
+  // Steps a lane change takes: 1 (it lands within the step) or 2 (world key
+  // kinematics.lane_change_s; the car is on the lane line after the first).
+  virtual int lane_change_steps() const = 0;
 
   // Removes every vehicle and starts an episode with these vehicles at these places and speeds.
   virtual void reset(const std::vector<Placement>& vehicles) = 0;
@@ -49,7 +73,10 @@ class Traffic {
     }
   }
   virtual VehiclePose pose(int vehicle) = 0;
-  // Speed for the coming step and the lane to be in at its end (the current lane or a neighbour).
+  // Speed for the coming step, and the lane the vehicle heads for. At a lane centre, a neighbour
+  // of `lane` starts a lane change to it (lane_change_steps() steps). In the middle of a change,
+  // its `lane` (the target) continues it, and the lane it came from takes it back there within
+  // the step (an abort: the FSM's pause, issue 20's add-on).
   virtual void command(int vehicle, double speed, int lane) = 0;
   virtual void step() = 0;
   virtual void remove(int vehicle) = 0;

@@ -10,7 +10,8 @@ namespace {
 using test::kCar;
 
 std::vector<Collision> detect(const test::Snapshot& before, const test::Snapshot& after) {
-  return detect_collisions(before.states, after.states, after.active, test::ring3(), kCar);
+  return detect_collisions(before.states, after.states, after.active, test::ring3(), kCar,
+                           test::kCarWidth);
 }
 
 TEST(Collisions, RearEnd) {
@@ -99,6 +100,52 @@ TEST(Collisions, ALaneChangerStillOccupiesItsOldLane) {
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c[0].kind, CollisionKind::Merge);
   EXPECT_EQ(c[0].lane, 0);
+}
+
+// Lane changes of 2 s (spec section 2): a car mid-change has its target's index and its centre on
+// the lane line (offset -+1.8 m towards its origin).
+TEST(Collisions, TwoCarsMovingIntoTheMiddleOverTwoSecondsCollideWhenBothAreCentred) {
+  test::Snapshot s0, s1, s2;
+  s0.add(100, 0, 20);
+  s0.add(103, 2, 20);
+  s1.add(120, 1, 20, -test::kHalfLane);  // on the line 0|1
+  s1.add(123, 1, 20, +test::kHalfLane);  // on the line 1|2: 3.6 m apart, no overlap yet
+  EXPECT_TRUE(detect(s0, s1).empty());
+  s2.add(140, 1, 20);
+  s2.add(143, 1, 20);
+  const auto c = detect(s1, s2);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].kind, CollisionKind::Merge);
+  EXPECT_EQ(c[0].lane, 1);
+}
+
+TEST(Collisions, ACarOnTheLineOverlapsBothLanesButNotTheNextLine) {
+  test::Snapshot b2, a2;
+  b2.add(100, 0, 20);
+  b2.add(120, 2, 20);
+  a2.add(120, 1, 20, -test::kHalfLane);  // on the line 0|1
+  a2.add(140, 2, 20, -test::kHalfLane);  // on the line 1|2, level with it: 3.6 m apart
+  EXPECT_TRUE(detect(b2, a2).empty());
+  test::Snapshot b3, a3;
+  b3.add(100, 0, 20);
+  b3.add(96, 1, 20);
+  a3.add(120, 1, 20, -test::kHalfLane);  // moved onto the line 0|1
+  a3.add(116, 1, 20);                    // centred in lane 1, 4 m behind: 1.8 m apart sideways
+  const auto c = detect(b3, a3);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].kind, CollisionKind::Merge);
+  EXPECT_EQ(c[0].lane, 1);
+}
+
+TEST(Collisions, SwappingOverTwoSecondsMeetsOnTheLine) {
+  test::Snapshot b, a;
+  b.add(100, 0, 20);
+  b.add(100, 1, 20);
+  a.add(120, 1, 20, -test::kHalfLane);
+  a.add(120, 0, 20, +test::kHalfLane);  // both centred on the line 0|1
+  const auto c = detect(b, a);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].kind, CollisionKind::Merge);  // met on the line, before their order reversed
 }
 
 TEST(Collisions, OverlapAcrossTheRingStart) {

@@ -123,6 +123,7 @@ void expect_same_scan(const NeighbourScan& want, const NeighbourScan& got,
   }
   EXPECT_EQ(want.left_overlap, got.left_overlap) << where;
   EXPECT_EQ(want.right_overlap, got.right_overlap) << where;
+  EXPECT_EQ(want.own_overlap, got.own_overlap) << where;
 }
 
 void expect_all_scans_match(const test::Snapshot& s, const RingRoad& road, double L, double horizon,
@@ -192,12 +193,40 @@ TEST(AllNeighbours, MatchTheReferenceScanOnRandomTraffic) {
       // Now and then a lane off the road or two lanes away, which must be ignored alike.
       const int lane = static_cast<int>(rng.below(static_cast<std::uint64_t>(lanes + 2))) - 1;
       const double speed = static_cast<double>(rng.below(5)) * 2.5 + rng.uniform();
-      s.add(tricky_position(rng, C, s.states), lane, speed);
+      // Now and then a car in the middle of a lane change: on a line, seen in two lanes.
+      const double lateral = rng.below(5) == 0 ? (rng.below(2) ? 1.8 : -1.8) : 0.0;
+      s.add(tricky_position(rng, C, s.states), lane, speed, lateral);
       if (rng.below(6) == 0) s.active.back() = 0;
     }
     expect_all_scans_match(s, road, L, horizon, "configuration " + std::to_string(config));
     if (HasFailure()) return;
   }
+}
+
+// Issue 18, part 2: a car in the middle of a lane change is in both lanes its footprint overlaps.
+TEST(Neighbours, ACarMidChangeIsSeenInBothLanes) {
+  test::Snapshot s;
+  const int me = s.add(100, 1, 22);
+  // Ahead, moving from lane 1 into lane 2: its index is already 2, its centre on the line 1|2.
+  s.add(130, 2, 20, -test::kHalfLane);
+  const auto n = scan(s, me);
+  ASSERT_TRUE(n[Neighbour::Front].present);
+  ASSERT_TRUE(n[Neighbour::FrontLeft].present);
+  EXPECT_DOUBLE_EQ(n[Neighbour::Front].gap_m, 24.0);
+  EXPECT_DOUBLE_EQ(n[Neighbour::FrontLeft].gap_m, 24.0);
+  EXPECT_FALSE(n[Neighbour::FrontRight].present);
+  // Alongside on the line 0|1 (coming from lane 0): it blocks a move right, and the own lane.
+  s.add(102, 1, 22, -test::kHalfLane);
+  const auto m = scan(s, me);
+  EXPECT_TRUE(m.own_overlap);
+  EXPECT_TRUE(m.right_overlap);
+  EXPECT_FALSE(m.left_overlap);
+  expect_all_scans_match(s, test::ring3(), kCar, 100, "mid-change");
+  // The changer sees its target (lane 2) as its own lane and its origin (lane 1) on its right.
+  const auto c = scan(s, 1);
+  ASSERT_TRUE(c[Neighbour::RearRight].present);
+  EXPECT_DOUBLE_EQ(c[Neighbour::RearRight].gap_m, 22.0);  // the car at 102, 28 m behind
+  EXPECT_FALSE(c[Neighbour::Front].present);
 }
 
 TEST(AllNeighbours, MatchTheReferenceOnTiesAndOverlaps) {

@@ -32,6 +32,45 @@ TEST(ProblemScenarios, BothOuterLanesIntoTheMiddle) {
   EXPECT_EQ(outer(0, 1, 2, 1, 6.0), ProblemScenario::OuterLanesIntoMiddle);  // the threshold
 }
 
+// Lane changes of 2 s: manoeuvres that overlap in time. A car mid-change has its target's index
+// and its centre on the lane line, -+1.8 m towards the lane it came from.
+TEST(ProblemScenarios, OuterLanesIntoTheMiddleStartedOneStepApart) {
+  test::Snapshot b, a;
+  b.add(100, 1, 20, -test::kHalfLane);  // the ego, half-way from lane 0 into lane 1
+  b.add(103, 2, 20);                    // the other starts its change from lane 2 now
+  a.add(120, 1, 20);                    // the ego centred in the middle
+  a.add(123, 1, 20, +test::kHalfLane);  // the other on the line 1|2: 1.8 m from the ego
+  EXPECT_EQ(classify(b, a, 1), ProblemScenario::OuterLanesIntoMiddle);
+  // Both in the second half of their changes.
+  test::Snapshot b2, a2;
+  b2.add(100, 1, 20, -test::kHalfLane);
+  b2.add(103, 1, 20, +test::kHalfLane);
+  a2.add(120, 1, 20);
+  a2.add(123, 1, 20);
+  EXPECT_EQ(classify(b2, a2, 1), ProblemScenario::OuterLanesIntoMiddle);
+  // The ego's change ended a step before: a cut-in by the other, not the scenario.
+  test::Snapshot b3, a3;
+  b3.add(100, 1, 20);
+  b3.add(103, 2, 20);
+  a3.add(120, 1, 20);
+  a3.add(123, 1, 20, +test::kHalfLane);
+  EXPECT_EQ(classify(b3, a3, 1), ProblemScenario::None);
+}
+
+TEST(ProblemScenarios, OvertakeCutWhileTheEgoIsHalfWayOver) {
+  // The ego started to overtake to the left a step ago (on the line 1|2, index 2); the car that
+  // was in front of it in lane 1 now moves left too.
+  test::Snapshot b, a;
+  b.add(100, 2, 25, -test::kHalfLane);
+  b.add(108, 1, 20);
+  a.add(125, 2, 25);
+  a.add(128, 2, 20, -test::kHalfLane);
+  EXPECT_EQ(classify(b, a, 1), ProblemScenario::OvertakeCut);
+  // The same, but the car in front moves right: not the scenario.
+  a.states[1] = {128, 0, 20, +test::kHalfLane};
+  EXPECT_EQ(classify(b, a, 1), ProblemScenario::None);
+}
+
 TEST(ProblemScenarios, OuterLanesNearMisses) {
   EXPECT_EQ(outer(0, 1, 2, 1, 6.5), ProblemScenario::None);  // too far apart
   EXPECT_EQ(outer(0, 1, 2, 2, 3.0), ProblemScenario::None);  // only the ego moves

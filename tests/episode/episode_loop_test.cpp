@@ -8,6 +8,7 @@
 #include "config/vehicle_file.hpp"
 #include "experiment/policy_factory.hpp"
 #include "support/ring_states.hpp"
+#include "util/errors.hpp"
 
 namespace ecosim {
 namespace {
@@ -42,9 +43,12 @@ struct Rig {
   }
   ExperimentConfig& config() { return plan.config; }
   EpisodeResult run(const EpisodeSpec& spec, Collect* sink = nullptr) {
+    return run_on(traffic, spec, sink);
+  }
+  EpisodeResult run_on(Traffic& t, const EpisodeSpec& spec, Collect* sink = nullptr) {
     Collect own;
     const auto driver = make_ego_driver(plan);
-    EpisodeLoop loop(traffic, plan, *driver);
+    EpisodeLoop loop(t, plan, *driver);
     Rng rng(11);
     return loop.run(spec, rng, sink != nullptr ? *sink : own);
   }
@@ -169,11 +173,34 @@ TEST(EpisodeLoop, APairOnlySumoReportsIsCountedOncePerEpisode) {
 
 TEST(EpisodeLoop, LaneChangesAreCountedForTheEgo) {
   Rig rig("constant:move_left");
-  rig.config().episode_steps = 4;
+  rig.config().episode_steps = 6;
   const auto r = rig.run(hand_spec({{true, 0, 0, 20.0}}, {kEgoLevel}));
+  // 0 -> 1 over steps 1-2, 1 -> 2 over 3-4, then the left lane masks the move. Mid-change the
+  // move is masked too (the change is committed): carried out as maintain, at no effort.
+  EXPECT_EQ(r.ego_lane_changes, 2);
+  const std::vector<int> effort = {-3, 0, -3, 0, 0, 0};
+  ASSERT_EQ(r.ego_steps.size(), effort.size());
+  for (std::size_t k = 0; k < effort.size(); ++k) {
+    EXPECT_EQ(r.ego_steps[k].reward.u, effort[k]) << "step " << k + 1;
+  }
+  std::vector<int> lanes;
+  for (const auto& row : r.vehicle_steps) {
+    if (row.vehicle == 0 && row.step > 0) lanes.push_back(row.lane);
+  }
+  EXPECT_EQ(lanes, (std::vector<int>{1, 1, 2, 2, 2, 2}));
+}
+
+TEST(EpisodeLoop, OneStepLaneChangesRemainAvailable) {
+  Rig rig("constant:move_left");
+  rig.config().episode_steps = 4;
+  rig.config().kinematics.lane_change_s = 1;
+  FakeTraffic one_step(test::ring3(), test::kCar, 1);
+  const auto r = rig.run_on(one_step, hand_spec({{true, 0, 0, 20.0}}, {kEgoLevel}));
   EXPECT_EQ(r.ego_lane_changes, 2);  // 0 -> 1 -> 2, then the left lane masks the move
   EXPECT_EQ(r.ego_steps[1].reward.u, -3);
   EXPECT_EQ(r.ego_steps[2].reward.u, 0);
+  // A traffic whose changes take another number of steps than the plan's is refused.
+  EXPECT_THROW(rig.run(hand_spec({{true, 0, 0, 20.0}}, {kEgoLevel})), Error);
 }
 
 TEST(EpisodeLoop, TheFsmIsADriverLikeAnyOtherAndItsModesAreCounted) {

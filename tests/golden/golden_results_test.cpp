@@ -29,11 +29,13 @@ namespace {
 // carried out as maintain instead of a draw renormalised over the allowed actions, so the random
 // and trained drivers act differently; run 1 has 6 episodes instead of 4, because under the rule
 // its level-0 ego collided only once in 4 and the fixture must hold several ego collisions.
-constexpr const char* kGoldenEpisodes = "72df0d60fa6409b7";
-constexpr const char* kGoldenSteps = "6a04eafd7a83f433";
-constexpr const char* kGoldenRuns = "21542126291c8e93";
-constexpr const char* kGoldenTraining = "73cbf0f1b709200b";
-constexpr const char* kGoldenPolicy = "040b57efae7f197a";
+// And again with part 2: lane changes take 2 s (kinematics.lane_change_s), a car mid-change is
+// seen in both lanes, and collisions use lateral positions; the runs hash holds the new key.
+constexpr const char* kGoldenEpisodes = "25bc00fe21b01703";
+constexpr const char* kGoldenSteps = "cbe2c670a482090d";
+constexpr const char* kGoldenRuns = "f9f87d019e260942";
+constexpr const char* kGoldenTraining = "e88c4ff4a0b40019";
+constexpr const char* kGoldenPolicy = "4ee4c0aae4b04332";
 
 std::string fnv1a(const std::string& s) {
   std::uint64_t h = 14695981039346656037ull;

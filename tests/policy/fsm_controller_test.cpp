@@ -40,8 +40,43 @@ TEST(FsmController, ChangesLaneWhenTheLeftLaneIsFreeAndFaster) {
   EXPECT_EQ(d.mode, FsmMode::L);
   EXPECT_EQ(d.lane_change, +1);
   EXPECT_EQ(d.nearest, Action::MoveLeft);
-  // The change completes within the step: back to A (then C on an empty road).
+  // A change of 1 s completes within the step: back to A (then C on an empty road).
   EXPECT_NE(f.decide(NeighbourScan{}, 20.0, 2, 3, kK).mode, FsmMode::L);
+}
+
+// Changes of 2 s: after one step the car is on the line with its target's index (2) and its
+// origin (1) on the right; p5 fails there.
+TEST(FsmController, LStaysUntilTheLaneCentreAndKeepsTheAdaptiveCruise) {
+  FsmController f;
+  ASSERT_EQ(f.decide(with(Neighbour::Front, 30.0, 0.0), 20.0, 1, 3, kK).mode, FsmMode::L);
+  // Mid-change: a car 25 m ahead in the target, room there: L goes on (0) with the ACC
+  // acceleration a = 0.1 (25 - 40) = -1.5.
+  const auto mid = f.decide(with(Neighbour::Front, 25.0, 0.0), 20.0, 2, 3, kK, /*origin=*/1);
+  EXPECT_EQ(mid.mode, FsmMode::L);
+  EXPECT_EQ(mid.lane_change, 0);
+  EXPECT_NEAR(mid.accel_mps2, -1.5, 1e-12);
+  // At the target's centre: L -> A.
+  EXPECT_EQ(f.decide(with(Neighbour::Front, 25.0, 0.0), 20.0, 2, 3, kK).mode, FsmMode::A);
+}
+
+TEST(FsmController, PIsReachedWhenTheTargetsRoomVanishesMidChangeAndTheCarGoesBack) {
+  FsmController f;
+  ASSERT_EQ(f.decide(with(Neighbour::Front, 30.0, 0.0), 20.0, 1, 3, kK).mode, FsmMode::L);
+  NeighbourScan s = with(Neighbour::Front, 30.0, 0.0);
+  s.own_overlap = true;  // a car came alongside in the target lane
+  const auto p = f.decide(s, 20.0, 2, 3, kK, /*origin=*/1);
+  EXPECT_EQ(p.mode, FsmMode::P);
+  EXPECT_EQ(p.lane_change, -1);  // back to lane 1, which has room
+  EXPECT_EQ(p.nearest, Action::MoveRight);
+  // Back at lane 1's centre: P -> A.
+  EXPECT_EQ(f.decide(with(Neighbour::Front, 30.0, 0.0), 20.0, 1, 3, kK).mode, FsmMode::A);
+  // No room at the origin either: P goes on, since SUMO cannot hold a car on the line.
+  f.reset();
+  ASSERT_EQ(f.decide(with(Neighbour::Front, 30.0, 0.0), 20.0, 1, 3, kK).mode, FsmMode::L);
+  s.right_overlap = true;
+  const auto stuck = f.decide(s, 20.0, 2, 3, kK, 1);
+  EXPECT_EQ(stuck.mode, FsmMode::P);
+  EXPECT_EQ(stuck.lane_change, 0);
 }
 
 TEST(FsmController, PrefersTheRightOnlyWhenItIsBetterThanTheLeft) {

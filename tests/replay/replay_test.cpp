@@ -46,8 +46,10 @@ std::filesystem::path make_run(const test::TempDir& dir, const std::string& ego,
 
 TEST(Replay, HeadlessReplayPutsEveryVehicleWithinOneCentimetreAndInItsLane) {
   test::TempDir dir;
-  // A random ego collides and changes lanes, so removals and lane changes are replayed too.
+  // A random ego collides and changes lanes, so removals and lane changes are replayed too; a
+  // change of 2 s puts the car on a lane line for a step, which its stored x, y hold.
   const auto db = make_run(dir, "random", 3);
+  EXPECT_GT(test::count_rows(db, "SELECT sum(lane_changes_total) FROM episodes"), 3);
   for (int episode = 0; episode < 3; ++episode) {
     const StoredEpisode e = load_stored_episode(db, 0, episode);
     ReplayOptions o;

@@ -5,6 +5,7 @@
 #include "driving/collisions.hpp"
 #include "support/error_matchers.hpp"
 #include "support/scenario_builder.hpp"
+#include "traffic/fake_traffic.hpp"
 #include "util/errors.hpp"
 
 namespace ecosim {
@@ -12,6 +13,12 @@ namespace {
 using ::testing::HasSubstr;
 
 SumoOptions shipped() { return {test::shipped_scenario(), 1}; }
+// Lane changes within the step (kinematics.lane_change_s: 1), as before issue 18.
+SumoOptions one_step_changes() {
+  SumoOptions o = shipped();
+  o.lane_change_steps = 1;
+  return o;
+}
 
 TEST(SumoTraffic, OpensTheShippedRing) {
   SumoTraffic t(shipped());
@@ -50,7 +57,7 @@ TEST(SumoTraffic, SetSpeedReachesTheCommandedSpeedWithBallisticMotion) {
 }
 
 TEST(SumoTraffic, LaneChangeLandsWithinTheStepAcrossEdges) {
-  SumoTraffic t(shipped());
+  SumoTraffic t(one_step_changes());
   t.reset({{true, 0, 120.0, 20.0}});  // crosses from e0 to e1 during the next step
   t.command(0, 20.0, 1);
   t.step();
@@ -62,6 +69,43 @@ TEST(SumoTraffic, LaneChangeLandsWithinTheStepAcrossEdges) {
   t.step();
   EXPECT_EQ(t.state(0).lane, 2);               // stays
   EXPECT_THROW(t.command(0, 20.0, 3), Error);  // never sent to SUMO
+}
+
+// Changes of 2 s (the default): SUMO moves the car half a lane per step, exactly, and FakeTraffic
+// makes the same states; taken back from the line, the car is at its origin's centre after the
+// step and SUMO does not resume the change.
+TEST(SumoTraffic, LaneChangeOfTwoStepsPassesTheLineAndCanBeTakenBack) {
+  SumoTraffic t(shipped());
+  FakeTraffic f(t.road(), t.vehicle_length_m());
+  ASSERT_EQ(t.lane_change_steps(), 2);
+  ASSERT_DOUBLE_EQ(t.road().lane_width_m, 3.6);
+  ASSERT_DOUBLE_EQ(t.vehicle_width_m(), 2.0);
+  const std::vector<Placement> p = {{true, 0, 110.0, 20.0}, {false, 2, 300.0, 22.0}};
+  t.reset(p);
+  f.reset(p);
+  // Car 0: 0 -> 1 over two steps, then 1 -> 2 and taken back from the line. Car 1: 2 -> 1.
+  const std::vector<std::pair<int, int>> lanes = {{1, 1}, {1, 1}, {2, 1}, {1, 1}, {1, 1}, {1, 1}};
+  const std::vector<std::pair<int, double>> expect0 = {{1, -1.8}, {1, 0.0}, {2, -1.8},
+                                                       {1, 0.0},  {1, 0.0}, {1, 0.0}};
+  for (std::size_t k = 0; k < lanes.size(); ++k) {
+    for (auto* traffic : {static_cast<Traffic*>(&t), static_cast<Traffic*>(&f)}) {
+      traffic->command(0, 20.0, lanes[k].first);
+      traffic->command(1, 22.0, lanes[k].second);
+      traffic->step();
+    }
+    for (int v : {0, 1}) {
+      const VehicleState a = t.state(v), b = f.state(v);
+      EXPECT_EQ(a.lane, b.lane) << "step " << k + 1 << " vehicle " << v;
+      EXPECT_DOUBLE_EQ(a.lateral_m, b.lateral_m) << "step " << k + 1 << " vehicle " << v;
+      EXPECT_NEAR(a.s, b.s, 1e-6) << "step " << k + 1 << " vehicle " << v;
+    }
+    EXPECT_EQ(t.state(0).lane, expect0[k].first) << "step " << k + 1;
+    EXPECT_DOUBLE_EQ(t.state(0).lateral_m, expect0[k].second) << "step " << k + 1;
+  }
+  std::vector<VehicleState> read;
+  t.read_states({1, 1}, read);
+  EXPECT_EQ(read[1].lane, 1);
+  EXPECT_DOUBLE_EQ(read[1].lateral_m, 0.0);
 }
 
 // Runs one step of commands and returns our detection and SUMO's report.
@@ -80,12 +124,12 @@ StepOutcome one_step(SumoTraffic& t, const std::vector<Placement>& p,
   t.step();
   for (std::size_t i = 0; i < p.size(); ++i) after.push_back(t.state(static_cast<int>(i)));
   return {detect_collisions(before, after, std::vector<char>(p.size(), 1), t.road(),
-                            t.vehicle_length_m()),
+                            t.vehicle_length_m(), t.vehicle_width_m()),
           t.reported_collisions()};
 }
 
 TEST(SumoTraffic, RearEndIsDetectedByBothUsAndSumo) {
-  SumoTraffic t(shipped());
+  SumoTraffic t(one_step_changes());
   const auto o = one_step(t, {{true, 1, 100, 30}, {false, 1, 115, 10}}, {{30, 1}, {10, 1}});
   ASSERT_EQ(o.ours.size(), 1u);
   EXPECT_EQ(o.ours[0].kind, CollisionKind::RearEnd);
@@ -93,7 +137,7 @@ TEST(SumoTraffic, RearEndIsDetectedByBothUsAndSumo) {
 }
 
 TEST(SumoTraffic, TwoCarsMergingIntoTheMiddleLaneAreDetectedByBoth) {
-  SumoTraffic t(shipped());
+  SumoTraffic t(one_step_changes());
   const auto o = one_step(t, {{true, 0, 100, 20}, {false, 2, 103, 20}}, {{20, 1}, {20, 1}});
   ASSERT_EQ(o.ours.size(), 1u);
   EXPECT_EQ(o.ours[0].kind, CollisionKind::Merge);
@@ -101,7 +145,7 @@ TEST(SumoTraffic, TwoCarsMergingIntoTheMiddleLaneAreDetectedByBoth) {
 }
 
 TEST(SumoTraffic, LaneSwapIsDetectedByUsAndMissedBySumo) {
-  SumoTraffic t(shipped());
+  SumoTraffic t(one_step_changes());
   const auto o = one_step(t, {{true, 0, 100, 20}, {false, 1, 100, 20}}, {{20, 1}, {20, 0}});
   ASSERT_EQ(o.ours.size(), 1u);
   EXPECT_EQ(o.ours[0].kind, CollisionKind::LaneSwap);
@@ -109,7 +153,7 @@ TEST(SumoTraffic, LaneSwapIsDetectedByUsAndMissedBySumo) {
 }
 
 TEST(SumoTraffic, PassThroughIsDetectedByUsAndMissedBySumoWithBallisticSteps) {
-  SumoTraffic t(shipped());
+  SumoTraffic t(one_step_changes());
   // F closes 30 m in one step and ends 10 m ahead of L without overlapping at either instant.
   const auto o = one_step(t, {{true, 2, 100, 30}, {false, 2, 120, 10}}, {{50, 2}, {10, 2}});
   ASSERT_EQ(o.ours.size(), 1u);
@@ -117,6 +161,27 @@ TEST(SumoTraffic, PassThroughIsDetectedByUsAndMissedBySumoWithBallisticSteps) {
   // Measured here: with --step-method.ballistic SUMO 1.15 reports no collision for this jump
   // (the probe saw one with Euler steps). Our geometric rule is the source of truth.
   EXPECT_TRUE(o.sumo.empty());
+}
+
+TEST(SumoTraffic, TwoCarsMovingIntoTheMiddleOverTwoSecondsCollideInTheSecond) {
+  SumoTraffic t(shipped());
+  t.reset({{true, 0, 100, 20}, {false, 2, 103, 20}});
+  std::vector<VehicleState> s0 = {t.state(0), t.state(1)}, s1, s2;
+  const std::vector<char> active = {1, 1};
+  for (int v : {0, 1}) t.command(v, 20, 1);
+  t.step();
+  t.read_states(active, s1);
+  EXPECT_TRUE(detect_collisions(s0, s1, active, t.road(), t.vehicle_length_m(), t.vehicle_width_m())
+                  .empty());  // on the two lines, 3.6 m apart
+  EXPECT_TRUE(t.reported_collisions().empty());
+  for (int v : {0, 1}) t.command(v, 20, 1);
+  t.step();
+  t.read_states(active, s2);
+  const auto ours =
+      detect_collisions(s1, s2, active, t.road(), t.vehicle_length_m(), t.vehicle_width_m());
+  ASSERT_EQ(ours.size(), 1u);
+  EXPECT_EQ(ours[0].kind, CollisionKind::Merge);
+  EXPECT_FALSE(t.reported_collisions().empty());  // SUMO agrees, a step later than with 1 s
 }
 
 TEST(SumoTraffic, ATwoLaneRingIsRefusedWithWhatWasFound) {

@@ -8,14 +8,17 @@ namespace ecosim::test {
 
 inline constexpr double kRing = 500.0;
 inline constexpr double kCar = 6.0;
+inline constexpr double kCarWidth = 2.0;
+inline constexpr double kHalfLane = 1.8;  // the offset of a car on a lane line
 
 inline RingRoad ring3() { return make_test_ring(kRing, 3); }
 
 struct Snapshot {
   std::vector<VehicleState> states;
   std::vector<char> active;
-  int add(double s, int lane, double speed) {
-    states.push_back({s, lane, speed});
+  // `lateral`: the offset from the lane's centre, + left (-+1.8: on a line, mid-change).
+  int add(double s, int lane, double speed, double lateral = 0) {
+    states.push_back({s, lane, speed, lateral});
     active.push_back(1);
     return static_cast<int>(states.size()) - 1;
   }
