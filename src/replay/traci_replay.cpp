@@ -58,6 +58,7 @@ ReplayReport replay_episode(const StoredEpisode& e, const ReplayOptions& o) {
   ReplayReport report;
   try {
     const RingRoad road = discover_ring(e.sumocfg, o.scenario.lanes);
+    const double lane_width = libtraci::Lane::getWidth(road.edges.front() + "_0");
     std::vector<std::string> routes;
     for (std::size_t k = 0; k < road.edges.size(); ++k) {
       routes.push_back(ring_route_id(road, k));
@@ -90,7 +91,14 @@ ReplayReport replay_episode(const StoredEpisode& e, const ReplayOptions& o) {
         const auto xy = libtraci::Vehicle::getPosition(id);
         report.max_position_error_m =
             std::max(report.max_position_error_m, std::hypot(xy.x - p.x, xy.y - p.y));
-        if (libtraci::Vehicle::getLaneIndex(id) != p.lane) ++report.lane_mismatches;
+        // A car in the middle of a lane change of 2 s has its centre on the lane line, where
+        // moveToXY may map it to either lane: there the lane beside the recorded one matches too
+        // (the position itself is checked above).
+        const int lane = libtraci::Vehicle::getLaneIndex(id);
+        const bool on_line = std::abs(lane - p.lane) == 1 &&
+                             std::abs(std::abs(libtraci::Vehicle::getLateralLanePosition(id)) -
+                                      0.5 * lane_width) < 0.01;
+        if (lane != p.lane && !on_line) ++report.lane_mismatches;
       }
     };
     if (o.verify) check(e.poses[static_cast<std::size_t>(first)]);

@@ -93,11 +93,11 @@ TEST(RunCommand, EndToEndOnTheShippedScenario) {
 TEST(RunCommand, SummaryShowsMpgeOverCollisionFreeEpisodes) {
   test::TempDir dir;
   const auto db = dir.path() / "r.db";
-  auto args = run_args(db, 8);
+  auto args = run_args(db, 12);
   args.pop_back();  // with the summary
   args.insert(args.end(), {"--ego-policy", "random"});
-  // Short episodes, so that a random ego both collides and survives among them.
-  *(std::find(args.begin(), args.end(), "--episode-steps") + 1) = "15";
+  // Episodes of 40 s, so that a random ego both collides (after its MPGe is defined) and survives
+  // among them on the calibrated 1800 m ring.
   const auto r = test::run_ecosim(args);
   ASSERT_EQ(r.code, 0) << r.err;
 

@@ -31,11 +31,12 @@ namespace {
 // its level-0 ego collided only once in 4 and the fixture must hold several ego collisions.
 // And again with part 2: lane changes take 2 s (kinematics.lane_change_s), a car mid-change is
 // seen in both lanes, and collisions use lateral positions; the runs hash holds the new key.
-constexpr const char* kGoldenEpisodes = "25bc00fe21b01703";
-constexpr const char* kGoldenSteps = "cbe2c670a482090d";
-constexpr const char* kGoldenRuns = "f9f87d019e260942";
-constexpr const char* kGoldenTraining = "e88c4ff4a0b40019";
-constexpr const char* kGoldenPolicy = "4ee4c0aae4b04332";
+// And with part 3: the shipped ring's circumference is 1800 m (calibrated, docs/world.md).
+constexpr const char* kGoldenEpisodes = "d840ef6d5abbd4a3";
+constexpr const char* kGoldenSteps = "ac0a3059b3b41444";
+constexpr const char* kGoldenRuns = "a3df2a1a68c58ac5";
+constexpr const char* kGoldenTraining = "d334ce3dbfe6dbbd";
+constexpr const char* kGoldenPolicy = "3bf877840e85d62b";
 
 std::string fnv1a(const std::string& s) {
   std::uint64_t h = 14695981039346656037ull;

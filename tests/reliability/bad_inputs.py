@@ -218,8 +218,11 @@ CASES = [
     dict(name="cars_50_72", issue12="5",
          argv=RUN + ["--episodes", "30", "--episode-steps", "2", "--record", "none", "--quiet",
                      "--cars", "50-72"], code=0, dbs=BASE, unchanged="integrity"),
-    dict(name="cars_over_capacity", issue12="5", argv=RUN + SMALL + ["--cars", "93"], code=2,
-         err="traffic.cars: expected at most 92 cars", dbs=BASE),
+    # The 1800 m ring holds 335 cars at 10 m gaps, beyond --cars' 200: at 100 m, 3 x 16 - 1 = 47.
+    dict(name="cars_over_capacity", issue12="5",
+         setup=write_experiment(replace=[(r"^  min_gap_m: 10 ", "  min_gap_m: 100 ")]),
+         argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL + ["--cars", "48"], code=2,
+         err="traffic.cars: expected at most 47 cars", dbs=BASE),
     dict(name="replay_begin_past_end", issue12="10",
          argv=["replay", "{db}", "--episode", "0", "--begin", "500", "--headless", "--delay", "0"],
          code=2, err="--begin", dbs={"db": "rec60"}),

@@ -22,7 +22,7 @@ SumoOptions one_step_changes() {
 
 TEST(SumoTraffic, OpensTheShippedRing) {
   SumoTraffic t(shipped());
-  EXPECT_DOUBLE_EQ(t.road().circumference_m, 500.0);
+  EXPECT_DOUBLE_EQ(t.road().circumference_m, 1800.0);  // calibrated (docs/world.md)
   EXPECT_EQ(t.road().lanes, 3);
   EXPECT_EQ(t.road().edges.size(), 4u);
   EXPECT_DOUBLE_EQ(t.vehicle_length_m(), 6.0);
@@ -31,13 +31,13 @@ TEST(SumoTraffic, OpensTheShippedRing) {
 
 TEST(SumoTraffic, InsertsWhereAndAsFastAsAsked) {
   SumoTraffic t(shipped());
-  t.reset({{true, 2, 10.0, 22.0}, {false, 0, 130.0, 18.5}, {false, 1, 499.0, 25.0}});
+  t.reset({{true, 2, 10.0, 22.0}, {false, 0, 480.0, 18.5}, {false, 1, 1799.0, 25.0}});
   const auto a = t.state(0), b = t.state(1), c = t.state(2);
   EXPECT_NEAR(a.s, 10.0, 1e-9);
   EXPECT_EQ(a.lane, 2);
   EXPECT_DOUBLE_EQ(a.speed, 22.0);
-  EXPECT_NEAR(b.s, 130.0, 1e-9);
-  EXPECT_NEAR(c.s, 499.0, 1e-9);
+  EXPECT_NEAR(b.s, 480.0, 1e-9);
+  EXPECT_NEAR(c.s, 1799.0, 1e-9);
   EXPECT_EQ(t.pose(1).edge, "e1");
 }
 
@@ -49,7 +49,7 @@ TEST(SumoTraffic, SetSpeedReachesTheCommandedSpeedWithBallisticMotion) {
     t.command(0, cmd, 1);
     t.step();
     const auto st = t.state(0);
-    s = wrap_ring(s + 0.5 * (v + cmd), 500.0);
+    s = wrap_ring(s + 0.5 * (v + cmd), 1800.0);
     v = cmd;
     EXPECT_DOUBLE_EQ(st.speed, cmd);
     EXPECT_NEAR(st.s, s, 1e-6);
@@ -58,7 +58,7 @@ TEST(SumoTraffic, SetSpeedReachesTheCommandedSpeedWithBallisticMotion) {
 
 TEST(SumoTraffic, LaneChangeLandsWithinTheStepAcrossEdges) {
   SumoTraffic t(one_step_changes());
-  t.reset({{true, 0, 120.0, 20.0}});  // crosses from e0 to e1 during the next step
+  t.reset({{true, 0, 440.0, 20.0}});  // crosses from e0 to e1 during the next step
   t.command(0, 20.0, 1);
   t.step();
   EXPECT_EQ(t.state(0).lane, 1);
@@ -158,9 +158,10 @@ TEST(SumoTraffic, PassThroughIsDetectedByUsAndMissedBySumoWithBallisticSteps) {
   const auto o = one_step(t, {{true, 2, 100, 30}, {false, 2, 120, 10}}, {{50, 2}, {10, 2}});
   ASSERT_EQ(o.ours.size(), 1u);
   EXPECT_EQ(o.ours[0].kind, CollisionKind::PassThrough);
-  // Measured here: with --step-method.ballistic SUMO 1.15 reports no collision for this jump
-  // (the probe saw one with Euler steps). Our geometric rule is the source of truth.
-  EXPECT_TRUE(o.sumo.empty());
+  // Measured here: within one edge SUMO 1.15 reports this jump with --step-method.ballistic too;
+  // on the 500 m ring, where the jump crossed an edge boundary, it reported none. Our geometric
+  // rule is the source of truth.
+  EXPECT_FALSE(o.sumo.empty());
 }
 
 TEST(SumoTraffic, TwoCarsMovingIntoTheMiddleOverTwoSecondsCollideInTheSecond) {
