@@ -180,6 +180,9 @@ EpisodeResult EpisodeLoop::run(const EpisodeSpec& spec, Rng& rng, EpisodeSink& s
   out.energy_j = battery_.energy_j;
   out.mean_speed_mps =
       out.steps > 0 ? battery_.distance_m / (out.steps * plan_.config.kinematics.dt_s) : 0.0;
+  const double v0 = spec.placements.empty() ? 0.0 : spec.placements[0].speed;
+  const double v1 = out.steps > 0 ? command_[0].speed_mps : v0;  // the powertrain's last speed
+  out.kinetic_energy_change_j = 0.5 * plan_.vehicle.mass_kg * (v1 * v1 - v0 * v0);
   sink.on_episode(out);
   return out;
 }

@@ -54,6 +54,9 @@ struct EpisodeResult {
   double soc_end_pct = 0;
   double distance_m = 0, energy_j = 0;
   double mean_speed_mps = 0;
+  // 1/2 M (v_end^2 - v_start^2) of the ego from its start speed to its last commanded speed: what
+  // a change of speed over the episode put into (or took from) the ego's kinetic energy.
+  double kinetic_energy_change_j = 0;
   int ego_lane_changes = 0;
   int lane_changes_total = 0;  // all vehicles
   std::optional<int> ego_collision_step;

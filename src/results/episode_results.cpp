@@ -47,6 +47,7 @@ void insert_summary(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c
                                    "distance_m",
                                    "energy_j",
                                    "mpge",
+                                   "kinetic_energy_change_j",
                                    "mean_speed_mps",
                                    "ego_lane_changes",
                                    "lane_changes_total",
@@ -75,6 +76,7 @@ void insert_summary(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c
   ep.set("steps", e.steps).set("soc_start_pct", e.spec.soc_start_pct);
   ep.set("soc_end_pct", e.soc_end_pct).set("distance_m", e.distance_m);
   ep.set("energy_j", e.energy_j).set("mpge", mpge(e.distance_m, e.energy_j));
+  ep.set("kinetic_energy_change_j", e.kinetic_energy_change_j);
   ep.set("mean_speed_mps", e.mean_speed_mps).set("ego_lane_changes", e.ego_lane_changes);
   ep.set("lane_changes_total", e.lane_changes_total);
   if (e.ego_collision_step) {

@@ -187,6 +187,28 @@ TEST(EvalCommand, EndToEndStoresEveryCellAsARun) {
                        "WHERE e.policy = CASE c.policy WHEN 'a' THEN 'random' WHEN 'b' THEN "
                        "'constant:maintain' ELSE 'level0' END"),
             kCells * kEpisodes);
+  // Energy beside the mean of per-episode MPGe (schema 5): the cell's total distance over its
+  // total energy, with and without the kinetic energy change, and the undefined episodes.
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM cell_metrics m WHERE mpge_undefined_episodes = "
+                       "(SELECT count(*) FROM cell_episodes e WHERE e.campaign_id = m.campaign_id "
+                       "AND e.policy = m.policy AND e.environment = m.environment AND e.cars = "
+                       "m.cars AND e.mpge IS NULL)"),
+            kCells);
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM cell_metrics m WHERE abs(mpge_total - (SELECT "
+                       "75395.9 * sum(distance) / sum(energy) FROM cell_episodes e WHERE "
+                       "e.campaign_id = m.campaign_id AND e.policy = m.policy AND e.environment = "
+                       "m.environment AND e.cars = m.cars)) < 0.01 * mpge_total"),
+            kCells);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM cell_metrics WHERE mpge_ke_corrected > 0"),
+            kCells);
+  // An episode that ends slower than it started had kinetic energy to spend: its corrected energy
+  // is larger than the battery's.
+  EXPECT_GT(count_rows(db,
+                       "SELECT count(*) FROM episodes e JOIN runs r USING (run_id) WHERE "
+                       "kinetic_energy_change_j < 0"),
+            0);
   // The level-0 rule and a constant ego never change lane; the random ego does.
   EXPECT_EQ(count_rows(db, "SELECT sum(lane_changes) FROM cell_metrics WHERE policy <> 'a'"), 0);
   EXPECT_GT(count_rows(db, "SELECT min(lane_changes) FROM cell_metrics WHERE policy = 'a'"), 0);

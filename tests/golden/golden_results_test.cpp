@@ -32,7 +32,8 @@ namespace {
 // And again with part 2: lane changes take 2 s (kinematics.lane_change_s), a car mid-change is
 // seen in both lanes, and collisions use lateral positions; the runs hash holds the new key.
 // And with part 3: the shipped ring's circumference is 1800 m (calibrated, docs/world.md).
-constexpr const char* kGoldenEpisodes = "d840ef6d5abbd4a3";
+// Episodes again with results schema 5: the new column kinetic_energy_change_j; nothing else moved.
+constexpr const char* kGoldenEpisodes = "90cdf4ecce43b6d5";
 constexpr const char* kGoldenSteps = "ac0a3059b3b41444";
 constexpr const char* kGoldenRuns = "a3df2a1a68c58ac5";
 constexpr const char* kGoldenTraining = "d334ce3dbfe6dbbd";

@@ -93,9 +93,11 @@ TEST(CycleResults, NewerSchemaIsRefused) {
 
 // What version 4 added (the campaigns of `ecosim eval`), removed again; its views read
 // collisions.problem_scenario (version 3), so they go first.
+// What versions 4 and 5 added (5: the kinetic energy column and the views' energy columns).
 constexpr const char* kDropVersion4 =
     "DROP VIEW cell_metrics; DROP VIEW cell_sums; DROP VIEW cell_episodes; "
-    "DROP TABLE campaign_cells; DROP TABLE campaigns; ";
+    "DROP TABLE campaign_cells; DROP TABLE campaigns; "
+    "ALTER TABLE episodes DROP COLUMN kinetic_energy_change_j; ";
 
 // A version-2 database (no collisions.problem_scenario) is upgraded in place to the current one.
 TEST(CycleResults, OlderSchemaIsUpgradedInPlace) {

@@ -83,6 +83,33 @@ def provenance(doc, con, camp, db):
     doc.pre(camp["file_text"])
 
 
+def energy_table(doc, metrics, policies):
+    """The paper's mean of per-episode MPGe beside the cell's energy as a whole (issue 18):
+    docs/evaluation.md defines the columns."""
+    rows = []
+    for pol in policies:
+        for (p, e, c), m in sorted(metrics.items(), key=lambda kv: (kv[0][0], kv[0][2])):
+            if p != pol or e != "mix":
+                continue
+            rows.append([figs.LABEL.get(p, p), c, findings.fmt(m["mpge"], 1),
+                         "-" if m["mpge_undefined_episodes"] is None
+                         else f"{m['mpge_undefined_episodes']} of {m['episodes']}",
+                         findings.fmt(m["mpge_total"], 1), findings.fmt(m["mpge_ke_corrected"], 1)])
+    doc.h(3, "Fig. 1.4 (c) beside the cell's energy as a whole")
+    if not rows:
+        doc.p("No AV cells vs Mix.")
+        return
+    doc.p("The paper's MPGe is the mean over episodes of each episode's MPGe, undefined (left out) "
+          "where the episode's battery energy is not positive (net regeneration: an episode that "
+          "starts fast and slows down can end with a charged battery). Beside it, the cell's total "
+          "distance over its total battery energy, and the same with each episode's energy "
+          "corrected for the change of the ego's kinetic energy between its start and its end, "
+          "E_batt - (KE_end - KE_start) (docs/evaluation.md). The findings' rules use the "
+          "paper's column. '-': not in this database (results schema before 5).")
+    doc.table(["policy", "n_c", "mean MPGe (paper)", "episodes with MPGe undefined",
+               "total distance / total energy", "same, kinetic energy corrected"], rows)
+
+
 def main(argv):
     ap = argparse.ArgumentParser(prog="ecosim report", description=__doc__.split("\n\n")[0])
     ap.add_argument("db")
@@ -178,6 +205,7 @@ def main(argv):
                          ("mpge", "(c) MPGe"), ("speed", "(d) mean speed, m/s")]:
         doc.h(3, "Fig. 1.4 " + name)
         figure_table(doc, metrics, av, metric)
+    energy_table(doc, metrics, ["av_with_e", "av_without_e", "fsm"])
     doc.h(2, "Fig. 1.5: collision rates of level-k and AV w/ e")
     doc.img(fig["1.5"], "Fig. 1.5")
     doc.h(3, "Fig. 1.5 vs Level-0, %")

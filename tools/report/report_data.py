@@ -63,13 +63,21 @@ METRIC_COLUMNS = [
     "mpge_clean", "mpge_clean_half", "mean_speed_mps", "mean_speed_half"]
 
 
+# Results schema 5 (issue 18): energy beside the mean of per-episode MPGe; None from older
+# databases.
+ENERGY_COLUMNS = ["mpge_undefined_episodes", "mpge_total", "mpge_ke_corrected"]
+
+
 def cell_metrics(con, campaign_id):
     """{(policy, environment, cars): row dict} of the cells with stored episodes."""
     out = {}
-    for r in con.execute("SELECT " + ", ".join(METRIC_COLUMNS) +
+    have = {r[1] for r in con.execute("PRAGMA table_info(cell_metrics)")}
+    cols = METRIC_COLUMNS + [c if c in have else f"NULL AS {c}" for c in ENERGY_COLUMNS]
+    names = METRIC_COLUMNS + ENERGY_COLUMNS
+    for r in con.execute("SELECT " + ", ".join(cols) +
                          " FROM cell_metrics WHERE campaign_id = ? ORDER BY position",
                          (campaign_id,)):
-        d = dict(zip(METRIC_COLUMNS, r))
+        d = dict(zip(names, r))
         out[(d["policy"], d["environment"], d["cars"])] = d
     return out
 

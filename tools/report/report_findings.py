@@ -37,7 +37,9 @@ RULES = {
         "-0.5; at the largest density (30 in the paper's design): (c) AV w/ e's mean speed is at "
         "least 2 m/s below the FSM's (the paper: 4) and (d) its MPGe at least 10 % above the "
         "FSM's. The absolute speeds are shown against the paper's 20.5 and 24.5 m/s but do not "
-        "decide (the chapter asks for trends). Holds if all hold."),
+        "decide (the chapter asks for trends). The FSM's speed at n_c = 30 was a calibration "
+        "target of the world (the ring's circumference, docs/world.md), so (c), which rests on "
+        "it, is shown but is no evidence and does not decide. Holds if (a), (b) and (d) hold."),
     5: ("AV w/ e makes nearly the same number of lane changes at every density; in empty traffic "
         "it makes close to one lane change, moving to the right-most lane.",
         "Vs Mix: (a) the range (largest minus smallest) of AV w/ e's mean lane changes per episode "
@@ -89,11 +91,14 @@ def unpaired_half(a, b):
 
 
 class Part:
-    def __init__(self, name, holds, numbers):
-        self.name, self.holds, self.numbers = name, holds, numbers
+    """One part of a finding's rule. `decides`: False for a part that is shown but is no
+    evidence (a calibration target of the world)."""
+    def __init__(self, name, holds, numbers, decides=True):
+        self.name, self.holds, self.numbers, self.decides = name, holds, numbers, decides
 
 
 def verdict(parts):
+    parts = [p for p in parts if p.decides]
     if any(p.holds is None and not p.name.startswith("(c) lane at") for p in parts):
         return "not evaluated (cells missing)"
     return "holds" if all(p.holds in (True, None) for p in parts) else "does not hold"
@@ -198,9 +203,11 @@ def finding_4(metrics, _ctx):
         parts.append(Part("(c, d) at the largest density", None, "cells missing"))
         return parts
     dv = f["mean_speed_mps"] - a["mean_speed_mps"]
-    parts.append(Part(f"(c) n_c = {top}: AV w/ e at least 2 m/s slower than FSM", dv >= 2,
+    parts.append(Part(f"(c) n_c = {top}: AV w/ e at least 2 m/s slower than FSM (does not decide: "
+                      "the FSM's speed is a calibration target)", dv >= 2,
                       f"AV w/ e {fmt(a['mean_speed_mps'])} m/s (paper about 20.5), FSM "
-                      f"{fmt(f['mean_speed_mps'])} m/s (paper about 24.5): {fmt(dv)} m/s"))
+                      f"{fmt(f['mean_speed_mps'])} m/s (paper about 24.5, the calibration "
+                      f"target): {fmt(dv)} m/s", decides=False))
     rel = 100 * (a["mpge"] / f["mpge"] - 1) if f["mpge"] else None
     parts.append(Part(f"(d) n_c = {top}: AV w/ e MPGe at least 10 % above FSM",
                       None if rel is None else rel >= 10,
