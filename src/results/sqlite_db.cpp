@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "results/results_schema.hpp"
 #include "util/errors.hpp"
 
 namespace ecosim {
@@ -67,13 +68,21 @@ SqliteDb SqliteDb::open_for_writing(const std::filesystem::path& path) {
     // An ecosim database has user_version >= 1 once it has tables; one with tables and version 0
     // belongs to someone else.
     SqliteStatement v(db, "PRAGMA user_version");
-    const bool ours = v.step() && v.column_int(0) > 0;
+    const int version = v.step() ? v.column_int(0) : 0;
     SqliteStatement t(db, "SELECT name FROM sqlite_master WHERE type = 'table' LIMIT 1");
-    if (!ours && t.step()) {
+    if (version <= 0 && t.step()) {
       throw InputError(path.string() +
                        ": expected an ecosim results database, found an SQLite database of "
                        "another schema (table '" +
                        t.column_text(0) + "'); it was left as it was");
+    }
+    // A newer ecosim's database is refused before anything is written to it (not even the
+    // switch to WAL, which changes its bytes).
+    if (version > kResultsSchemaVersion) {
+      throw InputError(path.string() + ": expected a results database of schema version " +
+                       std::to_string(kResultsSchemaVersion) +
+                       " or older, found version " + std::to_string(version) +
+                       " (written by a newer ecosim); it was left as it was");
     }
   }
   db.exec("PRAGMA journal_mode=WAL");

@@ -12,8 +12,8 @@ command the suite checks:
     (mode "bytes", the default) the file is byte-identical: input errors are found before the
     database is opened for writing.
 
-Rows with an `issue12` field are the defects issue 12 lists (its item numbers), fixed since; they
-are printed in a section of their own and count like the others. A row with `known` is a defect
+Rows with an `issue12` or `issue19` field are the defects issue 12 or 19 lists (its item numbers or
+letters), fixed since; they are printed in a section of their own and count like the others. A row with `known` is a defect
 still open: it is expected to fail, and fails the suite once it passes, until the row is updated.
 
 As root, cases that need file permissions (read-only database, read-only directory) run the binary
@@ -111,6 +111,16 @@ def foreign_database(d):
     con.close()
 
 
+def newer_database(d):
+    """An ecosim database as a newer ecosim would leave it: tables, and a schema version beyond
+    this one's."""
+    con = sqlite3.connect(d / "db.db")
+    con.execute("CREATE TABLE runs (run_id INTEGER PRIMARY KEY)")
+    con.execute("PRAGMA user_version = 99")
+    con.commit()
+    con.close()
+
+
 def campaign_with_unknown_key(d):
     (d / "campaign.yaml").write_text(
         f"name: tiny\nscenario: {SCENARIO}\nexperiment: {LEVEL0_EXPERIMENT}\n"
@@ -140,7 +150,7 @@ def training_with_read_only_policy_dir(d):
 # dict code -> fragment), dbs ({placeholder: template}, template "base", "other", "rec60" or "own":
 # written by setup), unchanged ("bytes", "rows", "integrity", or a dict code -> mode), journal
 # (the journal_mode the database must still have), absent (paths that must not exist after),
-# unprivileged, issue12, runs_same (the `runs` row count must not change).
+# unprivileged, issue12 or issue19, runs_same (the `runs` row count must not change).
 BASE = {"db": "base"}
 CASES = [
     dict(name="missing_scenario", argv=["run", "{dir}/nosuch.sumocfg", "--out", "{db}"] + SMALL,
@@ -207,6 +217,10 @@ CASES = [
          err="not an SQLite database", dbs={"db": "own"}),
     dict(name="out_foreign_schema", issue12="10", setup=foreign_database, argv=RUN + SMALL,
          code=2, err="{db}", dbs={"db": "own"}, journal="delete"),
+    # Issue 19 H: refused before its bytes change (it was switched to WAL, then refused, exit 1).
+    dict(name="out_newer_schema", issue19="H", setup=newer_database, argv=RUN + SMALL,
+         code=2, err="found version 99 (written by a newer ecosim)", dbs={"db": "own"},
+         journal="delete"),
     # Item 10 was fixed by making long episodes run (routes as long as the episode, commit a17dea6)
     # and bounding episode_steps to 86400: 1200 steps now succeed, 86401 are refused.
     dict(name="episode_steps_1200_runs", issue12="4",
@@ -442,11 +456,16 @@ def report(case, result, problems):
         for p in problems:
             print(f"      {p}")
         return ok
-    tag = f" [issue 12 item {case['issue12']}]" if case.get("issue12") else ""
+    tag = f" [issue {issue_of(case)} item {case[f'issue{issue_of(case)}']}]" if issue_of(case) else ""
     print(f"{status}  {case['name']}{tag}  exit {result.returncode}  {first_line(result.stderr)}")
     for p in problems:
         print(f"      {p}")
     return not problems
+
+
+def issue_of(case):
+    """12 or 19 for a row of the defects that issue lists (field issue12 / issue19), else None."""
+    return next((n for n in (12, 19) if case.get(f"issue{n}")), None)
 
 
 def main():
@@ -465,16 +484,20 @@ def main():
             print(f"bad_inputs: setup failed: {e}", file=sys.stderr)
             return 2
         results = {}
-        for section, issue in (("existing behaviour", False), ("issue 12 (the defects it lists, by item)", True)):
-            part = [c for c in cases if bool(c.get("issue12")) == issue]
+        for section, issue in (("existing behaviour", None),
+                               ("issue 12 (the defects it lists, by item)", 12),
+                               ("issue 19 (the defects it lists, by item)", 19)):
+            part = [c for c in cases if issue_of(c) == issue]
             if part:
                 print(f"-- {section}")
             for case in part:
                 results[case["name"]] = report(case, *run_case(case, ecosim, root, templates))
         passed = sum(results.values())
-        issue = [c["name"] for c in cases if c.get("issue12")]
-        print(f"{len(results)} cases, {passed} passed "
-              f"(issue 12 rows: {sum(results[n] for n in issue)} of {len(issue)} passed; "
+        counts = []
+        for number in (12, 19):
+            rows = [c["name"] for c in cases if issue_of(c) == number]
+            counts.append(f"issue {number} rows: {sum(results[n] for n in rows)} of {len(rows)} passed")
+        print(f"{len(results)} cases, {passed} passed ({'; '.join(counts)}; "
               f"{time.monotonic() - start:.1f} s)")
         return 0 if passed == len(results) else 1
     finally:

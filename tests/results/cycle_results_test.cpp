@@ -8,6 +8,7 @@
 #include "support/temp_dir.hpp"
 #include "support/unprivileged.hpp"
 #include "util/errors.hpp"
+#include "util/text_file.hpp"
 
 namespace ecosim {
 namespace {
@@ -89,6 +90,23 @@ TEST(CycleResults, NewerSchemaIsRefused) {
   auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
   db.exec("PRAGMA user_version = 99");
   EXPECT_THROW_MSG(ensure_results_schema(db), Error, HasSubstr("schema version 99 is newer"));
+}
+
+// Issue 19 H: opening a newer ecosim's database for writing refuses it (an input error, exit 2)
+// before changing a byte: it used to be switched to WAL first.
+TEST(CycleResults, NewerSchemaIsRefusedBeforeItIsTouched) {
+  test::TempDir dir;
+  const auto path = dir.path() / "r.db";
+  {
+    auto db = SqliteDb::open_for_writing(path);
+    ensure_results_schema(db);
+    db.exec("PRAGMA journal_mode=DELETE; PRAGMA user_version = 99");
+  }
+  const std::string before = read_text_file(path);
+  EXPECT_THROW_MSG(SqliteDb::open_for_writing(path), InputError,
+                   HasSubstr("found version 99 (written by a newer ecosim); it was left as it was"));
+  EXPECT_EQ(read_text_file(path), before);
+  EXPECT_FALSE(std::filesystem::exists(path.string() + "-wal"));
 }
 
 // What version 4 added (the campaigns of `ecosim eval`), removed again; its views read
