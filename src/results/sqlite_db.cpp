@@ -80,8 +80,8 @@ SqliteDb SqliteDb::open_for_writing(const std::filesystem::path& path) {
     // switch to WAL, which changes its bytes).
     if (version > kResultsSchemaVersion) {
       throw InputError(path.string() + ": expected a results database of schema version " +
-                       std::to_string(kResultsSchemaVersion) +
-                       " or older, found version " + std::to_string(version) +
+                       std::to_string(kResultsSchemaVersion) + " or older, found version " +
+                       std::to_string(version) +
                        " (written by a newer ecosim); it was left as it was");
     }
   }

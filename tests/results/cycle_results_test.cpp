@@ -103,8 +103,9 @@ TEST(CycleResults, NewerSchemaIsRefusedBeforeItIsTouched) {
     db.exec("PRAGMA journal_mode=DELETE; PRAGMA user_version = 99");
   }
   const std::string before = read_text_file(path);
-  EXPECT_THROW_MSG(SqliteDb::open_for_writing(path), InputError,
-                   HasSubstr("found version 99 (written by a newer ecosim); it was left as it was"));
+  EXPECT_THROW_MSG(
+      SqliteDb::open_for_writing(path), InputError,
+      HasSubstr("found version 99 (written by a newer ecosim); it was left as it was"));
   EXPECT_EQ(read_text_file(path), before);
   EXPECT_FALSE(std::filesystem::exists(path.string() + "-wal"));
 }
