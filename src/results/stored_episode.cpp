@@ -27,9 +27,9 @@ StoredEpisode load_stored_episode(const std::filesystem::path& path, std::int64_
   {
     SqliteStatement q(db,
                       "SELECT e.run_id, e.steps, e.steps_recorded, e.policy, e.collision_kind, "
-                      "e.collision_time_s FROM episodes e JOIN runs r USING (run_id) "
-                      "WHERE e.episode = ?1 AND (?2 = 0 OR e.run_id = ?2) AND r.kind = 'run' "
-                      "ORDER BY e.run_id DESC LIMIT 1");
+                      "e.collision_time_s FROM episodes e "
+                      "WHERE e.episode = ?1 AND (?2 = 0 OR e.run_id = ?2) "
+                      "ORDER BY e.steps_recorded DESC, e.run_id DESC LIMIT 1");
     q.bind(1, episode).bind(2, run_id);
     if (!q.step()) {
       throw InputError(where + "no episode " + std::to_string(episode) +

@@ -118,6 +118,35 @@ TEST(Replay, MissingOrChangedScenarioFilesAreRefused) {
   EXPECT_EQ(r.code, 2);
 }
 
+// Issue 19 D: an eval campaign's episodes recorded with --record all replay too (each cell is a
+// run of kind 'eval'); replay used to answer "no episode 0 in run 1".
+TEST(Replay, AnEvalCampaignsRecordedEpisodeReplays) {
+  test::TempDir dir;
+  const auto campaign =
+      dir.write("c.yaml", "name: tiny\nscenario: " + test::shipped_scenario().string() +
+                              "\nexperiment: " + test::level0_experiment().string() +
+                              "\nseed: 3\nepisodes_per_cell: 1\nepisode_steps: 20\n"
+                              "cars: [8]\npolicies: {r: random}\n"
+                              "environments: {l0: {mix: {level0: 1, level1: 0, "
+                              "level2: 0}}}\ncells:\n  - {policies: [r], "
+                              "environments: [l0]}\nrecord: {steps: all, out: " +
+                              (dir.path() / "e.db").string() + "}\n");
+  const auto db = dir.path() / "e.db";
+  ASSERT_EQ(test::run_ecosim({"eval", campaign.string(), "--quiet"}).code, 0);
+  ASSERT_EQ(test::count_rows(db, "SELECT count(*) FROM runs WHERE kind = 'eval'"), 1);
+  const StoredEpisode e = load_stored_episode(db, 0, 0);
+  ReplayOptions o;
+  o.headless = true;
+  o.verify = true;
+  const ReplayReport r = replay_episode(e, o);
+  EXPECT_EQ(r.steps, e.steps);
+  EXPECT_LT(r.max_position_error_m, 0.01);
+  EXPECT_EQ(r.lane_mismatches, 0);
+  const auto cli = test::run_ecosim({"replay", db.string(), "--episode", "0", "--run", "1",
+                                     "--headless", "--verify", "--delay", "0"});
+  EXPECT_EQ(cli.code, 0) << cli.err;
+}
+
 TEST(Replay, EpisodesCommandListsAndFilters) {
   test::TempDir dir;
   const auto db = make_run(dir, "random", 3);
