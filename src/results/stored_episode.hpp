@@ -27,11 +27,11 @@ struct StoredEpisode {
   double collision_time_s = -1;
 };
 
-// Reads run `run_id` (or, if 0, the newest run that holds `episode` with its steps recorded, else the
-// newest that holds it; of any kind: run, eval, train) and checks that the scenario
-// files named in the run row still exist with the recorded contents. Throws InputError naming
-// the database, the episode or the file: episode not found, recorded without steps, scenario
-// file missing or different (CRC-32).
+// Reads run `run_id` (or, if 0, the newest run that holds `episode` with its steps recorded, else
+// the newest that holds it; of any kind: run, eval, train) and checks that the scenario files named
+// in the run row still exist with the recorded contents. Throws InputError naming the database, the
+// episode or the file: episode not found, recorded without steps, scenario file missing or
+// different (CRC-32).
 StoredEpisode load_stored_episode(const std::filesystem::path& db, std::int64_t run_id,
                                   int episode);
 
