@@ -121,6 +121,9 @@ VehicleFile load_vehicle_file(const std::filesystem::path& path) {
   {
     const CsvTable csv = read_map(batt, "cell_ocv_map", out);
     Table1D raw = table1d_from_csv(csv, "soc", "ocv_v");
+    // A fraction, not percent (docs/vehicle-file.md): a map in percent would run with every
+    // SOC below its second point and no diagnostic (issue 19 F).
+    check_values(raw.x(), 0, 1, "soc", csv);
     check_values(raw.y(), 1e-3, 100, "ocv_v", csv);
     // The datasheet curve dips slightly above 90 % SOC; the model wants a monotone curve
     // (spec section 8), so take the running maximum.

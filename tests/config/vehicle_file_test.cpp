@@ -84,5 +84,13 @@ TEST_F(VehicleCopy, EfficiencyOutsideZeroOneIsRejected) {
           "motor_leaf40_eff_fastsim.csv:3: efficiency: expected a value in (0, 1], found 1.84"));
 }
 
+// Issue 19 F: the OCV map's SOC is a fraction; a map written in percent is refused, naming the row.
+TEST_F(VehicleCopy, OcvMapInPercentIsRejected) {
+  const std::string ocv = "battery_cell_ocv_ptbs_datasheet.csv";
+  dir.write(ocv, "soc,ocv_v\n0,3.0\n50,3.7\n100,4.1\n");
+  EXPECT_THROW_MSG(load_vehicle_file(dir.path() / "vehicle.yaml"), InputError,
+                   HasSubstr(ocv + ":3: soc: expected a value in [0, 1], found 50"));
+}
+
 }  // namespace
 }  // namespace ecosim

@@ -121,6 +121,15 @@ def newer_database(d):
     con.close()
 
 
+def vehicle_ocv_in_percent(d):
+    """A copy of the shipped vehicle whose OCV map has its SOC in percent, and an experiment that
+    drives it."""
+    shutil.copytree(REPO / "data" / "vehicles" / "leaf40", d / "veh")
+    (d / "veh" / "battery_cell_ocv_ptbs_datasheet.csv").write_text(
+        "soc,ocv_v\n0,3.0\n50,3.7\n100,4.1\n")
+    write_experiment(replace=[(r"^  vehicle: \S+", f"  vehicle: {d}/veh/vehicle.yaml")])(d)
+
+
 def campaign_with_unknown_key(d):
     (d / "campaign.yaml").write_text(
         f"name: tiny\nscenario: {SCENARIO}\nexperiment: {LEVEL0_EXPERIMENT}\n"
@@ -217,6 +226,11 @@ CASES = [
          err="not an SQLite database", dbs={"db": "own"}),
     dict(name="out_foreign_schema", issue12="10", setup=foreign_database, argv=RUN + SMALL,
          code=2, err="{db}", dbs={"db": "own"}, journal="delete"),
+    # Issue 19 F: it ran with every SOC beyond the map's second point, without a diagnostic.
+    dict(name="vehicle_ocv_soc_in_percent", issue19="F", setup=vehicle_ocv_in_percent,
+         argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2,
+         err="battery_cell_ocv_ptbs_datasheet.csv:3: soc: expected a value in [0, 1], found 50",
+         dbs=BASE),
     # Issue 19 H: refused before its bytes change (it was switched to WAL, then refused, exit 1).
     dict(name="out_newer_schema", issue19="H", setup=newer_database, argv=RUN + SMALL,
          code=2, err="found version 99 (written by a newer ecosim)", dbs={"db": "own"},
