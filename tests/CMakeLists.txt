@@ -11,6 +11,7 @@ add_executable(ecosim_tests
   support/kill_run.cpp
   util/csv_table_test.cpp
   util/binary_io_test.cpp
+  util/distinct_files_test.cpp
   powertrain/lookup_table_test.cpp
   powertrain/map_loading_test.cpp
   powertrain/bev_powertrain_test.cpp

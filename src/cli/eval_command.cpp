@@ -13,6 +13,7 @@
 #include "eval/gates.hpp"
 #include "jobs/distributed.hpp"
 #include "plan/command_inputs.hpp"
+#include "plan/run_record.hpp"
 #include "util/errors.hpp"
 #include "util/whole_numbers.hpp"
 
@@ -82,6 +83,36 @@ int run_checks(const Campaign& campaign, const std::vector<CellMetrics>& cells,
   return failed > 0 ? kCheckFailed : 0;
 }
 
+// What eval writes: the results database and, with --check, the JUnit report.
+std::vector<NamedFile> eval_outputs(const Campaign& campaign, const EvalOptions& opts,
+                                    const EvalCliOptions& o) {
+  const std::filesystem::path out = eval_settings(campaign, opts).out;
+  std::vector<NamedFile> files = {{o.out.empty() ? "record.out" : "--out", out}};
+  if (o.check) {
+    files.push_back({"--junit", o.junit.empty()
+                                    ? std::filesystem::path(out.string() + ".checks.xml")
+                                    : std::filesystem::path(o.junit)});
+  }
+  return files;
+}
+
+// What it reads: the campaign, experiment and scenario files and every policy file it names.
+std::vector<NamedFile> campaign_inputs(const Campaign& campaign) {
+  std::vector<NamedFile> in = {{"the campaign file", campaign.file},
+                               {"experiment", campaign.base.file},
+                               {"scenario", campaign.base.sumocfg}};
+  const auto add_policy = [&](const std::string& key, const std::string& spec) {
+    if (std::filesystem::is_regular_file(spec)) in.push_back({key, spec});
+  };
+  for (const CampaignPolicy& p : campaign.policies) add_policy("policies." + p.name, p.spec);
+  for (const CampaignEnvironment& e : campaign.environments) {
+    for (std::size_t k = 0; k < e.policies.size(); ++k) {
+      add_policy("environments." + e.name + ".policies.level" + std::to_string(k), e.policies[k]);
+    }
+  }
+  return in;
+}
+
 int execute(const EvalCliOptions& o, const std::string& command_line) {
   const Campaign campaign = load_campaign(o.campaign);
   EvalOptions opts;
@@ -97,6 +128,7 @@ int execute(const EvalCliOptions& o, const std::string& command_line) {
     ranks->work(eval_episode_work(campaign, eval_settings(campaign, opts), make_sumo_traffic));
     return 0;
   }
+  check_outputs_distinct(eval_outputs(campaign, opts, o), campaign_inputs(campaign));
   check_scenario(make_cell_plan(campaign, campaign.cells.front(), eval_settings(campaign, opts)));
   EvalJob job(campaign, opts);
   if (!o.quiet) {

@@ -10,6 +10,7 @@
 #include "jobs/run_job.hpp"
 #include "plan/command_inputs.hpp"
 #include "plan/plan.hpp"
+#include "plan/run_record.hpp"
 #include "util/errors.hpp"
 #include "util/whole_numbers.hpp"
 
@@ -73,6 +74,7 @@ int execute(const RunOptions& o, const std::string& command_line) {
     return 0;
   }
   const auto shard = parse_shard(o.shard);
+  check_outputs_distinct({{"record.out", c.out}}, named_inputs(plan.run.files));
   check_scenario(plan);
   RunJob job(plan, shard);
   if (!o.quiet) {

@@ -19,4 +19,11 @@ std::string input_fingerprints(const std::vector<InputFile>& files,
   return out;
 }
 
+std::vector<NamedFile> named_inputs(const std::vector<InputFile>& files) {
+  std::vector<NamedFile> out;
+  out.reserve(files.size());
+  for (const InputFile& f : files) out.push_back({"input " + f.role, f.path});
+  return out;
+}
+
 }  // namespace ecosim

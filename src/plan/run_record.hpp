@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "util/distinct_files.hpp"
 #include "util/input_file.hpp"
 
 namespace ecosim {
@@ -26,5 +27,8 @@ struct RunRecord {
 // continues a run whose inputs have the same contents. Roles in `skip` are left out.
 std::string input_fingerprints(const std::vector<InputFile>& files,
                                const std::vector<std::string>& skip = {});
+
+// The input files as the output rule names them: "input <role>" (util/distinct_files.hpp).
+std::vector<NamedFile> named_inputs(const std::vector<InputFile>& files);
 
 }  // namespace ecosim

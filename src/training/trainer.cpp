@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "episode/episode_loop.hpp"
+#include "plan/run_record.hpp"
 #include "policy/policy_file.hpp"
 #include "results/episode_results.hpp"
 #include "results/run_claim.hpp"
@@ -12,6 +13,7 @@
 #include "training/checkpoint.hpp"
 #include "training/learning_ego.hpp"
 #include "util/binary_io.hpp"
+#include "util/distinct_files.hpp"
 #include "util/errors.hpp"
 #include "util/utc_time.hpp"
 #include "util/version.hpp"
@@ -201,6 +203,11 @@ Plan make_training_plan(const TrainingConfig& c, const ConfigOverrides& override
 }
 
 TrainingSummary train(const Plan& plan, const TrainingConfig& c, const TrainingOptions& opt) {
+  // No output over an input or another output, before the checkpoint is even read (issue 19 A).
+  check_outputs_distinct({{"record.out", plan.config.out},
+                          {"training.policy", c.policy_out},
+                          {"training.checkpoint", c.checkpoint}},
+                         named_inputs(plan.run.files));
   LearningEgo ego(c.learner, c.observations);
   JaakkolaLearner& learner = ego.learner_for_checkpoint();
   const std::uint64_t done = resume_point(c, plan, opt.restart, learner);

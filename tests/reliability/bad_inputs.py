@@ -153,6 +153,35 @@ def training_with_read_only_policy_dir(d):
     (d / "train.yaml").write_text(text)
 
 
+def training_with(policy=None, checkpoint=None):
+    """A 2-episode copy of policies/level1.train.yaml with curves into the case's db and the
+    policy (and checkpoint) paths given ({d} is the case's directory)."""
+    def setup(d):
+        text = (REPO / "policies" / "level1.train.yaml").read_text()
+        text = re.sub(r"^scenario: .*$", f"scenario: {SCENARIO}", text, flags=re.M)
+        text = re.sub(r"^  vehicle: .*$", f"  vehicle: {REPO}/data/vehicles/leaf40/vehicle.yaml",
+                      text, flags=re.M)
+        text = re.sub(r"^  out: .*$", f"  out: {d}/db.db", text, flags=re.M)
+        text = re.sub(r"^  policy: level1.policy",
+                      f"  policy: {str(policy).format(d=d)}" +
+                      (f"\n  checkpoint: {str(checkpoint).format(d=d)}" if checkpoint else ""),
+                      text, flags=re.M)
+        (d / "train.yaml").write_text(text)
+    return setup
+
+
+def tiny_campaign(d):
+    """A campaign of one cell, one episode of 20 steps, into the case's db."""
+    (d / "c.yaml").write_text(
+        f"name: tiny\nscenario: {SCENARIO}\nexperiment: {LEVEL0_EXPERIMENT}\nseed: 1\n"
+        "episodes_per_cell: 1\nepisode_steps: 20\ncars: [0]\npolicies: {l0: level0}\n"
+        "environments: {e: {mix: {level0: 1, level1: 0, level2: 0}}}\n"
+        "cells:\n  - {policies: [l0], environments: [e]}\n"
+        "checks:\n  - {name: none, policy: l0, environment: e, cars: 0, metric: lane_changes, "
+        "statistic: estimate, max: 0}\n"
+        f"record: {{steps: none, out: {d}/db.db}}\n")
+
+
 # ---- the table ----------------------------------------------------------------------------------
 # name, setup(d) or None, argv (placeholders: {ecosim} is implied; {scn} shipped scenario, {dir}
 # the case's directory, {<db>} a database of `dbs`), code (int or tuple), err (a fragment, a tuple of alternatives, or a
@@ -226,6 +255,24 @@ CASES = [
          err="not an SQLite database", dbs={"db": "own"}),
     dict(name="out_foreign_schema", issue12="10", setup=foreign_database, argv=RUN + SMALL,
          code=2, err="{db}", dbs={"db": "own"}, journal="delete"),
+    # Issue 19 A: no output may be an input or another output of the same command.
+    dict(name="train_policy_is_the_curves_db", issue19="A",
+         setup=training_with(policy="{d}/db.db"), argv=["train", "{dir}/train.yaml", "--quiet"],
+         code=2, err="record.out ({db}) and training.policy ({db}) are the same file", dbs=BASE),
+    dict(name="train_checkpoint_is_the_policy", issue19="A",
+         setup=training_with(policy="{d}/p.policy", checkpoint="{d}/p.policy"),
+         argv=["train", "{dir}/train.yaml", "--quiet"], code=2,
+         err="training.policy ({dir}/p.policy) and training.checkpoint ({dir}/p.policy) are the "
+             "same file", dbs=BASE, absent=["{dir}/p.policy"]),
+    dict(name="eval_junit_is_the_database", issue19="A", setup=tiny_campaign,
+         argv=["eval", "{dir}/c.yaml", "--check", "--junit", "{db}", "--quiet"], code=2,
+         err="record.out ({db}) and --junit ({db}) are the same file", dbs=BASE),
+    dict(name="merge_out_is_an_input", issue19="A", argv=["merge", "{db}", "{db}"], code=2,
+         err="OUT.db ({db}) and input 1 ({db}) are the same file", dbs=BASE),
+    dict(name="run_out_is_the_scenario", issue19="A", setup=copy_scenario,
+         argv=["run", "{dir}/highway3/scenario.sumocfg", "--out",
+               "{dir}/highway3/ring.net.xml"] + SMALL, code=2,
+         err="are the same file", dbs=BASE),
     # Issue 19 F: it ran with every SOC beyond the map's second point, without a diagnostic.
     dict(name="vehicle_ocv_soc_in_percent", issue19="F", setup=vehicle_ocv_in_percent,
          argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2,
