@@ -13,7 +13,7 @@ template <typename EdgeApi, typename LaneApi>
 std::vector<EdgeDescription> describe_network() {
   std::vector<EdgeDescription> edges;
   for (const auto& id : EdgeApi::getIDList()) {
-    if (!id.empty() && id[0] == ':') continue;  // junction-internal
+    // Junction-internal edges (':...') too: check_ring refuses them by name.
     EdgeDescription e{id, {}, {}};
     const int n = EdgeApi::getLaneNumber(id);
     for (int l = 0; l < n; ++l) {

@@ -13,6 +13,23 @@ RingRoad check_ring(const std::vector<EdgeDescription>& edges, int lanes,
   const std::string expected =
       source + ": expected one closed ring of " + std::to_string(lanes) + "-lane edges, found ";
   if (edges.empty()) throw InputError(expected + "no edges");
+  // SUMO 1.15 aborts on an assertion when cars cross junction-internal lanes on the ring (spec
+  // section 1): refuse them before any work (issue 19 E), naming a few.
+  std::string internal;
+  int internal_count = 0;
+  for (const auto& e : edges) {
+    if (e.id.empty() || e.id[0] != ':') continue;
+    if (++internal_count <= 3) internal += (internal.empty() ? "'" : ", '") + e.id + "'";
+  }
+  if (internal_count > 0) {
+    throw InputError(source +
+                     ": expected a network without junction-internal lanes (build it "
+                     "with netconvert --no-internal-links: SUMO 1.15 aborts on them), "
+                     "found " +
+                     std::to_string(internal_count) + " internal edge" +
+                     (internal_count == 1 ? "" : "s") + " (" + internal +
+                     (internal_count > 3 ? ", ..." : "") + ")");
+  }
   std::map<std::string, std::size_t> by_id;
   for (std::size_t i = 0; i < edges.size(); ++i) by_id[edges[i].id] = i;
 

@@ -85,6 +85,17 @@ def two_lane_network(d):
     net.write_text(text)
 
 
+def network_with_internal_lanes(d):
+    """The copy's ring rebuilt by netconvert from the shipped sources without
+    --no-internal-links: junction-internal lanes, on which SUMO 1.15 aborts."""
+    dst = copy_scenario(d)
+    subprocess.run(["netconvert", "--node-files", "ring.nod.xml", "--edge-files", "ring.edg.xml",
+                    "--connection-files", "ring.con.xml", "--no-turnarounds", "true",
+                    "--offset.disable-normalization", "true", "--output-file", "ring.net.xml"],
+                   cwd=dst, check=True, capture_output=True,
+                   env=dict(os.environ, SUMO_HOME=os.environ.get("SUMO_HOME", "/usr/share/sumo")))
+
+
 def sumocfg_not_xml(d):
     (copy_scenario(d) / "scenario.sumocfg").write_text("this is not XML\n")
 
@@ -273,6 +284,11 @@ CASES = [
          argv=["run", "{dir}/highway3/scenario.sumocfg", "--out",
                "{dir}/highway3/ring.net.xml"] + SMALL, code=2,
          err="are the same file", dbs=BASE),
+    # Issue 19 E: it passed the ring check and failed after an episode with an unfinished run.
+    dict(name="network_with_internal_lanes", issue19="E", setup=network_with_internal_lanes,
+         argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
+         err="expected a network without junction-internal lanes", dbs=BASE, unchanged="rows",
+         runs_same=True),
     # Issue 19 F: it ran with every SOC beyond the map's second point, without a diagnostic.
     dict(name="vehicle_ocv_soc_in_percent", issue19="F", setup=vehicle_ocv_in_percent,
          argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2,

@@ -27,6 +27,16 @@ TEST(RingCheck, AcceptsAClosedRingAndComputesOffsets) {
   EXPECT_DOUBLE_EQ(r.locate(260).second, 10);
 }
 
+// Issue 19 E: a ring built with junction-internal lanes passed and failed mid-run.
+TEST(RingCheck, JunctionInternalLanesAreRefusedByName) {
+  EXPECT_THROW_MSG(
+      check_ring({edge("e0", "e1"), edge(":n1_0", "e1", 1, 0.4), edge("e1", "e0")}, 3, "s.cfg"),
+      InputError,
+      HasSubstr("s.cfg: expected a network without junction-internal lanes (build it "
+                "with netconvert --no-internal-links: SUMO 1.15 aborts on them), "
+                "found 1 internal edge (':n1_0')"));
+}
+
 TEST(RingCheck, WrongLaneCountIsNamed) {
   EXPECT_THROW_MSG(
       check_ring({edge("e0", "e1"), edge("e1", "e0", 2)}, 3, "s.cfg"), InputError,
