@@ -16,8 +16,9 @@ struct EdgeDescription {
 };
 
 // Throws InputError naming junction-internal edges (ids ':...'), which the ring must not have;
-// else "<source>: expected one closed ring of <lanes>-lane edges, found ..." naming what is wrong: an edge with another lane count, lanes of different length, a lane that leads
-// nowhere or to several lanes or to another lane index, a branch, or edges off the ring.
+// else "<source>: expected one closed ring of <lanes>-lane edges, found ..." naming what is wrong:
+// an edge with another lane count, lanes of different length, a lane that leads nowhere or to
+// several lanes or to another lane index, a branch, or edges off the ring.
 RingRoad check_ring(const std::vector<EdgeDescription>& edges, int lanes,
                     const std::string& source);
 
