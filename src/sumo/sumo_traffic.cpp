@@ -82,6 +82,14 @@ SumoTraffic::SumoTraffic(const SumoOptions& options) : options_(options) {
       }
     }
     road_.lane_width_m = lane_width(road_, options.sumocfg.string());
+    // ecosim inserts every vehicle itself (issue 19 I): route files that define vehicles or
+    // flows would collide with its ids or fill the ring mid-run.
+    if (const int expected = libsumo::Simulation::getMinExpectedNumber(); expected > 0) {
+      throw InputError(options.sumocfg.string() +
+                       ": expected route files with vehicle types only (ecosim inserts every "
+                       "vehicle itself), found vehicles or flows to insert (" +
+                       std::to_string(expected) + ")");
+    }
     for (std::size_t e = 0; e < road_.edges.size(); ++e) {
       routes_.push_back(ring_route_id(road_, e));
       libsumo::Route::add(routes_.back(),

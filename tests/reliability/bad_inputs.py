@@ -96,6 +96,15 @@ def network_with_internal_lanes(d):
                    env=dict(os.environ, SUMO_HOME=os.environ.get("SUMO_HOME", "/usr/share/sumo")))
 
 
+def routes_with(element):
+    """The copy's route file with `element` (a vehicle or a flow) added after the vehicle types."""
+    def setup(d):
+        routes = copy_scenario(d) / "vehicles.rou.xml"
+        routes.write_text(routes.read_text().replace(
+            "</routes>", f'    <route id="r" edges="e0 e1"/>\n    {element}\n</routes>'))
+    return setup
+
+
 def sumocfg_not_xml(d):
     (copy_scenario(d) / "scenario.sumocfg").write_text("this is not XML\n")
 
@@ -289,6 +298,15 @@ CASES = [
          argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
          err="expected a network without junction-internal lanes", dbs=BASE, unchanged="rows",
          runs_same=True),
+    # Issue 19 I: vehicles or flows in the route files failed mid-run with an empty run row.
+    dict(name="routes_with_a_vehicle", issue19="I",
+         setup=routes_with('<vehicle id="car0" type="car" route="r" depart="0"/>'),
+         argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
+         err="found vehicles or flows to insert", dbs=BASE, unchanged="rows", runs_same=True),
+    dict(name="routes_with_a_flow", issue19="I",
+         setup=routes_with('<flow id="f" type="car" route="r" begin="0" end="100" number="5"/>'),
+         argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
+         err="found vehicles or flows to insert", dbs=BASE, unchanged="rows", runs_same=True),
     # Issue 19 F: it ran with every SOC beyond the map's second point, without a diagnostic.
     dict(name="vehicle_ocv_soc_in_percent", issue19="F", setup=vehicle_ocv_in_percent,
          argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2,
