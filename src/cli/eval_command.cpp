@@ -1,5 +1,6 @@
 #include "cli/eval_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -11,10 +12,13 @@
 #include "eval/campaign.hpp"
 #include "eval/eval_job.hpp"
 #include "eval/gates.hpp"
+#include "experiment/episode_setup.hpp"
 #include "jobs/distributed.hpp"
+#include "jobs/run_job.hpp"
 #include "plan/command_inputs.hpp"
 #include "plan/run_record.hpp"
 #include "util/errors.hpp"
+#include "util/number_text.hpp"
 #include "util/whole_numbers.hpp"
 
 namespace ecosim {
@@ -113,6 +117,26 @@ std::vector<NamedFile> campaign_inputs(const Campaign& campaign) {
   return in;
 }
 
+// The scenario loads and every density of the campaign fits on its ring, before any run row or
+// episode (issue 19 B: the capacity was checked cell by cell after episodes had run, and the
+// message named the experiment file's traffic.cars).
+void check_campaign_scenario(const Campaign& campaign, const EvalSettings& settings) {
+  const auto densest = std::max_element(
+      campaign.cells.begin(), campaign.cells.end(),
+      [](const CampaignCell& a, const CampaignCell& b) { return a.cars < b.cars; });
+  const Plan plan = make_cell_plan(campaign, *densest, settings);
+  const std::unique_ptr<Traffic> traffic = make_sumo_traffic(plan);
+  const int capacity =
+      ring_capacity(traffic->road(), traffic->vehicle_length_m(), plan.config.initial_min_gap_m);
+  if (densest->cars + 1 > capacity) {
+    throw InputError(
+        campaign.file.string() + ": cars: expected at most " + std::to_string(capacity - 1) +
+        " cars (with the ego, " + std::to_string(capacity) +
+        " vehicles fit on the ring with bumper gaps of initial_state.min_gap_m = " +
+        number_text(plan.config.initial_min_gap_m) + " m), found " + std::to_string(densest->cars));
+  }
+}
+
 int execute(const EvalCliOptions& o, const std::string& command_line) {
   const Campaign campaign = load_campaign(o.campaign);
   EvalOptions opts;
@@ -129,7 +153,7 @@ int execute(const EvalCliOptions& o, const std::string& command_line) {
     return 0;
   }
   check_outputs_distinct(eval_outputs(campaign, opts, o), campaign_inputs(campaign));
-  check_scenario(make_cell_plan(campaign, campaign.cells.front(), eval_settings(campaign, opts)));
+  check_campaign_scenario(campaign, eval_settings(campaign, opts));
   EvalJob job(campaign, opts);
   if (!o.quiet) {
     char where[64];

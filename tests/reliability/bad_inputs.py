@@ -190,16 +190,22 @@ def training_with(policy=None, checkpoint=None):
     return setup
 
 
-def tiny_campaign(d):
-    """A campaign of one cell, one episode of 20 steps, into the case's db."""
+def tiny_campaign(d, experiment=LEVEL0_EXPERIMENT, cars="[0]", episodes=1):
+    """A campaign of one policy in one environment, episodes of 20 steps, into the case's db."""
     (d / "c.yaml").write_text(
-        f"name: tiny\nscenario: {SCENARIO}\nexperiment: {LEVEL0_EXPERIMENT}\nseed: 1\n"
-        "episodes_per_cell: 1\nepisode_steps: 20\ncars: [0]\npolicies: {l0: level0}\n"
+        f"name: tiny\nscenario: {SCENARIO}\nexperiment: {experiment}\nseed: 1\n"
+        f"episodes_per_cell: {episodes}\nepisode_steps: 20\ncars: {cars}\npolicies: {{l0: level0}}\n"
         "environments: {e: {mix: {level0: 1, level1: 0, level2: 0}}}\n"
         "cells:\n  - {policies: [l0], environments: [e]}\n"
         "checks:\n  - {name: none, policy: l0, environment: e, cars: 0, metric: lane_changes, "
         "statistic: estimate, max: 0}\n"
         f"record: {{steps: none, out: {d}/db.db}}\n")
+
+
+def campaign_over_capacity(d):
+    """A campaign whose densest cell (93 cars) does not fit with 100 m gaps (47 do)."""
+    write_experiment(replace=[(r"^  min_gap_m: 10 ", "  min_gap_m: 100 ")])(d)
+    tiny_campaign(d, experiment=d / "exp.yaml", cars="[0, 93]", episodes=2)
 
 
 # ---- the table ----------------------------------------------------------------------------------
@@ -293,6 +299,11 @@ CASES = [
          argv=["run", "{dir}/highway3/scenario.sumocfg", "--out",
                "{dir}/highway3/ring.net.xml"] + SMALL, code=2,
          err="are the same file", dbs=BASE),
+    # Issue 19 B: the capacity was checked after episodes ran, blaming the experiment's key.
+    dict(name="eval_cars_over_capacity", issue19="B", setup=campaign_over_capacity,
+         argv=["eval", "{dir}/c.yaml", "--quiet"], code=2,
+         err="c.yaml: cars: expected at most 47 cars", dbs=BASE, unchanged="rows",
+         runs_same=True),
     # Issue 19 E: it passed the ring check and failed after an episode with an unfinished run.
     dict(name="network_with_internal_lanes", issue19="E", setup=network_with_internal_lanes,
          argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
