@@ -42,6 +42,7 @@ add_executable(ecosim_tests
   plan/input_cache_test.cpp
   plan/command_inputs_test.cpp
   sumo/sumo_traffic_test.cpp
+  sumo/scenario_files_test.cpp
   cli/run_command_test.cpp
   cli/command_options_test.cpp
   rl/jaakkola_learner_test.cpp

@@ -10,6 +10,7 @@ packages=(
   sumo sumo-tools                              # SUMO 1.15: libsumo/libtraci, netconvert
   libeigen3-dev libyaml-cpp-dev libcli11-dev   # maps, configuration, command line
   libsqlite3-dev sqlite3                       # results
+  libpugixml-dev                               # the .sumocfg read as XML (run identity)
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   clang-format                                 # style check in tools/test.sh
   clang libclang-rt-14-dev                     # tools/fuzz.sh: clang++ and libFuzzer (libclang_rt.fuzzer)

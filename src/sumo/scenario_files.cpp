@@ -1,21 +1,51 @@
 #include "sumo/scenario_files.hpp"
 
-#include <regex>
+#include <array>
+#include <pugixml.hpp>
+#include <string_view>
 
 #include "util/errors.hpp"
-#include "util/text_file.hpp"
 
 namespace ecosim {
+namespace {
+
+// The SUMO options that load input files, with their synonyms as SUMO 1.15 accepts them in a
+// configuration file (`sumo --help`): every file SUMO would load belongs to a run's identity.
+struct FileOption {
+  std::string_view name;
+  std::array<std::string_view, 2> synonyms;
+};
+constexpr std::array<FileOption, 3> kFileOptions = {{{"net-file", {"n", "net"}},
+                                                     {"route-files", {"r", "routes"}},
+                                                     {"additional-files", {"a", "additional"}}}};
+
+const FileOption* file_option(std::string_view element) {
+  for (const FileOption& o : kFileOptions) {
+    if (element == o.name || element == o.synonyms[0] || element == o.synonyms[1]) return &o;
+  }
+  return nullptr;
+}
+
+}  // namespace
 
 std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& sumocfg) {
-  const std::string text = read_text_file(sumocfg);
+  pugi::xml_document doc;
+  const pugi::xml_parse_result parsed = doc.load_file(sumocfg.c_str());
+  if (!parsed) {
+    throw InputError(
+        sumocfg.string() + ": expected a SUMO configuration (XML), found " +
+        (parsed.status == pugi::status_file_not_found
+             ? std::string("no such file")
+             : std::string(parsed.description()) + " at byte " + std::to_string(parsed.offset)));
+  }
   std::vector<std::filesystem::path> out{sumocfg};
-  // <net-file value="a.net.xml"/>, <route-files value="a.rou.xml,b.rou.xml"/>, ...
-  static const std::regex entry(
-      R"re(<(net-file|route-files|additional-files)\s+value\s*=\s*"([^"]*)")re");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), entry);
-       it != std::sregex_iterator(); ++it) {
-    std::string list = (*it)[2];
+  // <net-file value="a.net.xml"/>, <route-files value='a.rou.xml,b.rou.xml'/>, <n value=.../>,
+  // in any section of the configuration, quoted either way: an XML parser, as SUMO has.
+  for (const pugi::xpath_node& x : doc.select_nodes("/*//*[@value]")) {
+    const pugi::xml_node node = x.node();
+    const FileOption* option = file_option(node.name());
+    if (option == nullptr) continue;
+    const std::string list = node.attribute("value").value();
     std::size_t start = 0;
     while (start <= list.size()) {
       const auto comma = list.find(',', start);
@@ -28,7 +58,7 @@ std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& s
                                             ? std::filesystem::path(name)
                                             : sumocfg.parent_path() / name;
         if (!std::filesystem::exists(p)) {
-          throw InputError(sumocfg.string() + ": " + std::string((*it)[1]) + " '" + name +
+          throw InputError(sumocfg.string() + ": " + std::string(option->name) + " '" + name +
                            "' does not exist (expected " + p.string() + ")");
         }
         out.push_back(p);

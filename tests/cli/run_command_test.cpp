@@ -15,6 +15,7 @@
 #include "support/kill_run.hpp"
 #include "support/scenario_builder.hpp"
 #include "support/temp_dir.hpp"
+#include "util/text_file.hpp"
 
 namespace ecosim {
 namespace {
@@ -275,6 +276,38 @@ TEST(RunCommand, OneRunWhateverThePathsSpelling) {
   EXPECT_EQ(test::run_ecosim(args).code, 0);
   EXPECT_EQ(count_rows(db, "SELECT count(*) FROM runs"), 1);
   EXPECT_EQ(count_rows(db, "SELECT count(*) FROM episodes"), 2);
+}
+
+// Issue 19 C: with the network named in single quotes (or by SUMO's synonym `net`) the network
+// was left out of the run's identity, so a changed network continued the old run.
+TEST(RunCommand, AChangedNetworkIsAnotherRunHoweverTheConfigurationNamesIt) {
+  for (const std::string element :
+       {"<net-file value='ring.net.xml'/>", "<net value=\"ring.net.xml\"/>"}) {
+    SCOPED_TRACE(element);
+    test::TempDir dir;
+    const auto src = test::shipped_scenario().parent_path();
+    for (const char* f : {"ring.net.xml", "vehicles.rou.xml"}) {
+      std::filesystem::copy_file(src / f, dir.path() / f);
+    }
+    std::string cfg = read_text_file(src / "scenario.sumocfg");
+    cfg.replace(cfg.find("<net-file value=\"ring.net.xml\"/>"), 32, element);
+    const auto scenario = dir.write("scenario.sumocfg", cfg);
+    const auto db = dir.path() / "r.db";
+    auto args = run_args(db, 1);
+    args[1] = scenario.string();
+    ASSERT_EQ(test::run_ecosim(args).code, 0);
+    std::string net = read_text_file(dir.path() / "ring.net.xml");
+    for (std::size_t p = net.find("length=\"450.00\""); p != std::string::npos;
+         p = net.find("length=\"450.00\"", p)) {
+      net.replace(p, 15, "length=\"500.00\"");
+    }
+    dir.write("ring.net.xml", net);
+    args = run_args(db, 2);
+    args[1] = scenario.string();
+    ASSERT_EQ(test::run_ecosim(args).code, 0);
+    EXPECT_EQ(count_rows(db, "SELECT count(*) FROM runs"), 2);
+    EXPECT_EQ(count_rows(db, "SELECT count(*) FROM run_files WHERE path LIKE '%ring.net.xml'"), 2);
+  }
 }
 
 // Routes are as long as the longest episode drives (issue 12: 1,200 steps failed half-way with

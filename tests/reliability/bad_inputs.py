@@ -224,7 +224,7 @@ CASES = [
          err="found edge 'e0' with 2 lanes", dbs=BASE, unchanged="integrity"),
     dict(name="sumocfg_not_xml", setup=sumocfg_not_xml,
          argv=["run", "{dir}/highway3/scenario.sumocfg", "--out", "{db}"] + SMALL, code=2,
-         err="SUMO could not load the scenario", dbs=BASE),
+         err="scenario.sumocfg: expected a SUMO configuration (XML), found", dbs=BASE),
     dict(name="yaml_unknown_key", setup=write_experiment("bogus_key: 1\n"),
          argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2,
          err="found unknown key 'bogus_key'", dbs=BASE),
