@@ -7,7 +7,6 @@
 
 #include "cli/command_options.hpp"
 #include "results/merge_results.hpp"
-#include "util/distinct_files.hpp"
 
 namespace ecosim {
 namespace {
@@ -20,11 +19,6 @@ struct MergeOptions {
 
 int execute(const MergeOptions& o) {
   std::vector<std::filesystem::path> in(o.inputs.begin(), o.inputs.end());
-  std::vector<NamedFile> inputs;
-  for (std::size_t k = 0; k < in.size(); ++k) {
-    inputs.push_back({"input " + std::to_string(k + 1), in[k]});
-  }
-  check_outputs_distinct({{"OUT.db", o.out}}, inputs);  // issue 19 A
   const MergeSummary s = merge_results(o.out, in);
   if (!o.quiet) {
     std::printf(

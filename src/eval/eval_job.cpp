@@ -96,6 +96,10 @@ EvalJob::EvalJob(const Campaign& campaign, const EvalOptions& options)
     bool todo = false;
     for (int k = 0; k < settings_.episodes; ++k) {
       if (k % shards == shard && !h.episodes_done.count(k)) {
+        if (!todo) {
+          run_claims_.push_back(std::make_unique<RunClaim>(
+              settings_.out, "run " + std::to_string(h.run_id), options.shard));
+        }
         items_.emplace_back(static_cast<int>(i), k);
         todo = true;
       }

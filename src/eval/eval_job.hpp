@@ -90,6 +90,9 @@ class EvalJob {
   std::shared_ptr<InputCache> inputs_ = std::make_shared<InputCache>();
   SqliteDb db_;
   std::unique_ptr<RunClaim> claim_;  // held while this process may write the campaign's runs
+  // And one claim per run (cell) with episodes to do, as `run` takes: another campaign that
+  // shares a cell, or a `run` of it, is refused before it works (issue 19 G).
+  std::vector<std::unique_ptr<RunClaim>> run_claims_;
   std::int64_t campaign_id_ = 0;
   bool resumed_ = false;
   std::vector<std::int64_t> run_of_cell_;  // cell i's run

@@ -214,6 +214,36 @@ TEST(EvalCommand, EndToEndStoresEveryCellAsARun) {
   EXPECT_GT(count_rows(db, "SELECT min(lane_changes) FROM cell_metrics WHERE policy = 'a'"), 0);
 }
 
+// Issue 19 G: two campaigns that share a cell, run at once on one database, raced on the shared
+// run (a raw UNIQUE-constraint error after duplicate work). The run is claimed per run now: the
+// second is refused before it works, naming the run and the process that holds it.
+TEST(EvalCommand, ASecondCampaignSharingACellIsRefusedBeforeWorking) {
+  test::TempDir dir;
+  const auto db = dir.path() / "r.db";
+  const std::string cell = "  - {policies: [c], environments: [level0]}\n";
+  const auto first = dir.write("one.yaml", "name: one\n" + campaign_text(cell, "", "[8]", 400));
+  const auto second = dir.write(
+      "two.yaml", "name: two\n" + campaign_text(cell + "  - {policies: [b], environments: "
+                                                       "[level0]}\n",
+                                                "", "[8]", 400));
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) _exit(test::run_ecosim_plain(eval_args(first, db)));
+  ASSERT_TRUE(test::wait_for_rows(db, "episodes", 1));
+  const auto r = test::run_ecosim(eval_args(second, db));
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("run 1 is being written by another ecosim process (pid"));
+  // The second did no work: every stored episode is the first campaign's.
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM episodes"), 400);
+  // Once the first is done, the second runs and reuses the shared cell's 400 episodes.
+  EXPECT_EQ(test::run_ecosim(eval_args(second, db)).code, 0);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM episodes"), 800);
+}
+
 TEST(EvalCommand, PoliciesMeetTheSameTrafficAtTheSameDensity) {
   test::TempDir dir;
   const auto db = dir.path() / "r.db";
