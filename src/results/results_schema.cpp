@@ -167,10 +167,9 @@ ALTER TABLE collisions ADD COLUMN problem_scenario TEXT;
 )sql";
 
 // Version 4: evaluation campaigns (`ecosim eval`). A campaign's cells are runs (kind 'eval');
-// campaign_cells says which (policy, environment, n_c) each run is, and cell_metrics computes the
-// paper's four metrics per cell from the stored episodes, with their 95 % intervals (Wilson for the
-// collision rates, normal for the means), so that it is always up to date, also for a campaign that
-// is still running. Needs SQLite's math functions (sqrt), which Debian's libsqlite3 has.
+// campaign_cells says which (policy, environment, n_c) each run is; the views over them (kViews)
+// compute the metrics from the stored episodes, so that they are always up to date, also for a
+// campaign that is still running.
 constexpr const char* kSchemaV4 = R"sql(
 CREATE TABLE campaigns (
   campaign_id  INTEGER PRIMARY KEY,
@@ -193,66 +192,28 @@ CREATE TABLE campaign_cells (
   episodes    INTEGER NOT NULL,       -- asked for
   PRIMARY KEY (campaign_id, policy, environment, cars)
 ) WITHOUT ROWID;
-CREATE VIEW cell_episodes AS
-SELECT c.campaign_id, c.position, c.policy, c.environment, c.cars, c.episodes AS planned,
-       e.episode, e.collision_step IS NOT NULL AS hit,
-       (e.collision_step IS NOT NULL AND NOT EXISTS (
-          SELECT 1 FROM collisions k
-          WHERE k.run_id = e.run_id AND k.episode = e.episode AND k.vehicle_a = 0
-            AND k.problem_scenario IN ('outer_lanes_into_middle', 'overtake_cut'))) AS hit_filtered,
-       e.ego_lane_changes AS lane_changes, e.mpge, e.mean_speed_mps AS speed
-FROM campaign_cells c JOIN episodes e ON e.run_id = c.run_id AND e.episode < c.episodes;
-CREATE VIEW cell_sums AS
-SELECT c.campaign_id, c.position, c.policy, c.environment, c.cars, c.episodes AS planned,
-       count(x.episode) AS n, coalesce(sum(x.hit), 0) AS k, coalesce(sum(x.hit_filtered), 0) AS kf,
-       avg(x.lane_changes) AS lc, avg(x.lane_changes * x.lane_changes) AS lc2,
-       count(x.mpge) AS nm, avg(x.mpge) AS m, avg(x.mpge * x.mpge) AS m2,
-       count(CASE WHEN NOT x.hit THEN x.mpge END) AS nmc,
-       avg(CASE WHEN NOT x.hit THEN x.mpge END) AS mc,
-       avg(CASE WHEN NOT x.hit THEN x.mpge * x.mpge END) AS mc2,
-       avg(x.speed) AS v, avg(x.speed * x.speed) AS v2
-FROM campaign_cells c LEFT JOIN cell_episodes x
-  ON x.campaign_id = c.campaign_id AND x.policy = c.policy AND x.environment = c.environment
- AND x.cars = c.cars
-GROUP BY c.campaign_id, c.policy, c.environment, c.cars;
-CREATE VIEW cell_metrics AS
-WITH z AS (SELECT 1.959963984540054 AS z)
-SELECT campaign_id, position, policy, environment, cars, planned AS episodes_planned,
-       n AS episodes, k AS ego_collisions, kf AS ego_collisions_filtered,
-       100.0 * k / n AS collision_rate_pct,
-       CASE WHEN k = 0 THEN 0.0 ELSE 100.0 * ((1.0 * k / n + z * z / (2 * n)) - z * sqrt((1.0 * k / n) * (1 - 1.0 * k / n) / n
-                + z * z / (4.0 * n * n))) / (1 + z * z / n) END AS collision_rate_lo_pct,
-       CASE WHEN k = n THEN 100.0 ELSE 100.0 * ((1.0 * k / n + z * z / (2 * n)) + z * sqrt((1.0 * k / n) * (1 - 1.0 * k / n) / n
-                + z * z / (4.0 * n * n))) / (1 + z * z / n) END AS collision_rate_hi_pct,
-       100.0 * kf / n AS collision_rate_filtered_pct,
-       CASE WHEN kf = 0 THEN 0.0 ELSE 100.0 * ((1.0 * kf / n + z * z / (2 * n)) - z * sqrt((1.0 * kf / n) * (1 - 1.0 * kf / n) / n
-                + z * z / (4.0 * n * n))) / (1 + z * z / n) END AS collision_rate_filtered_lo_pct,
-       CASE WHEN kf = n THEN 100.0 ELSE 100.0 * ((1.0 * kf / n + z * z / (2 * n)) + z * sqrt((1.0 * kf / n) * (1 - 1.0 * kf / n) / n
-                + z * z / (4.0 * n * n))) / (1 + z * z / n) END AS collision_rate_filtered_hi_pct,
-       lc AS lane_changes,
-       z * sqrt(max(lc2 - lc * lc, 0) / (n - 1)) AS lane_changes_half,
-       nm AS mpge_episodes, m AS mpge,
-       z * sqrt(max(m2 - m * m, 0) / (nm - 1)) AS mpge_half,
-       nmc AS mpge_clean_episodes, mc AS mpge_clean,
-       z * sqrt(max(mc2 - mc * mc, 0) / (nmc - 1)) AS mpge_clean_half,
-       v AS mean_speed_mps,
-       z * sqrt(max(v2 - v * v, 0) / (n - 1)) AS mean_speed_half
-FROM cell_sums, z WHERE n > 0;
 )sql";
 
-// Version 5 (issue 18): energy beside the mean of per-episode MPGe.
-// episodes.kinetic_energy_change_j is 1/2 M (v_end^2 - v_start^2) of the ego (NULL in rows written
-// before); cell_metrics gains the cell's total distance over total energy (mpge_total), the
-// episodes whose MPGe is undefined (net regeneration: E_batt <= 0), and the total distance over the
-// total energy corrected for the change of kinetic energy, E_batt - (KE_end - KE_start)
-// (mpge_ke_corrected; NULL while an episode of the cell has no kinetic energy change). gamma
-// = 33.705 kWh/gal * 3.6e6 J/kWh / 1609.344 m/mi, written out as in util/mpge.hpp (spec section 5).
-// docs/evaluation.md defines them.
+// Version 5 (issue 18): episodes.kinetic_energy_change_j, 1/2 M (v_end^2 - v_start^2) of the ego
+// (NULL in rows written before), for the energy columns of cell_metrics (kViews).
 constexpr const char* kSchemaV5 = R"sql(
 ALTER TABLE episodes ADD COLUMN kinetic_energy_change_j REAL;
-DROP VIEW cell_metrics;
-DROP VIEW cell_sums;
-DROP VIEW cell_episodes;
+)sql";
+
+// The views over the campaigns, made anew after every upgrade (they hold no data, so the current
+// definition replaces whatever an older version made): per cell, the paper's four metrics with
+// their 95 % intervals (Wilson for the collision rates, normal for the means), and (version 5,
+// issue 18) energy beside the mean of per-episode MPGe: the cell's total distance over total energy
+// (mpge_total), the episodes whose MPGe is undefined (net regeneration: E_batt <= 0), and the total
+// distance over the total energy corrected for the change of kinetic energy,
+// E_batt - (KE_end - KE_start) (mpge_ke_corrected; NULL while an episode of the cell has no
+// kinetic energy change). gamma = 33.705 kWh/gal * 3.6e6 J/kWh / 1609.344 m/mi, written out as in
+// util/mpge.hpp (spec section 5). docs/evaluation.md defines them. Needs SQLite's math functions
+// (sqrt), which Debian's libsqlite3 has.
+constexpr const char* kViews = R"sql(
+DROP VIEW IF EXISTS cell_metrics;
+DROP VIEW IF EXISTS cell_sums;
+DROP VIEW IF EXISTS cell_episodes;
 CREATE VIEW cell_episodes AS
 SELECT c.campaign_id, c.position, c.policy, c.environment, c.cars, c.episodes AS planned,
        e.episode, e.collision_step IS NOT NULL AS hit,
@@ -327,6 +288,7 @@ void ensure_results_schema(SqliteDb& db) {
   if (v < 3) db.exec(kSchemaV3);
   if (v < 4) db.exec(kSchemaV4);
   if (v < 5) db.exec(kSchemaV5);
+  if (v < kResultsSchemaVersion) db.exec(kViews);
   db.exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
   tx.commit();
 }
