@@ -147,6 +147,9 @@ std::vector<CampaignCheck> read_checks(const YamlReader& root, const Campaign& c
     if (y.has("max")) k.max = y.number("max");
     if (y.has("min")) k.min = y.number("min");
     if (!k.max && !k.min) y.fail("max", "a bound (max, min or both)", "none");
+    if (k.max && k.min && *k.min > *k.max) {  // no value could pass (issue 19)
+      y.fail("min", "a value at most max (" + number_text(*k.max) + ")", number_text(*k.min));
+    }
     // The cautious default: a maximum is compared with the interval's upper end, a minimum with
     // its lower end (the check passes only if the data exclude a violation).
     k.statistic = k.max ? CheckStatistic::Upper : CheckStatistic::Lower;

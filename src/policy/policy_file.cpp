@@ -1,6 +1,7 @@
 #include "policy/policy_file.hpp"
 
 #include <cmath>
+#include <unordered_map>
 
 #include "util/binary_io.hpp"
 #include "util/errors.hpp"
@@ -72,6 +73,9 @@ PolicyFileContents read_policy_file(const std::filesystem::path& path) {
   }
   const std::uint32_t space = space_size(h.observations);
   c.states.reserve(n);
+  // Each observation once (issue 19: a repeated index was accepted, the last row winning).
+  std::unordered_map<std::uint32_t, std::uint64_t> first_state;
+  first_state.reserve(n);
   for (std::uint64_t i = 0; i < n; ++i) {
     PolicyFileState s{};
     s.observation = r.get<std::uint32_t>("a state");
@@ -91,6 +95,11 @@ PolicyFileContents read_policy_file(const std::filesystem::path& path) {
     if (std::abs(total - 1.0) > 1e-3) {
       r.fail("observation " + std::to_string(s.observation) + ": probabilities sum to " +
              std::to_string(total) + ", expected 1");
+    }
+    if (const auto [at, fresh] = first_state.emplace(s.observation, i); !fresh) {
+      r.fail("state " + std::to_string(i) + " repeats observation index " +
+             std::to_string(s.observation) + " (first at state " + std::to_string(at->second) +
+             "), expected each observation once");
     }
     c.states.push_back(s);
   }

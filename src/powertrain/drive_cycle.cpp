@@ -8,6 +8,9 @@
 namespace ecosim {
 namespace {
 constexpr double kMaxCycleSpeedMps = 100;
+// A backward model's step: drive cycles are sampled at 1-10 Hz; a minute between samples is no
+// cycle any more (issue 19: a step of 1e300 s was accepted).
+constexpr double kMaxCycleStepS = 60;
 }  // namespace
 
 DriveCycle drive_cycle_from_csv(const CsvTable& csv, const std::string& name) {
@@ -20,6 +23,10 @@ DriveCycle drive_cycle_from_csv(const CsvTable& csv, const std::string& name) {
   DriveCycle c;
   c.name = name;
   c.dt_s = csv.at(1, ct) - csv.at(0, ct);
+  if (c.dt_s > kMaxCycleStepS) {
+    throw InputError(csv.where(1) + ": time_s: expected a time step of at most " +
+                     number_text(kMaxCycleStepS) + " s, found " + number_text(c.dt_s));
+  }
   for (std::size_t r = 0; r < csv.rows(); ++r) {
     const double t = csv.at(r, ct);
     const double v = csv.at(r, cv);

@@ -269,6 +269,17 @@ TEST(Campaign, ACheckWithNeitherMaxNorMinIsAnError) {
                                    "none")));
 }
 
+// Issue 19: a check no value can pass (min above max) was accepted.
+TEST(Campaign, ACheckWithMinAboveMaxIsAnError) {
+  test::TempDir dir;
+  const auto file = dir.write("c.yaml", two_by_two("checks:\n"
+                                                   "  - {policy: a, environment: mixed, cars: 8,"
+                                                   " metric: collision_rate, min: 5, max: 2}\n"));
+  EXPECT_THROW_MSG(load_campaign(file), InputError,
+                   AllOf(HasSubstr(file.string() + ":"),
+                         HasSubstr("checks[0].min: expected a value at most max (2), found 5")));
+}
+
 TEST(Campaign, AnUnknownMetricIsAnError) {
   test::TempDir dir;
   const auto file = dir.write("c.yaml", two_by_two("checks:\n"

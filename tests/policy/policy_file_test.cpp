@@ -84,6 +84,14 @@ TEST(PolicyFile, WrongSpaceIsNamed) {
   bad.states[0].pi = {0.5f, 0, 0, 0, 0, 0, 0};
   write_policy_file(path, bad);
   EXPECT_THROW_MSG(read_policy_file(path), InputError, HasSubstr("probabilities sum to 0.5"));
+  // Issue 19: a repeated observation index was accepted (the checkpoint reader refused it).
+  bad = sample();
+  ASSERT_GE(bad.states.size(), 2u);
+  bad.states[1].observation = bad.states[0].observation;
+  write_policy_file(path, bad);
+  EXPECT_THROW_MSG(read_policy_file(path), InputError,
+                   HasSubstr("state 1 repeats observation index " +
+                             std::to_string(bad.states[0].observation) + " (first at state 0)"));
 }
 
 TEST(PolicyFile, MissingFileIsAnInputError) {

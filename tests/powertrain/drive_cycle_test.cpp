@@ -46,6 +46,14 @@ TEST(DriveCycle, AnAbsurdSpeedIsAnError) {
                    HasSubstr("c.csv:3: speed_mps: expected a speed in [0, 100] m/s, found 1e+30"));
 }
 
+// Issue 19: a time step of 1e300 s was accepted.
+TEST(DriveCycle, AnAbsurdTimeStepIsAnError) {
+  EXPECT_THROW_MSG(
+      parse("time_s,speed_mps\n0,0\n1e300,1\n"), InputError,
+      HasSubstr("c.csv:3: time_s: expected a time step of at most 60 s, found 1e+300"));
+  EXPECT_DOUBLE_EQ(parse("time_s,speed_mps\n0,0\n60,1\n").dt_s, 60.0);
+}
+
 TEST(DriveCycle, MissingColumnOrTooShortIsAnError) {
   EXPECT_THROW_MSG(parse("time_s,speed\n0,0\n1,1\n"), InputError,
                    HasSubstr("missing column 'speed_mps'"));
