@@ -15,6 +15,20 @@ grep -q 'failures="0"' "$tmp/j.xml"
 "$ecosim" report "$tmp/q.db" --out "$tmp/report"
 /usr/bin/python3 "$src/tests/eval/check_report.py" "$tmp/report" --complete
 
+# Issue 19: --training naming a missing file or one that is not SQLite exits 2 with a message
+# (it was silently ignored, and a traceback).
+echo "not a database" > "$tmp/notdb.txt"
+for bad in "$tmp/notdb.txt" "$tmp/missing.db"; do
+  set +e
+  err=$("$ecosim" report "$tmp/q.db" --out "$tmp/bad" --training "$bad" 2>&1 >/dev/null)
+  code=$?
+  set -e
+  if [ "$code" != 2 ] || ! grep -q -- "$bad: --training: " <<<"$err"; then
+    echo "report --training $bad: expected exit 2 naming the file, got $code: $err" >&2
+    exit 1
+  fi
+done
+
 # Half of every cell (shard 0 of 2): the report says which cells are missing episodes.
 "$ecosim" eval "$campaign" --shard 0/2 --out "$tmp/half.db" --quiet
 "$ecosim" report "$tmp/half.db" --out "$tmp/half"

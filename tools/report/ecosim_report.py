@@ -140,7 +140,11 @@ def main(argv):
         for role_path in data.provenance(con, camp["id"])[1]:
             if role_path[0] == "policy" and "av_with_e" in role_path[1]:
                 training = os.path.join(os.path.dirname(role_path[1]), "training-curves.db")
-    curves = data.training_curves(training)
+    try:
+        curves = data.training_curves(training, required=a.training is not None)
+    except data.ReportError as e:
+        print(f"ecosim report: error: {e}", file=sys.stderr)
+        return 2
 
     doc = Document()
     title = f"ecosim evaluation report: campaign {camp['name']}"

@@ -145,19 +145,27 @@ def crc_of(text):
     return "crc32 %08x, %d bytes" % (zlib.crc32(text.encode()) & 0xFFFFFFFF, len(text.encode()))
 
 
-def training_curves(db):
+def training_curves(db, required=False):
     """{name: [(episodes_end, average_reward, mean_reward)]} of the newest training run of each
-    policy name in a training-curves database, or {} if there is none."""
+    policy name in a training-curves database, or {} if there is none. `required` (--training
+    given): a missing file or one that is not an ecosim results database is a ReportError
+    (issue 19: a traceback, or silently nothing)."""
     if not db or not os.path.exists(db):
+        if required:
+            raise ReportError(f"{db}: --training: no such file")
         return {}
-    con = open_read_only(db)
-    runs = {}
-    for run_id, text in con.execute(
-            "SELECT run_id, config_text FROM runs WHERE kind = 'train' ORDER BY run_id"):
-        m = re.search(r"^training:\n  name: (\S+)", text, re.M)
-        if m:
-            runs[m.group(1)] = run_id
-    return {name: con.execute("SELECT episodes_end, average_reward, mean_reward FROM "
-                              "training_blocks WHERE run_id = ? ORDER BY block",
-                              (run_id,)).fetchall()
-            for name, run_id in runs.items()}
+    try:
+        con = open_read_only(db)
+        runs = {}
+        for run_id, text in con.execute(
+                "SELECT run_id, config_text FROM runs WHERE kind = 'train' ORDER BY run_id"):
+            m = re.search(r"^training:\n  name: (\S+)", text, re.M)
+            if m:
+                runs[m.group(1)] = run_id
+        return {name: con.execute("SELECT episodes_end, average_reward, mean_reward FROM "
+                                  "training_blocks WHERE run_id = ? ORDER BY block",
+                                  (run_id,)).fetchall()
+                for name, run_id in runs.items()}
+    except sqlite3.DatabaseError as e:
+        raise ReportError(f"{db}: --training: expected a training-curves database (ecosim "
+                          f"results), found a file SQLite cannot read as one ({e})") from None
