@@ -152,7 +152,17 @@ int execute(const EvalCliOptions& o, const std::string& command_line) {
     ranks->work(eval_episode_work(campaign, eval_settings(campaign, opts), make_sumo_traffic));
     return 0;
   }
-  check_outputs_distinct(eval_outputs(campaign, opts, o), campaign_inputs(campaign));
+  {
+    // The campaign's own files and policies, and what a cell reads beside them: the scenario's
+    // net and route files, the vehicle and its maps.
+    std::vector<NamedFile> inputs = campaign_inputs(campaign);
+    for (NamedFile& f : named_inputs(
+             make_cell_plan(campaign, campaign.cells.front(), eval_settings(campaign, opts))
+                 .run.files)) {
+      inputs.push_back(std::move(f));
+    }
+    check_outputs_distinct(eval_outputs(campaign, opts, o), inputs);
+  }
   check_campaign_scenario(campaign, eval_settings(campaign, opts));
   EvalJob job(campaign, opts);
   if (!o.quiet) {

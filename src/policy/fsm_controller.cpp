@@ -112,10 +112,10 @@ FsmDecision FsmController::decide(const NeighbourScan& s, double v, int lane, in
     if (mode_ == FsmMode::R) change = p6r ? -1 : 0;
   } else if (mode_ == FsmMode::P) {
     // Back to the origin if there is room there, else on (SUMO cannot hold a car on the line).
+    // With changes of at most 2 steps, the next decision is at a lane centre, where P -> A: P's
+    // own exits to R and L mid-change are never taken.
     const bool origin_room = moving > 0 ? p6r : p6l;
     change = origin_room ? -moving : 0;
-  } else if ((mode_ == FsmMode::L && moving < 0) || (mode_ == FsmMode::R && moving > 0)) {
-    change = -moving;  // heading back (P -> R after a left change, P -> L after a right one)
   }
   accel = std::clamp(accel, -k.hard_accel_mps2, k.hard_accel_mps2);
   return {accel, change, mode_, nearest_action(accel, change, k)};

@@ -190,16 +190,21 @@ def training_with(policy=None, checkpoint=None):
     return setup
 
 
-def tiny_campaign(d, experiment=LEVEL0_EXPERIMENT, cars="[0]", episodes=1):
+def tiny_campaign(d, experiment=LEVEL0_EXPERIMENT, cars="[0]", episodes=1, scenario=SCENARIO):
     """A campaign of one policy in one environment, episodes of 20 steps, into the case's db."""
     (d / "c.yaml").write_text(
-        f"name: tiny\nscenario: {SCENARIO}\nexperiment: {experiment}\nseed: 1\n"
+        f"name: tiny\nscenario: {scenario}\nexperiment: {experiment}\nseed: 1\n"
         f"episodes_per_cell: {episodes}\nepisode_steps: 20\ncars: {cars}\npolicies: {{l0: level0}}\n"
         "environments: {e: {mix: {level0: 1, level1: 0, level2: 0}}}\n"
         "cells:\n  - {policies: [l0], environments: [e]}\n"
         "checks:\n  - {name: none, policy: l0, environment: e, cars: 0, metric: lane_changes, "
         "statistic: estimate, max: 0}\n"
         f"record: {{steps: none, out: {d}/db.db}}\n")
+
+
+def campaign_on_a_copy(d):
+    """The tiny campaign on the case's copy of the scenario."""
+    tiny_campaign(d, scenario=copy_scenario(d) / "scenario.sumocfg")
 
 
 def campaign_over_capacity(d):
@@ -295,6 +300,9 @@ CASES = [
          err="record.out ({db}) and --junit ({db}) are the same file", dbs=BASE),
     dict(name="merge_out_is_an_input", argv=["merge", "{db}", "{db}"], code=2,
          err="is the output database too", dbs=BASE),
+    dict(name="eval_out_is_the_network", issue19="A", setup=campaign_on_a_copy,
+         argv=["eval", "{dir}/c.yaml", "--out", "{dir}/highway3/ring.net.xml", "--quiet"],
+         code=2, err="--out ({dir}/highway3/ring.net.xml) and input scenario:1", dbs=BASE),
     dict(name="run_out_is_the_scenario", issue19="A", setup=copy_scenario,
          argv=["run", "{dir}/highway3/scenario.sumocfg", "--out",
                "{dir}/highway3/ring.net.xml"] + SMALL, code=2,
