@@ -12,6 +12,7 @@ add_executable(ecosim_tests
   util/csv_table_test.cpp
   util/binary_io_test.cpp
   util/distinct_files_test.cpp
+  util/file_kind_test.cpp
   powertrain/lookup_table_test.cpp
   powertrain/map_loading_test.cpp
   powertrain/bev_powertrain_test.cpp

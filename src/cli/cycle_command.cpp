@@ -10,6 +10,7 @@
 #include "results/cycle_results.hpp"
 #include "util/data_dir.hpp"
 #include "util/errors.hpp"
+#include "util/file_kind.hpp"
 #include "util/text_file.hpp"
 #include "util/utc_time.hpp"
 #include "util/whole_numbers.hpp"
@@ -27,9 +28,9 @@ struct CycleOptions {
 // A shipped cycle may be named without its path: "udds" means data/cycles/udds.csv.
 std::filesystem::path resolve_cycle(const std::string& arg) {
   const std::filesystem::path p(arg);
-  if (std::filesystem::exists(p)) return p;
+  if (file_exists(p)) return p;
   const auto shipped = data_dir() / "cycles" / (arg + ".csv");
-  if (p.parent_path().empty() && p.extension().empty() && std::filesystem::exists(shipped)) {
+  if (p.parent_path().empty() && p.extension().empty() && file_exists(shipped)) {
     return shipped;
   }
   throw InputError(arg + ": no such drive cycle file (shipped cycles: udds, hwfet, us06)");

@@ -6,6 +6,7 @@
 
 #include "cli/command_options.hpp"
 #include "replay/traci_replay.hpp"
+#include "util/file_kind.hpp"
 #include "util/whole_numbers.hpp"
 
 namespace ecosim {
@@ -23,8 +24,7 @@ int execute(ReplayCliOptions o) {
   const StoredEpisode e = load_stored_episode(o.db, o.run, o.episode);
   o.replay.screenshots = o.screenshots;
   // The scenario may ship view settings for replay (e.g. the "real world" scheme).
-  if (const auto view = e.sumocfg.parent_path() / "replay-view.xml";
-      std::filesystem::exists(view)) {
+  if (const auto view = e.sumocfg.parent_path() / "replay-view.xml"; file_exists(view)) {
     o.replay.gui_settings = view;
   }
   std::fprintf(stderr, "ecosim replay: run %lld, episode %d (%s ego, %d steps%s) in %s\n",

@@ -13,6 +13,7 @@
 #include "cli/command_options.hpp"
 #include "util/data_dir.hpp"
 #include "util/errors.hpp"
+#include "util/file_kind.hpp"
 
 extern char** environ;
 
@@ -26,6 +27,8 @@ struct ReportOptions {
 // The figures and the report are drawn by matplotlib (Python 3 from Debian): this command runs
 // tools/report/ecosim_report.py and returns its exit code (0 written, 2 bad input).
 int execute(const ReportOptions& o) {
+  require_regular_if_exists(o.db, "RESULTS");
+  if (!o.training.empty()) require_regular_if_exists(o.training, "--training");
   const std::filesystem::path script = tools_dir() / "report" / "ecosim_report.py";
   if (!std::filesystem::exists(script)) {
     throw Error(script.string() +

@@ -6,6 +6,7 @@
 #include "policy/policy_file.hpp"
 #include "util/binary_io.hpp"
 #include "util/errors.hpp"
+#include "util/file_kind.hpp"
 #include "util/text_file.hpp"
 
 namespace ecosim {
@@ -13,7 +14,7 @@ namespace ecosim {
 std::shared_ptr<const Policy> make_policy(const std::string& spec, int observations,
                                           const std::string& where) {
   if (!is_builtin_policy(spec)) {
-    if (!std::filesystem::exists(spec)) {
+    if (!file_exists(spec)) {
       throw InputError(where +
                        ": expected a policy: level0, random, constant:<action> or a policy "
                        "file, found '" +

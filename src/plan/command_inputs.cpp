@@ -6,6 +6,7 @@
 #include "config/vehicle_file.hpp"
 #include "util/canonical_path.hpp"
 #include "util/errors.hpp"
+#include "util/file_kind.hpp"
 #include "util/whole_numbers.hpp"
 
 namespace ecosim {
@@ -14,7 +15,7 @@ ExperimentConfig load_run_config(const std::filesystem::path& sumocfg,
                                  const std::filesystem::path& config_file) {
   const std::filesystem::path file =
       config_file.empty() ? sumocfg.parent_path() / "experiment.yaml" : config_file;
-  if (!std::filesystem::exists(file)) {
+  if (!file_exists(file)) {
     throw InputError(
         file.string() + ": no experiment configuration" +
         (config_file.empty() ? " beside " + sumocfg.string() + " (pass --config FILE)" : ""));

@@ -9,6 +9,7 @@
 #include "results/row_copy.hpp"
 #include "results/sqlite_db.hpp"
 #include "util/errors.hpp"
+#include "util/file_kind.hpp"
 #include "util/utc_time.hpp"
 
 namespace ecosim {
@@ -21,13 +22,26 @@ struct InputRun {
   std::int64_t run_id;
   std::int64_t seed;
   std::set<int> episodes;
+  std::int64_t target = -1;  // the episodes its configuration asks for (-1: none stated)
+};
+
+// What a campaign asks for: episodes per cell, and each cell's episodes.
+struct CampaignTargets {
+  std::int64_t per_cell = 0;
+  std::map<std::string, std::int64_t> cells;  // "policy / environment / n_c" -> episodes
 };
 
 struct Input {
   std::filesystem::path file;
   std::map<Identity, InputRun> runs;
-  std::set<std::string> campaigns;  // campaign keys
+  std::map<std::string, CampaignTargets> campaigns;  // by campaign key
 };
+
+std::int64_t episodes_target(const std::string& config_text) {
+  static const std::regex episodes_line("^episodes: ([0-9]+)$", std::regex::multiline);
+  std::smatch m;
+  return std::regex_search(config_text, m, episodes_line) ? std::stoll(m[1]) : -1;
+}
 
 int schema_version(SqliteDb& db) {
   SqliteStatement s(db, "PRAGMA user_version");
@@ -44,23 +58,49 @@ Input read_input(const std::filesystem::path& file) {
   }
   Input in{file, {}, {}};
   SqliteStatement runs(db,
-                       "SELECT run_id, kind, coalesce(run_key, ''), coalesce(seed, -1) FROM "
-                       "runs ORDER BY run_id");
+                       "SELECT run_id, kind, coalesce(run_key, ''), coalesce(seed, -1), "
+                       "coalesce(config_text, '') FROM runs ORDER BY run_id");
   while (runs.step()) {
+    const std::int64_t run_id = runs.column_int(0);
     const std::string kind = runs.column_text(1);
     if (kind != "run" && kind != "eval") {
-      throw InputError(file.string() + ": run " + std::to_string(runs.column_int(0)) + " is a '" +
-                       kind + "' run; merge joins the shards of `run` and `eval` commands");
+      throw InputError(file.string() + ": run " + std::to_string(run_id) + " is a '" + kind +
+                       "' run; merge joins the shards of `run` and `eval` commands");
     }
-    in.runs[kind + "\n" + runs.column_text(2)] = {runs.column_int(0), runs.column_int(3), {}};
+    const auto [it, fresh] = in.runs.emplace(
+        kind + "\n" + runs.column_text(2),
+        InputRun{run_id, runs.column_int(3), {}, episodes_target(runs.column_text(4))});
+    if (!fresh) {
+      throw InputError(file.string() + ": runs " + std::to_string(it->second.run_id) + " and " +
+                       std::to_string(run_id) +
+                       " have the same identity (kind and run_key): expected each run once, as "
+                       "ecosim writes them; the database was edited or is damaged; nothing was "
+                       "merged");
+    }
   }
   std::map<std::int64_t, InputRun*> by_id;
   for (auto& [id, r] : in.runs) by_id[r.run_id] = &r;
-  SqliteStatement eps(db, "SELECT run_id, episode FROM episodes");
-  while (eps.step())
-    by_id.at(eps.column_int(0))->episodes.insert(static_cast<int>(eps.column_int(1)));
-  SqliteStatement camps(db, "SELECT campaign_key FROM campaigns");
-  while (camps.step()) in.campaigns.insert(camps.column_text(0));
+  SqliteStatement eps(db, "SELECT run_id, episode FROM episodes ORDER BY run_id, episode");
+  while (eps.step()) {
+    const auto it = by_id.find(eps.column_int(0));
+    if (it == by_id.end()) {
+      throw InputError(file.string() + ": episode " + std::to_string(eps.column_int(1)) +
+                       " belongs to run " + std::to_string(eps.column_int(0)) +
+                       ", which is not in its runs table: expected every episode to have its "
+                       "run; the database was edited or is damaged; nothing was merged");
+    }
+    it->second->episodes.insert(static_cast<int>(eps.column_int(1)));
+  }
+  SqliteStatement camps(db, "SELECT campaign_key, episodes_per_cell FROM campaigns");
+  while (camps.step()) in.campaigns[camps.column_text(0)].per_cell = camps.column_int(1);
+  SqliteStatement cells(db,
+                        "SELECT k.campaign_key, c.policy, c.environment, c.cars, c.episodes "
+                        "FROM campaign_cells c JOIN campaigns k USING (campaign_id)");
+  while (cells.step()) {
+    in.campaigns[cells.column_text(0)].cells[cells.column_text(1) + " / " + cells.column_text(2) +
+                                             " / n_c = " + std::to_string(cells.column_int(3))] =
+        cells.column_int(4);
+  }
   return in;
 }
 
@@ -81,9 +121,35 @@ void check_same_runs(const Input& a, const Input& b) {
       }
     }
   }
-  if (a.campaigns != b.campaigns) {
+  const auto keys = [](const Input& x) {
+    std::set<std::string> k;
+    for (const auto& [key, _] : x.campaigns) k.insert(key);
+    return k;
+  };
+  if (keys(a) != keys(b)) {
     throw InputError(b.file.string() + ": its campaigns differ from those of " + a.file.string() +
                      ": the databases are not shards of one campaign");
+  }
+  // Shards of one command ask for the same episodes: with different --episodes-per-cell (or
+  // --episodes) the merged targets, and so whether a cell is finished, would depend on the order of
+  // the inputs.
+  const auto disagree = [&](const std::string& what, std::int64_t na, std::int64_t nb) {
+    throw InputError(b.file.string() + ": asks for " + std::to_string(nb) + " episodes " + what +
+                     ", " + a.file.string() + " for " + std::to_string(na) +
+                     ": the shards were made with different --episodes-per-cell or --episodes; "
+                     "rerun them with the same command; nothing was merged");
+  };
+  for (const auto& [key, ta] : a.campaigns) {
+    const CampaignTargets& tb = b.campaigns.at(key);
+    if (ta.per_cell != tb.per_cell) disagree("per cell", ta.per_cell, tb.per_cell);
+    for (const auto& [cell, n] : ta.cells) {
+      const auto it = tb.cells.find(cell);
+      if (it != tb.cells.end() && it->second != n) disagree("in cell " + cell, n, it->second);
+    }
+  }
+  for (const auto& [id, r] : a.runs) {
+    const InputRun& rb = b.runs.at(id);
+    if (r.target != rb.target) disagree("in " + describe(id, r), r.target, rb.target);
   }
 }
 
@@ -163,15 +229,13 @@ void copy_input(SqliteDb& out, const Input& in, MergeSummary& s) {
 // cell does.
 void settle_finished(SqliteDb& out) {
   const std::string now = utc_now_iso8601();
-  const std::regex episodes_line("^episodes: ([0-9]+)$", std::regex::multiline);
   SqliteStatement runs(out,
                        "SELECT run_id, config_text, (SELECT count(*) FROM episodes e WHERE "
                        "e.run_id = r.run_id) FROM runs r WHERE finished_at IS NULL");
   SqliteStatement fin(out, "UPDATE runs SET finished_at = ?2 WHERE run_id = ?1");
   while (runs.step()) {
-    std::smatch m;
-    const std::string text = runs.column_text(1);
-    if (std::regex_search(text, m, episodes_line) && runs.column_int(2) >= std::stoll(m[1])) {
+    const std::int64_t target = episodes_target(runs.column_text(1));
+    if (target >= 0 && runs.column_int(2) >= target) {
       fin.bind(1, runs.column_int(0)).bind(2, now);
       fin.run();
     }
@@ -188,13 +252,13 @@ MergeSummary merge_results(const std::filesystem::path& out,
                            const std::vector<std::filesystem::path>& inputs) {
   std::vector<Input> in;
   for (const auto& f : inputs) {
-    if (std::filesystem::exists(out) && std::filesystem::equivalent(f, out)) {
+    if (file_exists(out) && std::filesystem::equivalent(f, out)) {
       throw InputError(f.string() + ": is the output database too; merge into a new file");
     }
     in.push_back(read_input(f));
   }
   std::optional<Input> existing;
-  if (std::filesystem::exists(out) && std::filesystem::file_size(out) > 0) {
+  if (file_exists(out) && std::filesystem::file_size(out) > 0) {
     existing = read_input(out);
   }
   check_inputs(in, existing ? &*existing : nullptr);

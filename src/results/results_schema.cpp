@@ -1,5 +1,8 @@
 #include "results/results_schema.hpp"
 
+#include <map>
+#include <set>
+
 #include "util/errors.hpp"
 
 namespace ecosim {
@@ -275,6 +278,58 @@ int user_version(SqliteDb& db) {
 
 }  // namespace
 
+namespace {
+
+using Columns = std::map<std::string, std::set<std::string>>;  // table -> its columns
+
+Columns table_columns(SqliteDb& db) {
+  Columns out;
+  SqliteStatement q(db,
+                    "SELECT m.name, p.name FROM sqlite_master m, pragma_table_info(m.name) p "
+                    "WHERE m.type = 'table'");
+  while (q.step()) out[q.column_text(0)].insert(q.column_text(1));
+  return out;
+}
+
+// The tables and columns of the current schema, as the scripts above make them.
+const Columns& expected_columns() {
+  static const Columns c = [] {
+    SqliteDb m = SqliteDb::open_memory("expected-results-schema");
+    for (const char* script : {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4, kSchemaV5}) {
+      m.exec(script);
+    }
+    return table_columns(m);
+  }();
+  return c;
+}
+
+// A database of the current version that was altered outside ecosim (a table or a column dropped)
+// would fail at the first insert, after a run row was written; it is refused before anything is.
+void check_columns(SqliteDb& db) {
+  const Columns have = table_columns(db);
+  for (const auto& [table, columns] : expected_columns()) {
+    const auto t = have.find(table);
+    for (const std::string& column : columns) {
+      if (t == have.end() || !t->second.count(column)) {
+        throw InputError(db.path().string() + ": expected results schema " +
+                         std::to_string(kResultsSchemaVersion) + "'s " +
+                         (t == have.end() ? "table " + table : "column " + table + "." + column) +
+                         ", found none (the database was altered outside ecosim); nothing was "
+                         "written to it");
+      }
+    }
+  }
+}
+
+bool views_complete(SqliteDb& db) {
+  SqliteStatement q(db,
+                    "SELECT count(*) FROM sqlite_master WHERE type = 'view' AND name IN "
+                    "('cell_episodes', 'cell_sums', 'cell_metrics')");
+  return q.step() && q.column_int(0) == 3;
+}
+
+}  // namespace
+
 void ensure_results_schema(SqliteDb& db) {
   SqliteTransaction tx(db);
   const int v = user_version(db);
@@ -288,7 +343,9 @@ void ensure_results_schema(SqliteDb& db) {
   if (v < 3) db.exec(kSchemaV3);
   if (v < 4) db.exec(kSchemaV4);
   if (v < 5) db.exec(kSchemaV5);
-  if (v < kResultsSchemaVersion) db.exec(kViews);
+  check_columns(db);
+  // The views hold no data: made anew after an upgrade, or when one was dropped.
+  if (v < kResultsSchemaVersion || !views_complete(db)) db.exec(kViews);
   db.exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
   tx.commit();
 }

@@ -7,6 +7,7 @@
 
 #include "results/results_schema.hpp"
 #include "util/errors.hpp"
+#include "util/file_kind.hpp"
 
 namespace ecosim {
 
@@ -40,6 +41,7 @@ std::string uri_path(const std::filesystem::path& path) {
 }  // namespace
 
 SqliteDb SqliteDb::open_for_writing(const std::filesystem::path& path) {
+  require_regular_if_exists(path, "a results database");
   // Another program's file is never touched: not switched to WAL, not given our tables.
   if (!looks_like_sqlite(path)) {
     throw InputError(path.string() +
@@ -91,8 +93,14 @@ SqliteDb SqliteDb::open_for_writing(const std::filesystem::path& path) {
 }
 
 SqliteDb SqliteDb::open_read_only(const std::filesystem::path& path) {
-  if (!std::filesystem::exists(path)) {
+  require_regular_if_exists(path, "a results database");
+  if (!file_exists(path)) {
     throw InputError(path.string() + ": no such results database");
+  }
+  if (!looks_like_sqlite(path)) {
+    throw InputError(path.string() +
+                     ": expected a results database (SQLite), found a file that is not an SQLite "
+                     "database");
   }
   sqlite3* raw = nullptr;
   const int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);

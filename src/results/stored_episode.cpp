@@ -5,6 +5,7 @@
 #include "results/sqlite_db.hpp"
 #include "util/binary_io.hpp"
 #include "util/errors.hpp"
+#include "util/file_kind.hpp"
 #include "util/text_file.hpp"
 
 namespace ecosim {
@@ -58,7 +59,7 @@ StoredEpisode load_stored_episode(const std::filesystem::path& path, std::int64_
     while (f.step()) {
       const std::filesystem::path p = f.column_text(1);
       const std::string recorded = f.column_text(2);
-      if (!std::filesystem::exists(p)) {
+      if (!file_exists(p)) {
         throw InputError(where + "run " + std::to_string(e.run_id) + " used the scenario file " +
                          p.string() + ", which is missing");
       }

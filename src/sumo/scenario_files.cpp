@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "util/errors.hpp"
+#include "util/file_kind.hpp"
 
 namespace ecosim {
 namespace {
@@ -29,6 +30,7 @@ const FileOption* file_option(std::string_view element) {
 }  // namespace
 
 std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& sumocfg) {
+  require_regular_if_exists(sumocfg, "a SUMO configuration");
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_file(sumocfg.c_str());
   if (!parsed) {
@@ -57,10 +59,11 @@ std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& s
         const std::filesystem::path p = std::filesystem::path(name).is_absolute()
                                             ? std::filesystem::path(name)
                                             : sumocfg.parent_path() / name;
-        if (!std::filesystem::exists(p)) {
+        if (!file_exists(p)) {
           throw InputError(sumocfg.string() + ": " + std::string(option->name) + " '" + name +
                            "' does not exist (expected " + p.string() + ")");
         }
+        require_regular_if_exists(p, std::string(option->name) + " of " + sumocfg.string());
         out.push_back(p);
       }
       if (comma == std::string::npos) break;

@@ -8,6 +8,7 @@
 
 #include "traffic/network_description.hpp"
 #include "util/errors.hpp"
+#include "util/file_kind.hpp"
 #include "util/number_text.hpp"
 
 namespace ecosim {
@@ -46,7 +47,7 @@ std::string SumoTraffic::version() {
 
 SumoTraffic::SumoTraffic(const SumoOptions& options) : options_(options) {
   if (g_running) throw Error("SUMO: libsumo runs one simulation per process, and one is running");
-  if (!std::filesystem::exists(options.sumocfg)) {
+  if (!file_exists(options.sumocfg)) {
     throw InputError(options.sumocfg.string() + ": no such SUMO configuration file");
   }
   try {

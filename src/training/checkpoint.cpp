@@ -5,6 +5,7 @@
 
 #include "util/binary_io.hpp"
 #include "util/errors.hpp"
+#include "util/file_kind.hpp"
 
 namespace ecosim {
 namespace {
@@ -50,7 +51,7 @@ void write_checkpoint(const std::filesystem::path& path, const std::string& iden
 std::optional<std::uint64_t> read_checkpoint(const std::filesystem::path& path,
                                              const std::string& identity,
                                              JaakkolaLearner& learner) {
-  if (!std::filesystem::exists(path)) return std::nullopt;
+  if (!file_exists(path)) return std::nullopt;
   ByteReader r(path, "checkpoint", kMagic);
   if (const auto v = r.get<std::uint32_t>("the version"); v != kVersion) {
     r.fail("checkpoint version " + std::to_string(v) + ", this ecosim reads version " +

@@ -1,6 +1,6 @@
 # Utilities every layer may use: errors, CSV, text files, RNG streams, binary I/O and CRC-32, the
 # version, provenance of inputs (input_file.hpp).
-add_library(ecosim_util STATIC canonical_path.cpp distinct_files.cpp whole_numbers.cpp csv_table.cpp text_file.cpp data_dir.cpp utc_time.cpp number_text.cpp rng.cpp binary_io.cpp ${ECOSIM_VERSION_OUT})
+add_library(ecosim_util STATIC canonical_path.cpp distinct_files.cpp file_kind.cpp whole_numbers.cpp csv_table.cpp text_file.cpp data_dir.cpp utc_time.cpp number_text.cpp rng.cpp binary_io.cpp ${ECOSIM_VERSION_OUT})
 add_dependencies(ecosim_util ecosim_version_gen)
 find_package(ZLIB REQUIRED)
 target_include_directories(ecosim_util PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -2,6 +2,7 @@
 
 #include "util/canonical_path.hpp"
 #include "util/errors.hpp"
+#include "util/file_kind.hpp"
 
 namespace ecosim {
 namespace {
@@ -23,6 +24,12 @@ bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
 
 void check_outputs_distinct(const std::vector<NamedFile>& outputs,
                             const std::vector<NamedFile>& inputs) {
+  // Only regular files are read or written: a FIFO would block, a device never end.
+  for (const std::vector<NamedFile>* files : {&outputs, &inputs}) {
+    for (const NamedFile& f : *files) {
+      if (!f.path.empty()) require_regular_if_exists(f.path, f.key);
+    }
+  }
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     if (outputs[i].path.empty()) continue;
     for (std::size_t j = i + 1; j < outputs.size(); ++j) {

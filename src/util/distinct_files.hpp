@@ -19,7 +19,8 @@ struct NamedFile {
 // Throws InputError "<key> (<path>) and <other key> (<path>) are the same file: ..." when an
 // output is the same file as an input or as another output: the same path once canonical (as far
 // as it exists), or, where both exist, the same file by device and inode (a hard link). Empty paths
-// are ignored.
+// are ignored. Every named file that exists must be a regular file (after symlinks): a FIFO, a
+// device or a directory is refused, naming its key.
 void check_outputs_distinct(const std::vector<NamedFile>& outputs,
                             const std::vector<NamedFile>& inputs);
 

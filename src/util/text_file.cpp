@@ -6,10 +6,12 @@
 #include <sstream>
 
 #include "util/errors.hpp"
+#include "util/file_kind.hpp"
 
 namespace ecosim {
 
 std::string read_text_file(const std::filesystem::path& path) {
+  require_regular_if_exists(path, "");
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(path.string() + ": cannot open file: " + std::strerror(errno));

@@ -2,6 +2,8 @@
 // process writes, and the inputs it refuses (leaving the output as it was).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "results/sqlite_db.hpp"
 #include "support/cli_runner.hpp"
 #include "support/db_dump.hpp"
@@ -126,6 +128,51 @@ TEST(MergeCommand, RefusesInputsThatAreNotShardsOfOneCommandAndLeavesTheOutputAl
   // The missing shard completes it.
   ASSERT_EQ(test::run_ecosim({"merge", merged.string(), s1.string()}).code, 0);
   EXPECT_EQ(count_rows(merged, "SELECT count(*) FROM episodes"), 6);
+}
+
+// Issue 19: inputs that are not a results database, or that a hand edit broke, are refused by name
+// (they gave "write failed" and "map::at"); shards asking for different episodes are refused (the
+// merged result depended on the order of the inputs).
+TEST(MergeCommand, RefusesBrokenInputsAndShardsThatAskForDifferentEpisodes) {
+  test::TempDir dir;
+  const auto s0 = dir.path() / "s0.db", s1 = dir.path() / "s1.db";
+  const auto merged = dir.path() / "merged.db";
+  ASSERT_EQ(test::run_ecosim(run_args(s0, "0/2")).code, 0);
+  std::vector<std::string> more = run_args(s1, "1/2");
+  more[std::find(more.begin(), more.end(), "--episodes") - more.begin() + 1] = "8";
+  ASSERT_EQ(test::run_ecosim(more).code, 0);
+  for (const auto& [first, second] : {std::pair{s0, s1}, std::pair{s1, s0}}) {
+    const auto r = test::run_ecosim({"merge", merged.string(), first.string(), second.string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.err, HasSubstr("the shards were made with different --episodes-per-cell or "
+                                 "--episodes"));
+  }
+  EXPECT_FALSE(std::filesystem::exists(merged));
+
+  const auto text = dir.write("t.txt", "not a database\n");
+  auto r = test::run_ecosim({"merge", merged.string(), text.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("t.txt: expected a results database (SQLite)"));
+
+  const auto edited = [&](const char* name, const std::string& sql) {
+    const auto p = dir.path() / name;
+    std::filesystem::copy_file(s0, p);
+    auto db = SqliteDb::open_for_writing(p);
+    db.exec("PRAGMA foreign_keys = OFF; " + sql);
+    return p;
+  };
+  const auto orphan = edited("orphan.db", "DELETE FROM runs");
+  r = test::run_ecosim({"merge", merged.string(), orphan.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("episode 0 belongs to run 1, which is not in its runs table"));
+  const std::string cols =
+      "kind, run_key, command_line, config_text, ecosim_version, git_revision, seed, started_at";
+  const auto twice =
+      edited("twice.db", "INSERT INTO runs (" + cols + ") SELECT " + cols + " FROM runs");
+  r = test::run_ecosim({"merge", merged.string(), twice.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("runs 1 and 2 have the same identity"));
+  EXPECT_FALSE(std::filesystem::exists(merged));
 }
 
 }  // namespace

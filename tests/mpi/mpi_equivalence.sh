@@ -44,6 +44,30 @@ for n in 2 3; do
   /usr/bin/python3 "$compare" "$tmp/run1.db" "$tmp/run$n.db"
 done
 
+# Issue 19 B under MPI: a campaign whose densest cell does not fit on the ring (93 cars, 47 fit
+# with 100-m gaps) is refused by rank 0 before any run row, and the other ranks do not hang.
+sed -e "s|\.\./\.\./|$src/|g" -e 's/^  min_gap_m: 10 /  min_gap_m: 100 /' \
+  "$src/sumo_scenarios/highway3/experiment.yaml" > "$tmp/wide.yaml"
+cat > "$tmp/over.yaml" << EOF2
+scenario: $scenario
+experiment: $tmp/wide.yaml
+episodes_per_cell: 2
+episode_steps: 20
+cars: [0, 93]
+policies: {l0: level0}
+environments: {e: {mix: {level0: 1, level1: 0, level2: 0}}}
+cells: [{policies: [l0], environments: [e]}]
+EOF2
+set +e
+timeout 120 "${mpirun[@]}" -np 2 "$ecosim" eval "$tmp/over.yaml" --out "$tmp/over.db" --quiet \
+  > "$tmp/over.log" 2>&1
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || { cat "$tmp/over.log"; echo "mpi_equivalence: FAIL: over capacity exited $rc, not 2"; exit 1; }
+grep -q "over.yaml: cars: expected at most 47 cars" "$tmp/over.log" ||
+  { cat "$tmp/over.log"; echo "mpi_equivalence: FAIL: no capacity message"; exit 1; }
+[ ! -e "$tmp/over.db" ] || { echo "mpi_equivalence: FAIL: over.db was written"; exit 1; }
+
 # A killed rank: the job stops and names it; the rerun completes the campaign.
 sed -i 's/episodes_per_cell: 5/episodes_per_cell: 60/; s/record: {steps: all}/record: {steps: none}/' "$tmp/c.yaml"
 "$ecosim" eval "$tmp/c.yaml" --out "$tmp/big1.db" --workers 2 --quiet

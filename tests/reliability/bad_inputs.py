@@ -30,6 +30,7 @@ import pathlib
 import re
 import shutil
 import sqlite3
+import stat
 import subprocess
 import sys
 import tempfile
@@ -213,6 +214,50 @@ def campaign_over_capacity(d):
     tiny_campaign(d, experiment=d / "exp.yaml", cars="[0, 93]", episodes=2)
 
 
+def symlink_loop(name):
+    """d/<name>: a symbolic link to itself."""
+    def setup(d):
+        os.symlink(name, d / name)
+    return setup
+
+
+def fifo(name):
+    """d/<name>: a named pipe (opening it to read would wait for a writer forever)."""
+    def setup(d):
+        os.mkfifo(d / name)
+    return setup
+
+
+def ego_policy_at(path, make=None):
+    """An experiment whose ego policy is `path` ({d} the case's directory), made by `make`."""
+    def setup(d):
+        if make:
+            make(d)
+        write_experiment(replace=[(r"^  policy: \S+", f"  policy: {path.format(d=d)}")])(d)
+    return setup
+
+
+def text_file(d):
+    (d / "t.txt").write_text("a text file, not a results database\n")
+
+
+def altered_copy_of_base(*sql):
+    """d/db.db: the base template with `sql` applied (foreign keys off), as a hand edit would."""
+    def setup(d):
+        shutil.copyfile(d.parent / "base.db", d / "db.db")
+        con = sqlite3.connect(d / "db.db")
+        con.execute("PRAGMA foreign_keys = OFF")
+        for statement in sql:
+            con.execute(statement)
+        con.commit()
+        con.close()
+    return setup
+
+
+RUN_COLUMNS = ("kind, run_key, command_line, config_text, ecosim_version, git_revision, "
+               "sumo_version, seed, started_at")
+
+
 # ---- the table ----------------------------------------------------------------------------------
 # name, setup(d) or None, argv (placeholders: {ecosim} is implied; {scn} shipped scenario, {dir}
 # the case's directory, {<db>} a database of `dbs`), code (int or tuple), err (a fragment, a tuple of alternatives, or a
@@ -335,6 +380,53 @@ CASES = [
     dict(name="out_newer_schema", issue19="H", setup=newer_database, argv=RUN + SMALL,
          code=2, err="found version 99 (written by a newer ecosim)", dbs={"db": "own"},
          journal="delete"),
+    # Issue 19, smaller: what is not a regular file is refused (a loop threw a raw filesystem
+    # error, exit 1; a FIFO hung; /dev/zero ended in std::bad_alloc).
+    dict(name="config_symlink_loop", issue19="smaller", setup=symlink_loop("loop.yaml"),
+         argv=RUN + ["--config", "{dir}/loop.yaml"] + SMALL, code=2,
+         err="Too many levels of symbolic links", dbs=BASE),
+    dict(name="ego_policy_symlink_loop", issue19="smaller",
+         setup=ego_policy_at("{d}/loop.policy", symlink_loop("loop.policy")),
+         argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2,
+         err="Too many levels of symbolic links", dbs=BASE),
+    dict(name="ego_policy_fifo", issue19="smaller",
+         setup=ego_policy_at("{d}/p.fifo", fifo("p.fifo")),
+         argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2,
+         err="p.fifo: expected a regular file, found a FIFO", dbs=BASE),
+    dict(name="ego_policy_dev_zero", issue19="smaller", setup=ego_policy_at("/dev/zero"),
+         argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2,
+         err="/dev/zero: expected a regular file, found a character device", dbs=BASE),
+    dict(name="out_fifo", issue19="smaller", setup=fifo("out.fifo"),
+         argv=["run", "{scn}", "--out", "{dir}/out.fifo"] + SMALL, code=2,
+         err="expected a regular file (record.out), found a FIFO"),
+    dict(name="episodes_fifo", issue19="smaller", setup=fifo("db.fifo"),
+         argv=["episodes", "{dir}/db.fifo"], code=2,
+         err="expected a regular file (a results database), found a FIFO"),
+    # Issue 19, smaller: merge's inputs that are not shards of one command, said so.
+    dict(name="merge_text_file", issue19="smaller", setup=text_file,
+         argv=["merge", "{dir}/m.db", "{dir}/t.txt"], code=2,
+         err="t.txt: expected a results database (SQLite), found a file that is not an SQLite",
+         absent=["{dir}/m.db"]),
+    dict(name="merge_orphaned_episode", issue19="smaller",
+         setup=altered_copy_of_base("DELETE FROM runs"),
+         argv=["merge", "{dir}/m.db", "{db}"], code=2,
+         err="which is not in its runs table", dbs={"db": "own"}, absent=["{dir}/m.db"]),
+    dict(name="merge_duplicated_run", issue19="smaller",
+         setup=altered_copy_of_base(f"INSERT INTO runs ({RUN_COLUMNS}) SELECT {RUN_COLUMNS} "
+                                    "FROM runs"),
+         argv=["merge", "{dir}/m.db", "{db}"], code=2,
+         err="have the same identity", dbs={"db": "own"}, absent=["{dir}/m.db"]),
+    dict(name="merge_shards_disagree_on_episodes", issue19="smaller",
+         argv=["merge", "{dir}/m.db", "{s0}", "{s1}"], code=2,
+         err="asks for 4 episodes per cell", dbs={"s0": "shard0of2", "s1": "shard1of2x"},
+         absent=["{dir}/m.db"]),
+    # Issue 19, smaller: a column dropped by hand failed at the first insert, after the run row.
+    dict(name="out_with_a_dropped_column", issue19="smaller",
+         setup=altered_copy_of_base("DROP VIEW cell_metrics", "DROP VIEW cell_sums",
+                                    "DROP VIEW cell_episodes",
+                                    "ALTER TABLE episodes DROP COLUMN mpge"),
+         argv=RUN + SMALL + ["--seed", "3"], code=2, err="column episodes.mpge, found none",
+         dbs={"db": "own"}, runs_same=True),
     # Item 10 was fixed by making long episodes run (routes as long as the episode, commit a17dea6)
     # and bounding episode_steps to 86400: 1200 steps now succeed, 86401 are refused.
     dict(name="episode_steps_1200_runs", issue12="4",
@@ -415,6 +507,12 @@ def make_templates(ecosim, root):
         "rec60": ["run", scn, "--config", str(LEVEL0_EXPERIMENT), "--cars", "3", "--episodes", "1",
                   "--episode-steps", "60", "--record", "all", "--quiet"],
     }
+    # Two shards of one tiny campaign, the second made with other episodes per cell.
+    (root / "shards").mkdir()
+    tiny_campaign(root / "shards")
+    campaign = str(root / "shards" / "c.yaml")
+    made["shard0of2"] = ["eval", campaign, "--shard", "0/2", "--episodes-per-cell", "2", "--quiet"]
+    made["shard1of2x"] = ["eval", campaign, "--shard", "1/2", "--episodes-per-cell", "4", "--quiet"]
     templates = {}
     for name, args in made.items():
         path = root / f"{name}.db"
@@ -471,7 +569,10 @@ def restore_permissions(d):
     for dirpath, dirnames, filenames in os.walk(d):
         os.chmod(dirpath, 0o755)
         for f in filenames:
-            os.chmod(os.path.join(dirpath, f), 0o644)
+            path = os.path.join(dirpath, f)
+            # Only regular files: a symlink (a loop) or a FIFO is left as it is.
+            if stat.S_ISREG(os.lstat(path).st_mode):
+                os.chmod(path, 0o644)
 
 
 def by_code(value, code):

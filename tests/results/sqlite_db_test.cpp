@@ -4,6 +4,7 @@
 
 #include <sys/stat.h>
 
+#include "results/results_schema.hpp"
 #include "support/error_matchers.hpp"
 #include "support/temp_dir.hpp"
 #include "support/unprivileged.hpp"
@@ -61,6 +62,45 @@ TEST(SqliteDb, AWalDatabaseReadsInAReadOnlyDirectory) {
   });
   chmod(sub.c_str(), 0755);
   EXPECT_EQ(code, 0) << "1: wrong rows; 2: could not read";
+}
+
+// Issue 19: a FIFO named as a database blocked forever; a text file read as one said "write
+// failed".
+TEST(SqliteDb, AFifoOrATextFileIsNotOpenedAsADatabase) {
+  test::TempDir dir;
+  const auto fifo = dir.path() / "db.fifo";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
+  EXPECT_THROW_MSG(
+      SqliteDb::open_for_writing(fifo), InputError,
+      HasSubstr("db.fifo: expected a regular file (a results database), found a FIFO"));
+  EXPECT_THROW_MSG(SqliteDb::open_read_only(fifo), InputError, HasSubstr("found a FIFO"));
+  const auto text = dir.write("t.txt", "text\n");
+  EXPECT_THROW_MSG(SqliteDb::open_read_only(text), InputError,
+                   HasSubstr("t.txt: expected a results database (SQLite)"));
+}
+
+// Issue 19: a column dropped by hand made every run fail at its first insert, after its run row
+// was written; it is refused before, and a dropped view (it holds no data) is made anew.
+TEST(SqliteDb, ADatabaseMissingAColumnIsRefusedBeforeAnyWriteAndViewsAreMadeAnew) {
+  test::TempDir dir;
+  const auto f = dir.path() / "r.db";
+  {
+    SqliteDb db = SqliteDb::open_for_writing(f);
+    ensure_results_schema(db);
+    db.exec("DROP VIEW cell_metrics");
+    ensure_results_schema(db);
+    SqliteStatement v(db, "SELECT count(*) FROM sqlite_master WHERE name = 'cell_metrics'");
+    ASSERT_TRUE(v.step());
+    EXPECT_EQ(v.column_int(0), 1);
+    db.exec(
+        "DROP VIEW cell_metrics; DROP VIEW cell_sums; DROP VIEW cell_episodes; "
+        "ALTER TABLE episodes DROP COLUMN mpge");
+  }
+  SqliteDb db = SqliteDb::open_for_writing(f);
+  EXPECT_THROW_MSG(
+      ensure_results_schema(db), InputError,
+      HasSubstr("r.db: expected results schema " + std::to_string(kResultsSchemaVersion) +
+                "'s column episodes.mpge, found none"));
 }
 
 }  // namespace
