@@ -9,6 +9,7 @@ add_executable(ecosim_tests
   support/scenario_builder.cpp
   support/unprivileged.cpp
   support/kill_run.cpp
+  support/two_car_episode.cpp
   util/csv_table_test.cpp
   util/binary_io_test.cpp
   util/distinct_files_test.cpp
@@ -38,6 +39,7 @@ add_executable(ecosim_tests
   experiment/episode_setup_test.cpp
   episode/episode_loop_test.cpp
   episode/problem_scenarios_episode_test.cpp
+  episode/return_to_lane_episode_test.cpp
   experiment/experiment_config_test.cpp
   experiment/policy_factory_test.cpp
   plan/input_cache_test.cpp

@@ -27,6 +27,7 @@ struct RunOptions {
   std::optional<int> episode_steps;
   std::string record;
   std::string ego_policy;
+  std::string addon;
   int workers = 1;
   std::string shard;
   bool quiet = false;
@@ -41,6 +42,9 @@ ConfigOverrides overrides_of(const RunOptions& o) {
   v.episode_steps = o.episode_steps;
   if (!o.record.empty()) v.record = o.record == "none" ? RecordSteps::None : RecordSteps::All;
   if (!o.ego_policy.empty()) v.ego_policy = o.ego_policy;
+  if (!o.addon.empty()) {
+    v.ego_addon = o.addon == "return_to_lane" ? EgoAddon::ReturnToLane : EgoAddon::None;
+  }
   return v;
 }
 
@@ -126,6 +130,10 @@ std::function<int()> add_run_command(CLI::App& app, const std::string& command_l
   cmd->add_option(
       "--ego-policy", o->ego_policy,
       "Ego policy: level0, random, constant:<action>, fsm or a policy file (ego.policy)");
+  cmd->add_option("--addon", o->addon,
+                  "Safety add-on around the ego: none or return_to_lane, which gives up a lane "
+                  "change when a problem scenario starts (ego.addon; docs/evaluation.md)")
+      ->check(CLI::IsMember({"none", "return_to_lane"}));
   add_whole_option(cmd, "--workers", o->workers, 1, 256,
                    "Processes on this machine, each with its own SUMO (default 1); results do "
                    "not depend on it");

@@ -86,4 +86,39 @@ ProblemScenario classify_problem_scenario(const std::vector<VehicleState>& befor
   return ProblemScenario::None;
 }
 
+namespace {
+
+// The direction of a change under way: towards its target (`lane`) from the lane it left.
+int change_direction(const VehicleState& v) { return v.lateral_m > 0 ? -1 : 1; }
+
+}  // namespace
+
+ProblemScenario problem_scenario_starting(const std::vector<VehicleState>& states,
+                                          const std::vector<char>& active, int self, int origin,
+                                          int direction, const RingRoad& road,
+                                          double vehicle_length_m,
+                                          const ProblemScenarioThresholds& t) {
+  const VehicleState& e = states[static_cast<std::size_t>(self)];
+  const int right = 0, left = road.lanes - 1, middle = road.lanes / 2;
+  if (road.lanes >= 3 && road.lanes % 2 == 1 && (origin == right || origin == left) &&
+      origin + direction == middle) {
+    const int opposite = origin == right ? left : right;
+    for (std::size_t j = 0; j < states.size(); ++j) {
+      if (static_cast<int>(j) == self || !active[j]) continue;
+      const VehicleState& o = states[j];
+      if (changing_lane(o) && other_lane(o) == opposite && o.lane == middle &&
+          std::abs(ring_delta(e.s, o.s, road.circumference_m)) <= t.same_position_m) {
+        return ProblemScenario::OuterLanesIntoMiddle;
+      }
+    }
+  }
+  const int front =
+      car_in_front(states, active, self, origin, road, vehicle_length_m, t.front_range_m);
+  if (front >= 0) {
+    const VehicleState& f = states[static_cast<std::size_t>(front)];
+    if (changing_lane(f) && change_direction(f) == direction) return ProblemScenario::OvertakeCut;
+  }
+  return ProblemScenario::None;
+}
+
 }  // namespace ecosim

@@ -38,4 +38,21 @@ ProblemScenario classify_problem_scenario(const std::vector<VehicleState>& befor
                                           const RingRoad& road, double vehicle_length_m,
                                           const ProblemScenarioThresholds& t);
 
+// What the paper's safety add-on sees (section 1.5.2.2, issue 20): whether one of the two scenarios
+// is starting for vehicle `self`, which makes (or is about to start) a lane change from lane
+// `origin` in `direction` (+1 left, -1 right), judged on the states at the decision step alone,
+// never on the future. The definitions are the classifier's, with the other car's move seen as a
+// change under way (it is on a lane line: `changing_lane`), since a change it starts in the same
+// step cannot be seen yet:
+// (1) `origin` is an outer lane and the change heads for the middle one; another car is changing
+//     from the other outer lane into the middle one, its front bumper at most `same_position_m`
+//     from self's along the ring;
+// (2) the car in front in `origin` (as in the classifier, within `front_range_m`) is changing lane
+//     in `direction`.
+ProblemScenario problem_scenario_starting(const std::vector<VehicleState>& states,
+                                          const std::vector<char>& active, int self, int origin,
+                                          int direction, const RingRoad& road,
+                                          double vehicle_length_m,
+                                          const ProblemScenarioThresholds& t);
+
 }  // namespace ecosim

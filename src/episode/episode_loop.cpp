@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "driving/neighbours.hpp"
+#include "policy/return_to_lane_driver.hpp"
 #include "util/errors.hpp"
 
 namespace ecosim {
@@ -57,6 +58,8 @@ void EpisodeLoop::command_all(EpisodeResult& out, Rng& rng) {
   // One sorted pass per lane for every vehicle's neighbours (states do not change while drivers
   // decide: commands take effect in the step).
   scan_all_neighbours(now_, active_, road, traffic_.vehicle_length_m(), op.horizon_m, scans_);
+  // The ego also sees every vehicle (the safety add-on looks beyond its five neighbours).
+  const SceneView ego_scene{now_, active_, 0, road, traffic_.vehicle_length_m()};
   for (std::size_t i = 0; i < now_.size(); ++i) {
     if (!active_[i]) continue;
     const VehicleState& me = now_[i];
@@ -64,10 +67,12 @@ void EpisodeLoop::command_all(EpisodeResult& out, Rng& rng) {
     const bool changing = changing_lane(me);
     const ActionMask mask = action_mask(me.speed, me.lane, road.lanes, scan.left_overlap,
                                         scan.right_overlap, kin, changing);
-    const DriverView view{scan, me, road.lanes, battery_.soc_pct, mask, kin, op};
+    const DriverView view{scan, me,  road.lanes, battery_.soc_pct,
+                          mask, kin, op,         i == 0 ? &ego_scene : nullptr};
     Rng& r = plan_.vehicle_streams ? vehicle_rng_[i] : rng;
     const DriverCommand& c = command_[i] = driver_[i]->decide(view, r);
     if (i == 0 && c.mode >= 0) ++out.fsm_mode_steps[static_cast<std::size_t>(c.mode)];
+    if (i == 0 && c.addon_abort) ++out.ego_addon_aborts;
     if (c.lane != me.lane && !changing) {  // a change starts; one taken back is not another
       ++out.lane_changes_total;
       if (i == 0) ++out.ego_lane_changes;
@@ -187,7 +192,9 @@ EpisodeResult EpisodeLoop::run(const EpisodeSpec& spec, Rng& rng, EpisodeSink& s
   return out;
 }
 
-std::unique_ptr<Driver> make_ego_driver(const Plan& plan) {
+namespace {
+
+std::unique_ptr<Driver> make_plain_ego_driver(const Plan& plan) {
   switch (plan.ego) {
     case EgoKind::Fsm:
       return std::make_unique<FsmDriver>();
@@ -197,6 +204,19 @@ std::unique_ptr<Driver> make_ego_driver(const Plan& plan) {
       break;
   }
   throw Error("internal: the learner's ego driver comes from training, not from the plan");
+}
+
+}  // namespace
+
+std::unique_ptr<Driver> make_ego_driver(const Plan& plan) {
+  std::unique_ptr<Driver> d = make_plain_ego_driver(plan);
+  const ExperimentConfig& c = plan.config;
+  if (c.ego_addon == EgoAddon::None) return d;
+  return std::make_unique<ReturnToLaneDriver>(
+      std::move(d),
+      ProblemScenarioThresholds{c.addon_same_position_m, c.addon_front_range_m >= 0
+                                                             ? c.addon_front_range_m
+                                                             : c.observation.horizon_m});
 }
 
 void run_episodes(Traffic& traffic, const Plan& plan, Driver& ego, const std::vector<int>& episodes,

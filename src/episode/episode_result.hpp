@@ -58,6 +58,7 @@ struct EpisodeResult {
   // a change of speed over the episode put into (or took from) the ego's kinetic energy.
   double kinetic_energy_change_j = 0;
   int ego_lane_changes = 0;
+  int ego_addon_aborts = 0;    // lane changes the safety add-on gave up (0 without it)
   int lane_changes_total = 0;  // all vehicles
   std::optional<int> ego_collision_step;
   std::optional<CollisionKind> ego_collision_kind;

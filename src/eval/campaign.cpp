@@ -52,15 +52,30 @@ std::vector<int> read_cars(const YamlReader& root) {
   return out;
 }
 
-std::vector<CampaignPolicy> read_policies(const YamlReader& root) {
-  const YamlReader p = root.child("policies");
-  std::vector<CampaignPolicy> out;
-  for (const std::string& name : p.keys()) {
+// A policy under test: its spec (`av_with_e: ../../policies/av_with_e.policy`), or a map with the
+// spec and the ego's safety add-on (`av_with_e+addon: {policy: ..., addon: return_to_lane}`).
+CampaignPolicy read_policy(const YamlReader& p, const std::string& name) {
+  if (!p.node()[name].IsMap()) {
     const std::string spec = read_policy_spec(p, name, "");
     // Loaded now so that a missing or truncated file fails before any episode.
     if (spec != "fsm") make_policy(spec, 0, p.where(name));
-    out.push_back({name, spec});
+    return {name, spec};
   }
+  const YamlReader m = p.child(name);
+  m.expect_keys({"policy", "addon"});
+  if (!m.has("policy")) m.fail("policy", "the policy (as ego.policy takes it)", "none");
+  CampaignPolicy out{name, read_policy_spec(m, "policy", "")};
+  if (out.spec != "fsm") make_policy(out.spec, 0, m.where("policy"));
+  if (m.has("addon") && read_choice(m, "addon", {"none", "return_to_lane"}) == 1) {
+    out.addon = EgoAddon::ReturnToLane;
+  }
+  return out;
+}
+
+std::vector<CampaignPolicy> read_policies(const YamlReader& root) {
+  const YamlReader p = root.child("policies");
+  std::vector<CampaignPolicy> out;
+  for (const std::string& name : p.keys()) out.push_back(read_policy(p, name));
   if (out.empty()) p.fail({}, "at least one policy under test", "none");
   return out;
 }
@@ -230,7 +245,11 @@ std::string campaign_key(const Campaign& c) {
   k += "soc " + number_text(c.soc_start_min_pct) + " " + number_text(c.soc_start_max_pct) + "\n";
   k += "scenario " + c.base.sumocfg.string() + "\n";
   k += "experiment " + c.base.file.string() + "\n";
-  for (const auto& p : c.policies) k += "policy " + p.name + " " + p.spec + "\n";
+  for (const auto& p : c.policies) {
+    // Only a policy with the add-on says so: campaigns without it keep their keys.
+    k += "policy " + p.name + " " + p.spec +
+         (p.addon == EgoAddon::ReturnToLane ? " addon return_to_lane" : "") + "\n";
+  }
   for (const auto& e : c.environments) {
     k += "environment " + e.name;
     for (std::size_t i = 0; i < 3; ++i) {

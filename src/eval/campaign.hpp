@@ -15,8 +15,9 @@
 namespace ecosim {
 
 struct CampaignPolicy {
-  std::string name;  // as in the report, e.g. av_with_e
-  std::string spec;  // what ego.policy takes: level0, fsm, a policy file, ...
+  std::string name;                 // as in the report, e.g. av_with_e
+  std::string spec;                 // what ego.policy takes: level0, fsm, a policy file, ...
+  EgoAddon addon = EgoAddon::None;  // ego.addon: a series of its own, e.g. av_with_e+addon
 };
 
 struct CampaignEnvironment {

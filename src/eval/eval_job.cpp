@@ -46,6 +46,7 @@ Plan make_cell_plan(const Campaign& c, const CampaignCell& cell, const EvalSetti
   x.mix = env.mix;
   x.level_policy = env.policies;
   x.ego_policy = named(c.policies, cell.policy).spec;
+  x.ego_addon = named(c.policies, cell.policy).addon;
   x.soc_start_min_pct = c.soc_start_min_pct;
   x.soc_start_max_pct = c.soc_start_max_pct;
   x.record_steps = s.record;

@@ -14,6 +14,10 @@ namespace ecosim {
 
 enum class RecordSteps { All, None };
 
+// What wraps the ego's driver: nothing, or the paper's safety add-on (issue 20,
+// policy/return_to_lane_driver.hpp).
+enum class EgoAddon { None, ReturnToLane };
+
 struct ExperimentConfig {
   std::filesystem::path file;     // the YAML it came from
   std::filesystem::path sumocfg;  // the scenario
@@ -28,6 +32,11 @@ struct ExperimentConfig {
   std::string ego_policy = "level0";
   double soc_start_min_pct = 15, soc_start_max_pct = 90;  // [paper]
   std::filesystem::path vehicle;                          // vehicle YAML
+  EgoAddon ego_addon = EgoAddon::None;
+  // The add-on's thresholds [chosen]: the problem-scenario classifier's (one car length; the
+  // observation horizon, set from observation.horizon_m when the file does not give it).
+  double addon_same_position_m = 6.0;
+  double addon_front_range_m = -1;  // < 0: observation.horizon_m
 
   double initial_min_gap_m = 10;  // [chosen] same-lane bumper gap at the start
   double initial_speed_min_mps = 20, initial_speed_max_mps = 25;  // [chosen]

@@ -55,6 +55,22 @@ void add_ego_keys(Table& t) {
   t.range("ego.soc_start_pct", 0, 100, ECOSIM_FIELD(soc_start_min_pct),
           ECOSIM_FIELD(soc_start_max_pct), "the ego's SOC at the start, uniform");
   t.path("ego.vehicle", ECOSIM_FIELD(vehicle), "vehicle file of the ego's powertrain");
+  // Left out of the resolved configuration while off, so that runs without it keep their identity.
+  const auto on = [](const ExperimentConfig& c) { return c.ego_addon != EgoAddon::None; };
+  t.choice<EgoAddon>("ego.addon",
+                     {{"none", EgoAddon::None}, {"return_to_lane", EgoAddon::ReturnToLane}},
+                     ECOSIM_FIELD(ego_addon),
+                     "the safety add-on around the ego's driver: none or return_to_lane (it gives "
+                     "up a lane change when a problem scenario starts)")
+      .written = on;
+  t.number("addon.same_position_m", 0, 1000, ECOSIM_FIELD(addon_same_position_m),
+           "return_to_lane: the other outer lane's car counts within this of the ego, front "
+           "bumper to front bumper")
+      .written = on;
+  t.number("addon.front_range_m", 0, kBig, ECOSIM_FIELD(addon_front_range_m),
+           "return_to_lane: the car in front counts within this bumper gap (default: "
+           "observation.horizon_m)")
+      .written = on;
 }
 
 void add_initial_state_keys(Table& t) {
@@ -132,6 +148,9 @@ void add_checks(Table& t) {
           .fail("lane_change_s", "1 or 2 (seconds, whole steps of 1 s)",
                 number_text(m.lane_change_s));
     }
+  });
+  t.check([](const YamlReader&, ExperimentConfig& c) {
+    if (c.addon_front_range_m < 0) c.addon_front_range_m = c.observation.horizon_m;
   });
   t.check([](const YamlReader& root, ExperimentConfig& c) {
     const auto& p = c.observation;

@@ -16,6 +16,7 @@ void apply_overrides(const ConfigOverrides& o, ExperimentConfig& c) {
   if (o.cars) std::tie(c.cars_min, c.cars_max) = *o.cars;
   if (o.episode_steps) c.episode_steps = *o.episode_steps;
   if (o.record) c.record_steps = *o.record;
+  if (o.ego_addon) c.ego_addon = *o.ego_addon;
   if (o.ego_policy) {
     // A policy file on the command line is relative to the working directory.
     c.ego_policy =
@@ -65,6 +66,13 @@ Plan make_plan(PlanRequest r) {
   const VehicleFile& vehicle = cache.vehicle(c.vehicle);
   p.vehicle = vehicle.params;
   const std::string where = c.file.string() + ": ";
+  if (r.ego_learns && c.ego_addon != EgoAddon::None) {
+    // The add-on is evaluated around trained policies; a learner told what it did not choose
+    // would learn the add-on's lane changes.
+    throw InputError(where +
+                     "ego.addon: expected none in a training (the safety add-on wraps the "
+                     "ego of run and eval), found return_to_lane");
+  }
   if (r.ego_learns) {
     p.ego = EgoKind::Learner;
   } else if (c.ego_policy == "fsm") {

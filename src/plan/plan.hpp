@@ -50,6 +50,7 @@ struct ConfigOverrides {
   std::optional<int> episode_steps;
   std::optional<RecordSteps> record;
   std::optional<std::string> ego_policy;
+  std::optional<EgoAddon> ego_addon;
 };
 
 struct PlanRequest {

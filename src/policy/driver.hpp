@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "driving/actions.hpp"
 #include "driving/neighbours.hpp"
@@ -13,6 +14,16 @@
 #include "policy/policy.hpp"
 
 namespace ecosim {
+
+// Every vehicle's state at the start of the step, for a driver that looks beyond its five
+// neighbours (the safety add-on, return_to_lane_driver.hpp). Given to the ego only.
+struct SceneView {
+  const std::vector<VehicleState>& states;
+  const std::vector<char>& active;  // vehicles in the simulation
+  int self;                         // the driver's index in states
+  const RingRoad& road;
+  double vehicle_length_m;
+};
 
 // What a driver sees at the start of a step.
 struct DriverView {
@@ -23,6 +34,7 @@ struct DriverView {
   ActionMask mask;  // the actions allowed now (spec section 2)
   const Kinematics& kinematics;
   const ObservationParams& observation;
+  const SceneView* scene = nullptr;  // the ego's; none for traffic cars
 };
 
 struct DriverCommand {
@@ -34,6 +46,7 @@ struct DriverCommand {
   // Of the action; NaN: none (the FSM, and level-k traffic, whose choices are not recorded).
   double probability = std::numeric_limits<double>::quiet_NaN();
   PolicySource source = PolicySource::None;
+  bool addon_abort = false;  // the safety add-on cancelled or took back a lane change
 };
 
 class Driver {

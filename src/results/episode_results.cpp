@@ -50,6 +50,7 @@ void insert_summary(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c
                                    "kinetic_energy_change_j",
                                    "mean_speed_mps",
                                    "ego_lane_changes",
+                                   "ego_addon_aborts",
                                    "lane_changes_total",
                                    "collision_step",
                                    "collision_time_s",
@@ -78,7 +79,7 @@ void insert_summary(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c
   ep.set("energy_j", e.energy_j).set("mpge", mpge(e.distance_m, e.energy_j));
   ep.set("kinetic_energy_change_j", e.kinetic_energy_change_j);
   ep.set("mean_speed_mps", e.mean_speed_mps).set("ego_lane_changes", e.ego_lane_changes);
-  ep.set("lane_changes_total", e.lane_changes_total);
+  ep.set("lane_changes_total", e.lane_changes_total).set("ego_addon_aborts", e.ego_addon_aborts);
   if (e.ego_collision_step) {
     ep.set("collision_step", *e.ego_collision_step);
     ep.set("collision_time_s", *e.ego_collision_step * c.kinematics.dt_s);

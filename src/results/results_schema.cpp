@@ -203,6 +203,12 @@ constexpr const char* kSchemaV5 = R"sql(
 ALTER TABLE episodes ADD COLUMN kinetic_energy_change_j REAL;
 )sql";
 
+// Version 6 (issue 20): episodes.ego_addon_aborts, the lane changes the ego's safety add-on gave up
+// (0 without the add-on; NULL in rows written before).
+constexpr const char* kSchemaV6 = R"sql(
+ALTER TABLE episodes ADD COLUMN ego_addon_aborts INTEGER;
+)sql";
+
 // The views over the campaigns, made anew after every upgrade (they hold no data, so the current
 // definition replaces whatever an older version made): per cell, the paper's four metrics with
 // their 95 % intervals (Wilson for the collision rates, normal for the means), and (version 5,
@@ -226,7 +232,7 @@ SELECT c.campaign_id, c.position, c.policy, c.environment, c.cars, c.episodes AS
             AND k.problem_scenario IN ('outer_lanes_into_middle', 'overtake_cut'))) AS hit_filtered,
        e.ego_lane_changes AS lane_changes, e.mpge, e.mean_speed_mps AS speed,
        e.distance_m AS distance, e.energy_j AS energy,
-       e.energy_j - e.kinetic_energy_change_j AS energy_ke
+       e.energy_j - e.kinetic_energy_change_j AS energy_ke, e.ego_addon_aborts AS aborts
 FROM campaign_cells c JOIN episodes e ON e.run_id = c.run_id AND e.episode < c.episodes;
 CREATE VIEW cell_sums AS
 SELECT c.campaign_id, c.position, c.policy, c.environment, c.cars, c.episodes AS planned,
@@ -238,7 +244,7 @@ SELECT c.campaign_id, c.position, c.policy, c.environment, c.cars, c.episodes AS
        avg(CASE WHEN NOT x.hit THEN x.mpge * x.mpge END) AS mc2,
        avg(x.speed) AS v, avg(x.speed * x.speed) AS v2,
        sum(x.distance) AS dist, sum(x.energy) AS energy, sum(x.energy_ke) AS energy_ke,
-       count(x.energy_ke) AS n_ke
+       count(x.energy_ke) AS n_ke, sum(x.aborts) AS aborts
 FROM campaign_cells c LEFT JOIN cell_episodes x
   ON x.campaign_id = c.campaign_id AND x.policy = c.policy AND x.environment = c.environment
  AND x.cars = c.cars
@@ -267,7 +273,8 @@ SELECT campaign_id, position, policy, environment, cars, planned AS episodes_pla
        z * sqrt(max(v2 - v * v, 0) / (n - 1)) AS mean_speed_half,
        n - nm AS mpge_undefined_episodes,
        CASE WHEN energy > 0 THEN (33.705 * 3.6e6 / 1609.344) * dist / energy END AS mpge_total,
-       CASE WHEN n_ke = n AND energy_ke > 0 THEN (33.705 * 3.6e6 / 1609.344) * dist / energy_ke END AS mpge_ke_corrected
+       CASE WHEN n_ke = n AND energy_ke > 0 THEN (33.705 * 3.6e6 / 1609.344) * dist / energy_ke END AS mpge_ke_corrected,
+       aborts AS addon_aborts
 FROM cell_sums, z WHERE n > 0;
 )sql";
 
@@ -295,7 +302,7 @@ Columns table_columns(SqliteDb& db) {
 const Columns& expected_columns() {
   static const Columns c = [] {
     SqliteDb m = SqliteDb::open_memory("expected-results-schema");
-    for (const char* script : {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4, kSchemaV5}) {
+    for (const char* script : {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4, kSchemaV5, kSchemaV6}) {
       m.exec(script);
     }
     return table_columns(m);
@@ -343,6 +350,7 @@ void ensure_results_schema(SqliteDb& db) {
   if (v < 3) db.exec(kSchemaV3);
   if (v < 4) db.exec(kSchemaV4);
   if (v < 5) db.exec(kSchemaV5);
+  if (v < 6) db.exec(kSchemaV6);
   check_columns(db);
   // The views hold no data: made anew after an upgrade, or when one was dropped.
   if (v < kResultsSchemaVersion || !views_complete(db)) db.exec(kViews);

@@ -5,7 +5,7 @@
 
 namespace ecosim {
 
-inline constexpr int kResultsSchemaVersion = 5;
+inline constexpr int kResultsSchemaVersion = 6;
 
 // Creates or upgrades the schema inside one transaction.
 void ensure_results_schema(SqliteDb& db);

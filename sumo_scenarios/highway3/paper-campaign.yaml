@@ -19,6 +19,9 @@ policies:
   level0: level0
   level1: ../../policies/level1.policy
   level2: ../../policies/level2.policy
+  # The paper's safety add-on around two of them (issue 20, docs/evaluation.md): series of their own.
+  av_with_e+addon: {policy: ../../policies/av_with_e.policy, addon: return_to_lane}
+  level1+addon: {policy: ../../policies/level1.policy, addon: return_to_lane}
 environments:
   mix:                           # [paper] 15/55/30 % level-0/1/2 cars
     mix: {level0: 0.15, level1: 0.55, level2: 0.30}
@@ -33,6 +36,8 @@ cells:
   - {policies: [av_with_e, av_without_e, fsm], environments: [mix]}
   # Figures 1.5 and 1.6: level-k and the AV policy vs level-0 and vs the mix.
   - {policies: [level0, level1, level2, av_with_e], environments: [level0, mix]}
+  # Issue 20: AV w/ e and level-1 with the safety add-on, vs the mix (Figs. 1.4 and 1.5).
+  - {policies: [av_with_e+addon, level1+addon], environments: [mix]}
   # Spec section 7's third environment, all level-1.
   - {policies: [av_with_e, av_without_e, fsm, level0, level1, level2], environments: [level1]}
 record:

@@ -17,6 +17,9 @@ policies:
   level0: level0
   level1: ../../policies/level1.policy
   level2: ../../policies/level2.policy
+  # The paper's safety add-on around two of them (issue 20, docs/evaluation.md): series of their own.
+  av_with_e+addon: {policy: ../../policies/av_with_e.policy, addon: return_to_lane}
+  level1+addon: {policy: ../../policies/level1.policy, addon: return_to_lane}
 environments:
   mix:
     mix: {level0: 0.15, level1: 0.55, level2: 0.30}
@@ -26,6 +29,7 @@ environments:
 cells:
   - {policies: [av_with_e, av_without_e, fsm], environments: [mix]}
   - {policies: [level0, level1, level2, av_with_e], environments: [level0, mix]}
+  - {policies: [av_with_e+addon, level1+addon], environments: [mix]}
 checks:
   # Example gates (docs/evaluation.md): bounds a CI job would hold a policy to.
   - name: level-0 never changes lane in empty traffic
@@ -39,6 +43,13 @@ checks:
   # the upper end must leave room for the sample size.
   - name: AV w/ e collides in at most 15 % of empty-road episodes (upper 95 % bound)
     policy: av_with_e
+    environment: mix
+    cars: 0
+    metric: collision_rate
+    max: 15
+  # A series with the safety add-on is gated like any other (issue 20).
+  - name: AV w/ e with the add-on collides in at most 15 % of empty-road episodes (upper 95 % bound)
+    policy: av_with_e+addon
     environment: mix
     cars: 0
     metric: collision_rate

@@ -346,12 +346,41 @@ TEST(RunCommand, MissingOrBadExperimentConfigurationExitsWithTwo) {
   EXPECT_EQ(r.code, 2);
 }
 
+// Issue 20: the safety add-on is part of a run's identity; off (the default, or --addon none) the
+// run is the one without it, which adds nothing when run again.
+TEST(RunCommand, TheAddOnIsARunOfItsOwnAndOffIsTheRunWithoutIt) {
+  test::TempDir dir;
+  const auto db = dir.path() / "r.db";
+  auto args = run_args(db, 3);
+  args.insert(args.end(), {"--ego-policy", "random", "--cars", "20"});
+  ASSERT_EQ(test::run_ecosim(args).code, 0);
+  const std::string plain = all_tables(db);
+  auto off = args;
+  off.insert(off.end(), {"--addon", "none"});
+  ASSERT_EQ(test::run_ecosim(off).code, 0);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM runs"), 1);
+  EXPECT_EQ(all_tables(db), plain);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM runs WHERE config_text LIKE '%addon%'"), 0);
+  auto on = args;
+  on.insert(on.end(), {"--addon", "return_to_lane"});
+  ASSERT_EQ(test::run_ecosim(on).code, 0);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM runs"), 2);
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM runs WHERE config_text LIKE '%addon: "
+                       "return_to_lane%' AND config_text LIKE '%front_range_m: 100%'"),
+            1);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM episodes WHERE ego_addon_aborts IS NULL"), 0);
+  auto bad = args;
+  bad.insert(bad.end(), {"--addon", "sometimes"});
+  EXPECT_EQ(test::run_ecosim(bad).code, 2);
+}
+
 TEST(RunCommand, HelpDocumentsEveryOption) {
   const auto r = test::run_ecosim({"run", "--help"});
   EXPECT_EQ(r.code, 0);
   for (const char* o :
        {"SCENARIO", "--config", "--episodes", "--seed", "--out", "--cars", "--episode-steps",
-        "--record", "--ego-policy", "--workers", "--shard", "--quiet"}) {
+        "--record", "--ego-policy", "--addon", "--workers", "--shard", "--quiet"}) {
     EXPECT_THAT(r.out, HasSubstr(o));
   }
 }

@@ -3,52 +3,16 @@
 // episode loop stores with the ego's collision.
 #include <gtest/gtest.h>
 
-#include "config/vehicle_file.hpp"
-#include "episode/episode_loop.hpp"
-#include "experiment/policy_factory.hpp"
-#include "support/ring_states.hpp"
+#include "support/two_car_episode.hpp"
 
 namespace ecosim {
 namespace {
 
-struct Keep final : EpisodeSink {
-  std::vector<EpisodeResult> episodes;
-  bool wants_steps() const override { return false; }
-  void on_episode(const EpisodeResult& r) override { episodes.push_back(r); }
-};
-
-// The ego drives `ego`; car 1 is a level-1 car driving `car`; both start at 20 m/s unless given.
-struct Case {
-  std::string ego, car;
-  int ego_lane;
-  double ego_s, ego_speed;
-  int car_lane;
-  double car_s, car_speed;
-};
+using Case = test::TwoCars;
 
 // `lane_change_s`: 2 (the default world) or 1.
 EpisodeResult run_case(const Case& c, int lane_change_s = 2) {
-  static const VehicleFile vehicle = load_vehicle_file(default_vehicle_path());
-  Plan plan;
-  plan.vehicle = vehicle.params;
-  plan.config.episode_steps = 3;
-  plan.config.observation.horizon_m = 100;
-  plan.config.kinematics.lane_change_s = lane_change_s;
-  plan.ego_policy = make_policy(c.ego, 0, "ego");
-  plan.level_policy = {make_policy("level0", 11, "l0"), make_policy(c.car, 11, "l1"),
-                       make_policy("level0", 11, "l2")};
-  FakeTraffic traffic(test::ring3(), test::kCar, lane_change_s);
-  EpisodeSpec spec;
-  spec.cars = 1;
-  spec.soc_start_pct = 60;
-  spec.levels = {kEgoLevel, 1};
-  spec.placements = {{true, c.ego_lane, c.ego_s, c.ego_speed},
-                     {false, c.car_lane, c.car_s, c.car_speed}};
-  const auto ego = make_ego_driver(plan);
-  EpisodeLoop loop(traffic, plan, *ego);
-  Rng rng(3);
-  Keep sink;
-  return loop.run(spec, rng, sink);
+  return test::run_two_cars(c, lane_change_s);
 }
 
 // The class stored with the ego's collision in `step`; fails if there is none.

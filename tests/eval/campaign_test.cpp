@@ -373,5 +373,52 @@ TEST(Campaign, CheckMetricNames) {
   EXPECT_STREQ(check_metric_name(CheckMetric::MeanSpeed), "mean_speed");
 }
 
+// Issue 20: a policy under test with the safety add-on is a series of its own, named in cells and
+// checks like any other; only it says so in the campaign's identity.
+TEST(Campaign, APolicyWithTheAddOnIsASeriesOfItsOwn) {
+  test::TempDir dir;
+  const std::string body =
+      "cars: [0]\n"
+      "environments:\n"
+      "  e: {mix: {level0: 1, level1: 0, level2: 0}}\n"
+      "cells:\n"
+      "  - {policies: [p, p+addon], environments: [e]}\n"
+      "checks:\n"
+      "  - {policy: p+addon, environment: e, cars: 0, metric: collision_rate, max: 50}\n";
+  const Campaign c = load_campaign(dir.write(
+      "a.yaml",
+      head() + "policies: {p: fsm, p+addon: {policy: fsm, addon: return_to_lane}}\n" + body));
+  ASSERT_EQ(c.policies.size(), 2u);
+  EXPECT_EQ(c.policies[0].addon, EgoAddon::None);
+  EXPECT_EQ(c.policies[1].spec, "fsm");
+  EXPECT_EQ(c.policies[1].addon, EgoAddon::ReturnToLane);
+  EXPECT_THAT(cells_of(c), ElementsAre(std::tuple{"p", "e", 0}, std::tuple{"p+addon", "e", 0}));
+  EXPECT_EQ(c.checks.at(0).policy, "p+addon");
+  EXPECT_THAT(campaign_key(c), HasSubstr("policy p+addon fsm addon return_to_lane\n"));
+  EXPECT_THAT(campaign_key(c), HasSubstr("policy p fsm\n"));
+  // addon: none is the plain policy.
+  const Campaign d = load_campaign(dir.write(
+      "b.yaml", head() + "policies: {p: fsm, p+addon: {policy: fsm, addon: none}}\n" + body));
+  EXPECT_EQ(d.policies[1].addon, EgoAddon::None);
+
+  EXPECT_THROW_MSG(
+      load_campaign(dir.write("c.yaml", head() +
+                                            "policies: {p: fsm, p+addon: {policy: fsm, "
+                                            "addon: sometimes}}\n" +
+                                            body)),
+      InputError,
+      AllOf(HasSubstr("c.yaml:"), HasSubstr("addon: expected 'none' or 'return_to_lane'")));
+  EXPECT_THROW_MSG(load_campaign(dir.write("d.yaml", head() +
+                                                         "policies: {p: fsm, p+addon: {addon: "
+                                                         "return_to_lane}}\n" +
+                                                         body)),
+                   InputError, HasSubstr("policy: expected the policy"));
+  EXPECT_THROW_MSG(load_campaign(dir.write("e.yaml", head() +
+                                                         "policies: {p: fsm, p+addon: {policy: "
+                                                         "fsm, filter: 1}}\n" +
+                                                         body)),
+                   InputError, HasSubstr("unknown key 'filter'"));
+}
+
 }  // namespace
 }  // namespace ecosim

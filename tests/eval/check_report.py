@@ -13,8 +13,9 @@ import sys
 # Points per figure for the quick campaign: 4 densities.
 DENSITIES = 4
 EXPECTED = {
-    "1.4": 3 * DENSITIES * 4,            # 3 AV policies x 4 panels
-    "1.5": 4 * DENSITIES * 2 + DENSITIES,  # level-0/1/2 and AV w/ e, two environments, + filter
+    "1.4": 4 * DENSITIES * 4,            # 3 AV policies and AV w/ e + add-on x 4 panels
+    # level-0/1/2 and AV w/ e, two environments, + level-1 w/ filter and w/ add-on
+    "1.5": 4 * DENSITIES * 2 + 2 * DENSITIES,
     "1.6": 4 * 2 * DENSITIES * 2,        # 4 policies x 2 environments x 2 panels
 }
 FILES = ["report.md", "report.html", "fig-1.3-training-reward.png",
@@ -57,6 +58,9 @@ def main():
     html = open(os.path.join(a.dir, "report.html")).read()
     if html.count("data:image/png;base64,") != 4:
         fail("the HTML embeds the four figures")
+    addon = md.split("## The safety add-on beside the filter")
+    if len(addon) != 2 or addon[1].split("\n## ")[0].count("### ") != 2:
+        fail("no add-on section with its two tables (AV w/ e and level-1 vs mix)")
     if "## Provenance" not in md or "policy" not in md.split("## Provenance")[1]:
         fail("no provenance of the policy files")
     if a.complete and ("Complete campaign" not in md or "## Missing cells" in md):

@@ -32,5 +32,5 @@ done
 # Half of every cell (shard 0 of 2): the report says which cells are missing episodes.
 "$ecosim" eval "$campaign" --shard 0/2 --out "$tmp/half.db" --quiet
 "$ecosim" report "$tmp/half.db" --out "$tmp/half"
-/usr/bin/python3 "$src/tests/eval/check_report.py" "$tmp/half" --missing 40
+/usr/bin/python3 "$src/tests/eval/check_report.py" "$tmp/half" --missing 48
 echo "quick campaign and report: ok"

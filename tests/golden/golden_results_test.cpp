@@ -33,7 +33,9 @@ namespace {
 // seen in both lanes, and collisions use lateral positions; the runs hash holds the new key.
 // And with part 3: the shipped ring's circumference is 1800 m (calibrated, docs/world.md).
 // Episodes again with results schema 5: the new column kinetic_energy_change_j; nothing else moved.
-constexpr const char* kGoldenEpisodes = "90cdf4ecce43b6d5";
+// And with schema 6 (issue 20): the new column ego_addon_aborts (0 here: no add-on); the steps,
+// runs, training and policy hashes did not move, so runs without the add-on are as before.
+constexpr const char* kGoldenEpisodes = "ecbc782ff3b7c8dd";
 constexpr const char* kGoldenSteps = "ac0a3059b3b41444";
 constexpr const char* kGoldenRuns = "a3df2a1a68c58ac5";
 constexpr const char* kGoldenTraining = "d334ce3dbfe6dbbd";

@@ -174,14 +174,14 @@ def training_with_read_only_policy_dir(d):
     (d / "train.yaml").write_text(text)
 
 
-def training_with(policy=None, checkpoint=None):
+def training_with(policy=None, checkpoint=None, addon=None):
     """A 2-episode copy of policies/level1.train.yaml with curves into the case's db and the
-    policy (and checkpoint) paths given ({d} is the case's directory)."""
+    policy (and checkpoint) paths given ({d} is the case's directory), and `ego.addon`."""
     def setup(d):
         text = (REPO / "policies" / "level1.train.yaml").read_text()
         text = re.sub(r"^scenario: .*$", f"scenario: {SCENARIO}", text, flags=re.M)
-        text = re.sub(r"^  vehicle: .*$", f"  vehicle: {REPO}/data/vehicles/leaf40/vehicle.yaml",
-                      text, flags=re.M)
+        text = re.sub(r"^  vehicle: .*$", f"  vehicle: {REPO}/data/vehicles/leaf40/vehicle.yaml" +
+                      (f"\n  addon: {addon}" if addon else ""), text, flags=re.M)
         text = re.sub(r"^  out: .*$", f"  out: {d}/db.db", text, flags=re.M)
         text = re.sub(r"^  policy: level1.policy",
                       f"  policy: {str(policy).format(d=d)}" +
@@ -427,6 +427,12 @@ CASES = [
                                     "ALTER TABLE episodes DROP COLUMN mpge"),
          argv=RUN + SMALL + ["--seed", "3"], code=2, err="column episodes.mpge, found none",
          dbs={"db": "own"}, runs_same=True),
+    # Issue 20: the safety add-on wraps the ego of run and eval; a learner is not trained with it.
+    dict(name="train_with_the_addon", setup=training_with(policy="{d}/p.policy",
+                                                          addon="return_to_lane"),
+         argv=["train", "{dir}/train.yaml", "--quiet"], code=2,
+         err="ego.addon: expected none in a training", dbs=BASE, unchanged="rows", runs_same=True,
+         absent=["{dir}/p.policy"]),
     # Item 10 was fixed by making long episodes run (routes as long as the episode, commit a17dea6)
     # and bounding episode_steps to 86400: 1200 steps now succeed, 86401 are refused.
     dict(name="episode_steps_1200_runs", issue12="4",

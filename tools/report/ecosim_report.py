@@ -19,6 +19,7 @@ except ImportError as e:
     print(f"ecosim report: error: {e}; the report needs Python 3 with matplotlib "
           "(Debian: apt install python3-matplotlib; tools/setup.sh installs it)", file=sys.stderr)
     sys.exit(1)
+import report_addon as addon  # noqa: E402
 import report_data as data  # noqa: E402
 import report_findings as findings  # noqa: E402
 from report_document import Document  # noqa: E402
@@ -199,7 +200,7 @@ def main(argv):
     else:
         doc.p(f"No training curves found (looked for `{training}`); pass --training FILE.")
 
-    av = [(p, "mix", None, "") for p in ["av_with_e", "av_without_e", "fsm"]]
+    av = [(p, "mix", None, "") for p in ["av_with_e", "av_without_e", "fsm", "av_with_e+addon"]]
     lk0 = [(p, "level0", None, "") for p in figs.LEVEL_K]
     lkm = [(p, "mix", None, "") for p in figs.LEVEL_K]
     doc.h(2, "Fig. 1.4: the AV policies vs Mix")
@@ -214,8 +215,10 @@ def main(argv):
     doc.img(fig["1.5"], "Fig. 1.5")
     doc.h(3, "Fig. 1.5 vs Level-0, %")
     figure_table(doc, metrics, lk0, "collision")
-    doc.h(3, "Fig. 1.5 vs Mix and level-1 vs Mix w/ filter, %")
-    figure_table(doc, metrics, lkm + [("level1", "mix", "filtered", "")], "collision")
+    doc.h(3, "Fig. 1.5 vs Mix, level-1 vs Mix w/ filter and w/ add-on, %")
+    figure_table(doc, metrics, lkm + [("level1", "mix", "filtered", ""),
+                                      ("level1+addon", "mix", None, "")], "collision")
+    addon.section(doc, metrics, lambda p: figs.LABEL.get(p, p))
     doc.h(2, "Fig. 1.6: lane changes and speed of level-k and AV w/ e")
     doc.img(fig["1.6"], "Fig. 1.6")
     for metric, name in [("lane_changes", "(a) lane changes per episode"),

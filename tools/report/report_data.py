@@ -63,9 +63,9 @@ METRIC_COLUMNS = [
     "mpge_clean", "mpge_clean_half", "mean_speed_mps", "mean_speed_half"]
 
 
-# Results schema 5 (issue 18): energy beside the mean of per-episode MPGe; None from older
-# databases.
-ENERGY_COLUMNS = ["mpge_undefined_episodes", "mpge_total", "mpge_ke_corrected"]
+# Results schema 5 (issue 18): energy beside the mean of per-episode MPGe; schema 6 (issue 20):
+# the safety add-on's aborts. None from older databases.
+ENERGY_COLUMNS = ["mpge_undefined_episodes", "mpge_total", "mpge_ke_corrected", "addon_aborts"]
 
 
 def cell_metrics(con, campaign_id):

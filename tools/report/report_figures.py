@@ -22,10 +22,14 @@ METRICS = {
 
 
 def label(policy, env=None, filtered=False):
-    s = LABEL.get(policy, policy)
+    """"level-1 vs Mix w/ filter"; a series `<policy>+addon` (the safety add-on, issue 20) is
+    "<policy> vs <env> w/ add-on"."""
+    addon = policy.endswith("+addon")
+    base = policy[:-len("+addon")] if addon else policy
+    s = LABEL.get(base, base)
     if env is not None:
         s += " " + ENV_LABEL.get(env, "vs " + env)
-    return s + (" w/ filter" if filtered else "")
+    return s + (" w/ filter" if filtered else "") + (" w/ add-on" if addon else "")
 
 
 def series(metrics, policy, env, metric):
@@ -91,7 +95,8 @@ def figure_1_3(curves, path):
 
 def figure_1_4(metrics, path):
     av = [(p, "mix", None, s) for p, s in
-          [("av_with_e", "o-"), ("av_without_e", "s--"), ("fsm", "^:")]]
+          [("av_with_e", "o-"), ("av_without_e", "s--"), ("fsm", "^:"),
+           ("av_with_e+addon", "D-.")]]
     fig, axes = plt.subplots(2, 2, figsize=(11, 8), constrained_layout=True)
     n = 0
     for ax, (metric, title) in zip(axes.flat, [
@@ -113,7 +118,9 @@ def figure_1_5(metrics, path):
              "collision", "Fig. 1.5 collision rate vs Level-0")
     lines = [(p, "mix", None, STYLE[p] + "--") for p in LEVEL_K]
     lines.append(("level1", "mix", "filtered", "x:"))
-    n += draw(axes[1], metrics, lines, "collision", "Fig. 1.5 collision rate vs Mix (and w/ filter)")
+    lines.append(("level1+addon", "mix", None, "P-."))
+    n += draw(axes[1], metrics, lines, "collision",
+              "Fig. 1.5 collision rate vs Mix (and w/ filter, w/ add-on)")
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return n
