@@ -142,5 +142,36 @@ TEST(ProblemScenarios, Names) {
   EXPECT_EQ(problem_scenario_name(ProblemScenario::OvertakeCut), "overtake_cut");
 }
 
+// What the safety add-on sees at the decision step (issue 20): the ego (0) changing from
+// `origin` in `direction`, the other cars as they are.
+ProblemScenario starting(const test::Snapshot& s, int origin, int direction) {
+  return problem_scenario_starting(s.states, s.active, 0, origin, direction, test::ring3(), kCar,
+                                   {.same_position_m = 6.0, .front_range_m = 100});
+}
+
+TEST(ProblemScenarioStarting, TheOtherOuterLanesCarOnItsLineIntoTheMiddleAcrossTheSeam) {
+  test::Snapshot s;
+  s.add(498, 1, 20, -test::kHalfLane);  // the ego on the line, from lane 0 into lane 1
+  s.add(2, 1, 20, test::kHalfLane);     // 4 m ahead across s = 0, from lane 2 into lane 1
+  EXPECT_EQ(starting(s, 0, 1), ProblemScenario::OuterLanesIntoMiddle);
+  // Not yet moving (at its lane centre), or moving away from the middle: nothing.
+  s.states[1] = {2, 2, 20, 0};
+  EXPECT_EQ(starting(s, 0, 1), ProblemScenario::None);
+  // The ego from the middle lane: not an outer pair.
+  s.states[1] = {2, 1, 20, test::kHalfLane};
+  EXPECT_EQ(starting(s, 1, 1), ProblemScenario::None);
+}
+
+TEST(ProblemScenarioStarting, TheCarInFrontOfTheOriginMovingTheSameWay) {
+  test::Snapshot s;
+  s.add(100, 1, 25);                    // the ego at its lane centre, about to start left
+  s.add(120, 2, 20, -test::kHalfLane);  // in front, on the line from lane 1 into lane 2
+  EXPECT_EQ(starting(s, 1, 1), ProblemScenario::OvertakeCut);
+  EXPECT_EQ(starting(s, 1, -1), ProblemScenario::None);  // the ego moving the other way
+  // A nearer car in front that is not changing is the car in front: nothing.
+  s.add(110, 1, 20);
+  EXPECT_EQ(starting(s, 1, 1), ProblemScenario::None);
+}
+
 }  // namespace
 }  // namespace ecosim
