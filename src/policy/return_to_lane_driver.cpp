@@ -11,8 +11,9 @@ DriverCommand ReturnToLaneDriver::decide(const DriverView& v, Rng& rng) {
   if (v.scene == nullptr) throw Error("internal: the safety add-on needs the ego's scene");
   const SceneView& s = *v.scene;
   const bool under_way = changing_lane(v.self);
-  if (!under_way && c.lane == v.self.lane) return c;  // no change started or under way
   const int origin = under_way ? other_lane(v.self) : v.self.lane;
+  // No change starts, or the driver takes its change back itself (the FSM in its mode P).
+  if (c.lane == origin) return c;
   const int direction = (under_way ? v.self.lane : c.lane) > origin ? 1 : -1;
   if (problem_scenario_starting(s.states, s.active, s.self, origin, direction, s.road,
                                 s.vehicle_length_m, thresholds_) == ProblemScenario::None) {
