@@ -112,11 +112,29 @@ TEST(CycleResults, NewerSchemaIsRefusedBeforeItIsTouched) {
 
 // What version 4 added (the campaigns of `ecosim eval`), removed again; its views read
 // collisions.problem_scenario (version 3), so they go first.
-// What versions 4 and 5 added (5: the kinetic energy column and the views' energy columns).
+// What versions 4 to 6 added (5: the kinetic energy column and the views' energy columns; 6: the
+// add-on's column).
 constexpr const char* kDropVersion4 =
     "DROP VIEW cell_metrics; DROP VIEW cell_sums; DROP VIEW cell_episodes; "
     "DROP TABLE campaign_cells; DROP TABLE campaigns; "
-    "ALTER TABLE episodes DROP COLUMN kinetic_energy_change_j; ";
+    "ALTER TABLE episodes DROP COLUMN kinetic_energy_change_j; "
+    "ALTER TABLE episodes DROP COLUMN ego_addon_aborts; ";
+
+// A version-5 database (no episodes.ego_addon_aborts, issue 20) gains the column and the views'.
+TEST(CycleResults, VersionFiveIsUpgradedToTheAddOnsColumn) {
+  test::TempDir dir;
+  auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
+  ensure_results_schema(db);
+  db.exec(
+      "DROP VIEW cell_metrics; DROP VIEW cell_sums; DROP VIEW cell_episodes; "
+      "ALTER TABLE episodes DROP COLUMN ego_addon_aborts; PRAGMA user_version = 5");
+  ensure_results_schema(db);
+  db.exec("SELECT ego_addon_aborts FROM episodes");
+  db.exec("SELECT addon_aborts FROM cell_metrics");
+  SqliteStatement v(db, "PRAGMA user_version");
+  ASSERT_TRUE(v.step());
+  EXPECT_EQ(v.column_int(0), kResultsSchemaVersion);
+}
 
 // A version-2 database (no collisions.problem_scenario) is upgraded in place to the current one.
 TEST(CycleResults, OlderSchemaIsUpgradedInPlace) {
