@@ -9,7 +9,8 @@
 # EPISODES per cell (default 500); lengths default to 1500 1600 1700 1800 1900 2000. Outputs in OUT
 # (default results/calibration/): rings, campaigns, databases; the table at the end, from the
 # cell_metrics view (mean speed with its 95 % half-width). ECOSIM selects the binary (default
-# build/release/ecosim); SEED the campaign seed (default 20261218).
+# build/release/ecosim); SEED the campaign seed (default 20261218); LEVEL1 and LEVEL2 the mix's
+# level-1 and level-2 policy files (default the shipped policies/level1.policy and level2.policy).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ecosim="${ECOSIM:-build/release/ecosim}"
@@ -22,6 +23,8 @@ top=$(pwd)
 out="${OUT:-$top/results/calibration}"
 mkdir -p "$out" && out=$(cd "$out" && pwd)
 seed="${SEED:-20261218}"
+level1="$(realpath "${LEVEL1:-$top/policies/level1.policy}")"
+level2="$(realpath "${LEVEL2:-$top/policies/level2.policy}")"
 for length in "${lengths[@]}"; do
   [[ "$length" =~ ^[1-9][0-9]*$ ]] || { echo "calibrate-ring: LENGTH_M: expected whole metres, found '$length'" >&2; exit 2; }
   ring="$out/ring$length"
@@ -43,7 +46,7 @@ environments:
     mix: {level0: 1, level1: 0, level2: 0}
   mix:
     mix: {level0: 0.15, level1: 0.55, level2: 0.30}
-    policies: {level1: $top/policies/level1.policy, level2: $top/policies/level2.policy}
+    policies: {level1: $level1, level2: $level2}
 cells:
   - {policies: [level0], environments: [level0]}
   - {policies: [fsm], environments: [mix]}
