@@ -22,6 +22,14 @@ void validate_experiment_config(const ExperimentConfig& c) {
   if (c.episodes <= 0) throw InputError(where + "episodes: expected a number > 0");
   if (c.episode_steps <= 0) throw InputError(where + "episode_steps: expected a number > 0");
   const auto& k = c.kinematics;
+  // Changes of 1 s land within the step: at a decision no car is ever on a lane line, so the
+  // add-on could never see a scenario start (issue 20).
+  if (c.ego_addon != EgoAddon::None && lane_change_steps(k) < 2) {
+    throw InputError(where +
+                     "ego.addon: expected none with kinematics.lane_change_s = 1 (the "
+                     "add-on sees a lane change of the other car only while it is under way, "
+                     "which takes 2 s), found return_to_lane");
+  }
   if (c.initial_speed_min_mps < k.speed_min_mps || c.initial_speed_max_mps > k.speed_max_mps) {
     throw InputError(where + "initial_state.speed_mps: expected a range within the speed bounds [" +
                      number_text(k.speed_min_mps) + ", " + number_text(k.speed_max_mps) + "]");

@@ -14,6 +14,11 @@ namespace ecosim {
 std::shared_ptr<const Policy> make_policy(const std::string& spec, int observations,
                                           const std::string& where) {
   if (!is_builtin_policy(spec)) {
+    try {
+      require_regular_if_exists(spec, "");
+    } catch (const InputError& e) {  // a FIFO, a device, a symlink loop: say which key named it
+      throw InputError(where + ": " + e.what());
+    }
     if (!file_exists(spec)) {
       throw InputError(where +
                        ": expected a policy: level0, random, constant:<action> or a policy "

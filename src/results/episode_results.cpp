@@ -187,6 +187,13 @@ RunHandle open_run(SqliteDb& db, const RunRecord& run) {
   if (find.step()) {
     h.run_id = find.column_int(0);
     h.resumed = true;
+    // The configuration and command as last asked (as for campaigns): a run continued with more
+    // episodes says so, so that its target (the `episodes` line) is the one now asked for.
+    SqliteStatement last(db,
+                         "UPDATE runs SET config_text = ?2, command_line = ?3 WHERE run_id = ?1 "
+                         "AND (config_text IS NOT ?2 OR command_line IS NOT ?3)");
+    last.bind(1, h.run_id).bind(2, run.config_text).bind(3, run.command_line);
+    last.run();
     SqliteStatement eps(db, "SELECT episode FROM episodes WHERE run_id = ?1");
     eps.bind(1, h.run_id);
     while (eps.step()) h.episodes_done.insert(static_cast<int>(eps.column_int(0)));

@@ -22,7 +22,8 @@ struct InputRun {
   std::int64_t run_id;
   std::int64_t seed;
   std::set<int> episodes;
-  std::int64_t target = -1;  // the episodes its configuration asks for (-1: none stated)
+  std::int64_t target = -1;    // the episodes its configuration asks for (-1: none stated)
+  bool campaign_cell = false;  // its target is the cell's (compared with the campaigns)
 };
 
 // What a campaign asks for: episodes per cell, and each cell's episodes.
@@ -91,6 +92,12 @@ Input read_input(const std::filesystem::path& file) {
     }
     it->second->episodes.insert(static_cast<int>(eps.column_int(1)));
   }
+  SqliteStatement cell_runs(db, "SELECT DISTINCT run_id FROM campaign_cells");
+  while (cell_runs.step()) {
+    if (const auto it = by_id.find(cell_runs.column_int(0)); it != by_id.end()) {
+      it->second->campaign_cell = true;
+    }
+  }
   SqliteStatement camps(db, "SELECT campaign_key, episodes_per_cell FROM campaigns");
   while (camps.step()) in.campaigns[camps.column_text(0)].per_cell = camps.column_int(1);
   SqliteStatement cells(db,
@@ -149,6 +156,7 @@ void check_same_runs(const Input& a, const Input& b) {
   }
   for (const auto& [id, r] : a.runs) {
     const InputRun& rb = b.runs.at(id);
+    if (r.campaign_cell || rb.campaign_cell) continue;  // the cells' checks above
     if (r.target != rb.target) disagree("in " + describe(id, r), r.target, rb.target);
   }
 }
@@ -250,6 +258,7 @@ void settle_finished(SqliteDb& out) {
 
 MergeSummary merge_results(const std::filesystem::path& out,
                            const std::vector<std::filesystem::path>& inputs) {
+  require_regular_if_exists(out, "OUT");
   std::vector<Input> in;
   for (const auto& f : inputs) {
     if (file_exists(out) && std::filesystem::equivalent(f, out)) {

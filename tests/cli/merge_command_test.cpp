@@ -175,5 +175,22 @@ TEST(MergeCommand, RefusesBrokenInputsAndShardsThatAskForDifferentEpisodes) {
   EXPECT_FALSE(std::filesystem::exists(merged));
 }
 
+// A shard continued with more episodes asks for what it was last asked for: it merges with a shard
+// made at that count from the start (review of issue 19).
+TEST(MergeCommand, AShardContinuedWithMoreEpisodesMergesWithOneMadeAtThatCount) {
+  test::TempDir dir;
+  const auto s0 = dir.path() / "s0.db", s1 = dir.path() / "s1.db";
+  std::vector<std::string> fewer = run_args(s0, "0/2");
+  fewer[std::find(fewer.begin(), fewer.end(), "--episodes") - fewer.begin() + 1] = "4";
+  ASSERT_EQ(test::run_ecosim(fewer).code, 0);
+  ASSERT_EQ(test::run_ecosim(run_args(s0, "0/2")).code, 0);  // continued to 6
+  ASSERT_EQ(test::run_ecosim(run_args(s1, "1/2")).code, 0);
+  const auto merged = dir.path() / "m.db";
+  const auto r = test::run_ecosim({"merge", merged.string(), s0.string(), s1.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(count_rows(merged, "SELECT count(*) FROM episodes"), 6);
+  EXPECT_EQ(count_rows(merged, "SELECT count(*) FROM runs WHERE finished_at IS NOT NULL"), 1);
+}
+
 }  // namespace
 }  // namespace ecosim

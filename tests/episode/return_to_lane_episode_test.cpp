@@ -98,5 +98,23 @@ TEST(ReturnToLane, AChangeIntoAScenarioAlreadyUnderWayDoesNotStart) {
   EXPECT_EQ(test::run_two_cars(c, plan, plain).ego_lane_changes, 1);
 }
 
+// The add-on wraps the FSM as it wraps a policy: its modes are still counted, and where no scenario
+// starts the episode is the FSM's own.
+TEST(ReturnToLane, AroundTheFsmWithoutAScenarioTheEpisodeIsTheFsms) {
+  const Case c{"level0", "constant:maintain", 1, 100, 25, 1, 130, 20};
+  Plan plan = test::two_car_plan(c);
+  plan.ego = EgoKind::Fsm;
+  const auto plain = make_ego_driver(plan);
+  plan.config.ego_addon = EgoAddon::ReturnToLane;
+  const auto with = make_ego_driver(plan);
+  EXPECT_TRUE(with->reports_modes());
+  const EpisodeResult a = test::run_two_cars(c, plan, *plain);
+  const EpisodeResult b = test::run_two_cars(c, plan, *with);
+  EXPECT_EQ(b.ego_addon_aborts, 0);
+  EXPECT_EQ(b.fsm_mode_steps, a.fsm_mode_steps);
+  EXPECT_EQ(b.distance_m, a.distance_m);
+  EXPECT_EQ(b.ego_lane_changes, a.ego_lane_changes);
+}
+
 }  // namespace
 }  // namespace ecosim

@@ -141,5 +141,16 @@ TEST(ExperimentConfig, ThePolicySpecKeepsBuiltInNamesAndResolvesFiles) {
   EXPECT_EQ(read_policy_spec(y, "c", "level0"), "level0");
 }
 
+// Issue 20: the add-on sees other cars' changes only while they are under way (2 s).
+TEST(ExperimentConfig, TheAddOnWithOneSecondLaneChangesIsRefused) {
+  ExperimentConfig c;
+  c.vehicle = "v.yaml";
+  c.ego_addon = EgoAddon::ReturnToLane;
+  EXPECT_NO_THROW(validate_experiment_config(c));
+  c.kinematics.lane_change_s = 1;
+  EXPECT_THROW_MSG(validate_experiment_config(c), InputError,
+                   HasSubstr("ego.addon: expected none with kinematics.lane_change_s = 1"));
+}
+
 }  // namespace
 }  // namespace ecosim
