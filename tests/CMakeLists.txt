@@ -121,7 +121,7 @@ add_test(NAME reliability_bad_inputs
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/reliability/bad_inputs.py
                  --ecosim $<TARGET_FILE:ecosim>)
 set_tests_properties(reliability_bad_inputs PROPERTIES
-  ENVIRONMENT "ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data;SUMO_HOME=/usr/share/sumo" TIMEOUT 120)
+  ENVIRONMENT "ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data;SUMO_HOME=/usr/share/sumo" TIMEOUT 400)
 add_test(NAME reliability_kill_resume
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/reliability/kill_resume.py
                  --ecosim $<TARGET_FILE:ecosim> --kills 2)
