@@ -283,10 +283,6 @@ int user_version(SqliteDb& db) {
   return s.step() ? static_cast<int>(s.column_int(0)) : 0;
 }
 
-}  // namespace
-
-namespace {
-
 using Columns = std::map<std::string, std::set<std::string>>;  // table -> its columns
 
 Columns table_columns(SqliteDb& db) {
@@ -351,7 +347,8 @@ void ensure_results_schema(SqliteDb& db) {
   if (v < 4) db.exec(kSchemaV4);
   if (v < 5) db.exec(kSchemaV5);
   if (v < 6) db.exec(kSchemaV6);
-  check_columns(db);
+  // A new database has just been made by the scripts; one that existed may have been altered.
+  if (v > 0) check_columns(db);
   // The views hold no data: made anew after an upgrade, or when one was dropped.
   if (v < kResultsSchemaVersion || !views_complete(db)) db.exec(kViews);
   db.exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));

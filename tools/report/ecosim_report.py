@@ -202,8 +202,12 @@ def main(argv):
 
     # The add-on's series (issue 20) only where the campaign has them.
     present = {p for (p, _, _) in metrics}
-    av = [(p, "mix", None, "") for p in ["av_with_e", "av_without_e", "fsm", "av_with_e+addon"]
-          if p != "av_with_e+addon" or p in present]
+    av = [(p, "mix", None, "") for p in ["av_with_e", "av_without_e", "fsm"]]
+    if "av_with_e+addon" in present:
+        av.append(("av_with_e+addon", "mix", None, ""))
+    level1_mix = [("level1", "mix", "filtered", "")]
+    if "level1+addon" in present:
+        level1_mix.append(("level1+addon", "mix", None, ""))
     lk0 = [(p, "level0", None, "") for p in figs.LEVEL_K]
     lkm = [(p, "mix", None, "") for p in figs.LEVEL_K]
     doc.h(2, "Fig. 1.4: the AV policies vs Mix")
@@ -219,8 +223,7 @@ def main(argv):
     doc.h(3, "Fig. 1.5 vs Level-0, %")
     figure_table(doc, metrics, lk0, "collision")
     doc.h(3, "Fig. 1.5 vs Mix, level-1 vs Mix w/ filter and w/ add-on, %")
-    figure_table(doc, metrics, lkm + [("level1", "mix", "filtered", "")] +
-                 [("level1+addon", "mix", None, "")] * ("level1+addon" in present), "collision")
+    figure_table(doc, metrics, lkm + level1_mix, "collision")
     addon.section(doc, metrics, lambda p: figs.LABEL.get(p, p))
     doc.h(2, "Fig. 1.6: lane changes and speed of level-k and AV w/ e")
     doc.img(fig["1.6"], "Fig. 1.6")
