@@ -2,6 +2,8 @@
 # observations (spec section 4: speed and SOC only for the energy-aware policy), reward R1 only, in the 15/55/30 mix of level-0, level-1
 # and level-2 cars, SOC at the start uniform in [15, 90] %. Made with:
 #   build/release/ecosim train policies/av_without_e.train.yaml
+# Issue 18, part 4: setting S0 (eps = 0.01), seed 104, chosen by the frozen-policy reward among
+# two settings x two seeds (docs/world.md, "Chosen"; the runs in policies/world18/).
 scenario: ../sumo_scenarios/highway3/scenario.sumocfg
 seed: 104
 episodes: 50000              # [paper]
@@ -17,7 +19,7 @@ reward:
   w5: 0                      # R1 only [paper]
 record:
   steps: none
-  out: training-curves.db
+  out: av_without_e.train.db   # learning curves (table training_blocks)
 training:
   name: av_without_e
   observations: 11
@@ -25,3 +27,4 @@ training:
   block_episodes: 500
   checkpoint_episodes: 1000
   policy: av_without_e.policy
+  learner: {rbar_correction: off, policy_step: visited, greedy_set: tried, epsilon: 0.01}

@@ -1,6 +1,8 @@
 # Training configuration of the level-1 policy (spec section 4, paper Table 1.2): 11 observations,
 # reward R1 (w5 = 0), against traffic of all level-0 cars. Made with:
 #   build/release/ecosim train policies/level1.train.yaml
+# Issue 18, part 4: setting E0 (eps = 0.2), seed 101, chosen by the frozen-policy reward among
+# two settings x two seeds (docs/world.md, "Chosen"; the runs in policies/world18/).
 # Every key: docs/training.md and docs/experiment-config.md.
 scenario: ../sumo_scenarios/highway3/scenario.sumocfg
 seed: 101
@@ -17,7 +19,7 @@ reward:
   w5: 0                      # R1 only [paper]
 record:
   steps: none
-  out: training-curves.db    # learning curves (table training_blocks)
+  out: level1.train.db   # learning curves (table training_blocks)
 training:
   name: level1
   observations: 11
@@ -25,3 +27,4 @@ training:
   block_episodes: 500
   checkpoint_episodes: 1000
   policy: level1.policy
+  learner: {rbar_correction: off, policy_step: visited, greedy_set: tried, epsilon: 0.2}

@@ -1,11 +1,13 @@
 #!/usr/bin/python3
-"""Learning curves of the shipped policies: reads the training_blocks table of the curves database
-(default policies/training-curves.db), draws docs/training-curves.png and writes the table
-docs/training-curves.md. Uses the newest training run of each policy name.
+"""Learning curves of the shipped policies: reads the training_blocks table of the curves databases
+(default policies/*.train.db, one per shipped policy, as `ecosim train policies/NAME.train.yaml`
+writes them), draws docs/training-curves.png and writes the table docs/training-curves.md. Uses
+the newest training run of each policy name (a later database wins for a name in two).
 
-    tools/plot_training.py [--db FILE] [--png FILE] [--md FILE]
+    tools/plot_training.py [--db FILE...] [--png FILE] [--md FILE]
 """
 import argparse
+import glob
 import os
 import re
 import sqlite3
@@ -17,10 +19,19 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 ORDER = ["level1", "level2", "av_with_e", "av_without_e"]
+SHIPPED = [f"policies/{n}.train.db" for n in ["level1", "level2", "av_with_e", "av_without_e"]
+           if glob.glob(f"policies/{n}.train.db")]
 LABEL = {"level1": "level-1", "level2": "level-2", "av_with_e": "AV w/ e", "av_without_e": "AV w/o e"}
 
 
-def load(db):
+def load(dbs):
+    curves = {}
+    for db in dbs:
+        curves.update(load_one(db))
+    return curves
+
+
+def load_one(db):
     con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
     runs = {}
     for run_id, text, cmd, started, finished in con.execute(
@@ -63,14 +74,15 @@ def plot(curves, png, db):
         ax.set_xlabel("training episodes")
         ax.grid(True, alpha=0.3)
     axes.flat[0].legend()
-    fig.suptitle(f"ecosim training (tools/plot_training.py on {db})")
+    fig.suptitle(f"ecosim training (tools/plot_training.py on {', '.join(db)})")
     fig.savefig(png, dpi=100)
 
 
 def table(curves, md, db, png):
-    title = "the shipped policies" if db == "policies/training-curves.db" else f"the policies of `{db}`"
+    shipped = db == SHIPPED
+    title = "the shipped policies" if shipped else "the policies of " + ", ".join(f"`{d}`" for d in db)
     out = [f"# Learning curves of {title}", "",
-           f"Written by `tools/plot_training.py` from `{db}` (table",
+           "Written by `tools/plot_training.py` from " + ", ".join(f"`{d}`" for d in db) + " (table",
            f"`training_blocks`); the plot is `{os.path.basename(png)}`. One row per tenth of training.", ""]
     for name in ORDER:
         if name not in curves:
@@ -95,13 +107,13 @@ def table(curves, md, db, png):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--db", default="policies/training-curves.db")
+    ap.add_argument("--db", nargs="+", default=SHIPPED)
     ap.add_argument("--png", default="docs/training-curves.png")
     ap.add_argument("--md", default="docs/training-curves.md")
     a = ap.parse_args()
     curves = load(a.db)
     if not curves:
-        sys.exit(f"{a.db}: no training runs found")
+        sys.exit(f"{', '.join(a.db) or 'policies/*.train.db'}: no training runs found")
     plot(curves, a.png, a.db)
     table(curves, a.md, a.db, a.png)
     print(f"wrote {a.png} and {a.md} ({', '.join(n for n in ORDER if n in curves)})")

@@ -3,8 +3,9 @@
 the final average reward Rbar (the objective), and, for information only, the last block's mean
 reward per step (what the policy of the end of training earns) and collision rate, the visit-weighted entropy and the share of visits in kept states; then per
 setting the mean and standard deviation of the final Rbar over the seeds that finished.
-The shipped level-1 training (policies/training-curves.db) is setting S0, seed 101; the level-1
-training of policies/eps-0.2 (policies/eps-0.2/training-curves.db) is setting E0, seed 101.
+The level-1 training shipped before issue 18 (its curves in policies/study/shipped-before-world18.db,
+its policy policies/study/level1-S0-seed101.policy) is setting S0, seed 101; the level-1 training
+of policies/eps-0.2 (policies/eps-0.2/training-curves.db) is setting E0, seed 101.
 
   tools/study_table.py [STUDY_DIR]    (default policies/study)
 """
@@ -51,10 +52,10 @@ def main():
     os.chdir(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     frozen = frozen_rewards()
     rows = []
-    shipped = last_block("policies/training-curves.db", "run_id = (SELECT run_id FROM runs WHERE "
+    shipped = last_block("policies/study/shipped-before-world18.db", "run_id = (SELECT run_id FROM runs WHERE "
                          "command_line LIKE '%level1.train.yaml%' ORDER BY run_id LIMIT 1)")
     if shipped:
-        rows.append(("S0", 101, shipped, "policies/level1.policy"))
+        rows.append(("S0", 101, shipped, "policies/study/level1-S0-seed101.policy"))
     eps02 = "policies/eps-0.2/training-curves.db"
     if os.path.exists(eps02):
         r = last_block(eps02, "run_id = (SELECT run_id FROM runs WHERE command_line LIKE "

@@ -21,14 +21,16 @@ namespace ecosim {
 namespace {
 
 struct ReportOptions {
-  std::string db, out, campaign, training;
+  std::string db, out, campaign;
+  std::vector<std::string>
+      training;  // Fig. 1.3's curves: one database per training, or one for all
 };
 
 // The figures and the report are drawn by matplotlib (Python 3 from Debian): this command runs
 // tools/report/ecosim_report.py and returns its exit code (0 written, 2 bad input).
 int execute(const ReportOptions& o) {
   require_regular_if_exists(o.db, "RESULTS");
-  if (!o.training.empty()) require_regular_if_exists(o.training, "--training");
+  for (const auto& t : o.training) require_regular_if_exists(t, "--training");
   const std::filesystem::path script = tools_dir() / "report" / "ecosim_report.py";
   if (!std::filesystem::exists(script)) {
     throw Error(script.string() +
@@ -41,7 +43,7 @@ int execute(const ReportOptions& o) {
       std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   std::vector<std::string> args = {python, script.string(), o.db, "--out", o.out};
   if (!o.campaign.empty()) args.insert(args.end(), {"--campaign", o.campaign});
-  if (!o.training.empty()) args.insert(args.end(), {"--training", o.training});
+  for (const auto& t : o.training) args.insert(args.end(), {"--training", t});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -73,8 +75,9 @@ std::function<int()> add_report_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Directory for the report and figures")->required();
   cmd->add_option("--campaign", o->campaign, "Campaign name (default: the newest in RESULTS)");
   cmd->add_option("--training", o->training,
-                  "Training-curves database for Fig. 1.3 (default: training-curves.db beside "
-                  "the campaign's AV w/ e policy)");
+                  "Training-curves database for Fig. 1.3; may be given once per training "
+                  "(default: NAME.train.db beside each of the campaign's policy files NAME.policy, "
+                  "as `ecosim train` writes them for the shipped policies)");
   return [o]() { return execute(*o); };
 }
 

@@ -14,6 +14,19 @@ campaign="$src/sumo_scenarios/highway3/quick-campaign.yaml"
 grep -q 'failures="0"' "$tmp/j.xml"
 "$ecosim" report "$tmp/q.db" --out "$tmp/report"
 /usr/bin/python3 "$src/tests/eval/check_report.py" "$tmp/report" --complete
+# Fig. 1.3 by default: NAME.train.db beside each policy file, all four shipped trainings.
+for label in level-1 level-2 "AV w/ e" "AV w/o e"; do
+  grep -q "^| $label | [0-9]* | 50000 | " "$tmp/report/report.md" ||
+    { echo "report: Fig. 1.3 has no curve of $label from policies/*.train.db" >&2; exit 1; }
+done
+# --training given twice: exactly the curves of those two databases.
+"$ecosim" report "$tmp/q.db" --out "$tmp/two" --training "$src/policies/level1.train.db" \
+  --training "$src/policies/av_with_e.train.db"
+rows=$(grep -cE "^\| (level-1|level-2|AV w/ e|AV w/o e) \| [0-9]+ \| 50000 \| " "$tmp/two/report.md")
+if [ "$rows" != 2 ] || ! grep -q "^| AV w/ e | [0-9]* | 50000 | " "$tmp/two/report.md"; then
+  echo "report --training twice: expected the curves of level-1 and AV w/ e only, got $rows" >&2
+  exit 1
+fi
 
 # Issue 19: --training naming a missing file or one that is not SQLite exits 2 with a message
 # (it was silently ignored, and a traceback).

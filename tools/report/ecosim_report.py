@@ -116,8 +116,10 @@ def main(argv):
     ap.add_argument("db")
     ap.add_argument("--out", required=True)
     ap.add_argument("--campaign")
-    ap.add_argument("--training", help="training-curves database for Fig. 1.3 (default: "
-                    "training-curves.db beside the campaign's AV w/ e policy file)")
+    ap.add_argument("--training", action="append",
+                    help="training-curves database for Fig. 1.3, once per training or one for all "
+                    "(default: NAME.train.db beside each of the campaign's policy files "
+                    "NAME.policy, and training-curves.db beside its AV w/ e policy)")
     a = ap.parse_args(argv)
     try:
         con = data.connect(a.db)
@@ -138,9 +140,14 @@ def main(argv):
     cells = data.cells(con, camp["id"])
     training = a.training
     if training is None:
-        for role_path in data.provenance(con, camp["id"])[1]:
-            if role_path[0] == "policy" and "av_with_e" in role_path[1]:
-                training = os.path.join(os.path.dirname(role_path[1]), "training-curves.db")
+        training = []
+        for role, path in data.provenance(con, camp["id"])[1]:
+            if role != "policy":
+                continue
+            candidates = [os.path.splitext(path)[0] + ".train.db"]
+            if "av_with_e" in path:  # the layout before issue 18: one database for all four
+                candidates.append(os.path.join(os.path.dirname(path), "training-curves.db"))
+            training += [c for c in candidates if os.path.exists(c) and c not in training]
     try:
         curves = data.training_curves(training, required=a.training is not None)
     except data.ReportError as e:
@@ -193,12 +200,16 @@ def main(argv):
     doc.h(2, "Fig. 1.3: average reward during training")
     doc.img(fig["1.3"], "Fig. 1.3")
     if curves:
-        doc.p(f"From `{training}` (the training runs of the shipped policies).")
+        doc.p("From " + ", ".join(f"`{t}`" for t in training) +
+              " (the training runs of the campaign's policies).")
         doc.table(["policy", "blocks", "episodes", "final Rbar"],
                   [[figs.LABEL.get(n, n), len(r), r[-1][0], f"{r[-1][1]:.2f}"]
                    for n, r in sorted(curves.items())])
     else:
-        doc.p(f"No training curves found (looked for `{training}`); pass --training FILE.")
+        doc.p("No training curves found (looked for NAME.train.db beside each policy file "
+              "NAME.policy"
+              + (": " + ", ".join(f"`{t}`" for t in training) if training else "") +
+              "); pass --training FILE.")
 
     # The add-on's series (issue 20) only where the campaign has them.
     present = {p for (p, _, _) in metrics}

@@ -145,11 +145,18 @@ def crc_of(text):
     return "crc32 %08x, %d bytes" % (zlib.crc32(text.encode()) & 0xFFFFFFFF, len(text.encode()))
 
 
-def training_curves(db, required=False):
+def training_curves(dbs, required=False):
     """{name: [(episodes_end, average_reward, mean_reward)]} of the newest training run of each
-    policy name in a training-curves database, or {} if there is none. `required` (--training
-    given): a missing file or one that is not an ecosim results database is a ReportError
-    (issue 19: a traceback, or silently nothing)."""
+    policy name in the training-curves databases `dbs` (a later database wins for a name in two),
+    or {} if there is none. `required` (--training given): a missing file or one that is not an
+    ecosim results database is a ReportError (issue 19: a traceback, or silently nothing)."""
+    curves = {}
+    for db in dbs:
+        curves.update(_training_curves_of(db, required))
+    return curves
+
+
+def _training_curves_of(db, required):
     if not db or not os.path.exists(db):
         if required:
             raise ReportError(f"{db}: --training: no such file")
