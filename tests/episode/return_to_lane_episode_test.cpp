@@ -98,6 +98,32 @@ TEST(ReturnToLane, AChangeIntoAScenarioAlreadyUnderWayDoesNotStart) {
   EXPECT_EQ(test::run_two_cars(c, plan, plain).ego_lane_changes, 1);
 }
 
+// Moves left in the first step, then, mid-change, takes the change back itself, as the FSM does in
+// its mode P when the target's room vanishes.
+class MoveLeftThenBack final : public Driver {
+ public:
+  DriverCommand decide(const DriverView& v, Rng&) override {
+    if (changing_lane(v.self)) return {v.self.speed, other_lane(v.self), Action::MoveRight};
+    return {v.self.speed, v.self.lane + 1, Action::MoveLeft};
+  }
+};
+
+TEST(ReturnToLane, ADriverThatTakesItsChangeBackItselfIsNotAborted) {
+  // The first scenario, staged as above: at the mid-change decision it is starting, but the
+  // driver already goes back to its origin (the FSM's P): that is its own choice, not an abort,
+  // and the episode is the driver's own.
+  const Case c{"constant:move_left", "constant:move_right", 0, 100, 20, 2, 103, 20};
+  const Plan plan = test::two_car_plan(c);
+  ReturnToLaneDriver with(std::make_unique<MoveLeftThenBack>(), {6.0, 100.0});
+  MoveLeftThenBack plain;
+  const EpisodeResult a = test::run_two_cars(c, plan, plain);
+  const EpisodeResult b = test::run_two_cars(c, plan, with);
+  EXPECT_EQ(b.ego_addon_aborts, 0);
+  EXPECT_EQ(b.ego_collision_step, a.ego_collision_step);
+  EXPECT_EQ(b.ego_lane_changes, a.ego_lane_changes);
+  EXPECT_EQ(b.distance_m, a.distance_m);
+}
+
 // The add-on wraps the FSM as it wraps a policy: its modes are still counted, and where no scenario
 // starts the episode is the FSM's own.
 TEST(ReturnToLane, AroundTheFsmWithoutAScenarioTheEpisodeIsTheFsms) {
