@@ -70,7 +70,7 @@ struct EcosimTally {
 // taken) resolved as `ecosim run` resolves it, with n_c fixed to 30.
 ecosim::Plan load_plan(const std::filesystem::path& sumocfg) {
   ecosim::PlanRequest r;
-  r.kind = "run";
+  r.kind = ecosim::RunKind::Run;
   r.config = ecosim::load_run_config(sumocfg, sumocfg.parent_path() / "eval-vs-level0.yaml");
   r.config_role = "experiment";
   r.overrides.cars = {kCars, kCars};

@@ -106,7 +106,8 @@ class Recorder final : public ecosim::EpisodeSink {
 // them (trainer.cpp: the plan, a LearningEgo as driver and first sink), on the process's one SUMO.
 Trace record(ecosim::SumoTraffic& traffic, const ecosim::TrainingConfig& c, int episodes,
              const std::string& name) {
-  const ecosim::Plan plan = ecosim::make_training_plan(c, {}, "learner_bench");
+  const ecosim::Plan plan =
+      ecosim::make_training_plan(c, {}, "learner_bench", ecosim::SumoTraffic::version());
   const ecosim::ExperimentConfig& x = plan.config;
   ecosim::LearningEgo ego(c.learner, c.observations);
   ecosim::EpisodeLoop loop(traffic, plan, ego);

@@ -174,7 +174,8 @@ const Timing& median(std::vector<Timing>& v) {
 
 int run(const Options& o) {
   const ecosim::TrainingConfig c = ecosim::load_training_config(o.config);
-  const ecosim::Plan plan = ecosim::make_training_plan(c, {}, "training_step_bench");
+  const ecosim::Plan plan =
+      ecosim::make_training_plan(c, {}, "training_step_bench", ecosim::SumoTraffic::version());
   const ecosim::ExperimentConfig& x = plan.config;
   ecosim::SumoTraffic sumo({x.sumocfg, x.seed});  // libsumo: one per process, for all arms
   ResetTimer traffic(sumo);

@@ -96,7 +96,7 @@ std::function<int()> add_cycle_command(CLI::App& app, const std::string& command
     print_summary(vehicle, cycle_path, cycle, result);
     if (db) {
       RunRecord run;
-      run.kind = "cycle";
+      run.kind = RunKind::Cycle;
       run.command_line = command_line;
       run.config_text = vehicle.files.front().content;
       run.started_at = started;

@@ -17,6 +17,7 @@
 #include "jobs/run_job.hpp"
 #include "plan/command_inputs.hpp"
 #include "plan/run_record.hpp"
+#include "sumo/sumo_traffic.hpp"
 #include "util/errors.hpp"
 #include "util/number_text.hpp"
 #include "util/whole_numbers.hpp"
@@ -125,7 +126,7 @@ void check_campaign_scenario(const Campaign& campaign, const EvalSettings& setti
       campaign.cells.begin(), campaign.cells.end(),
       [](const CampaignCell& a, const CampaignCell& b) { return a.cars < b.cars; });
   const Plan plan = make_cell_plan(campaign, *densest, settings);
-  const std::unique_ptr<Traffic> traffic = make_sumo_traffic(plan);
+  const std::unique_ptr<Traffic> traffic = make_sumo_traffic(traffic_request(plan));
   const int capacity =
       ring_capacity(traffic->road(), traffic->vehicle_length_m(), plan.config.initial_min_gap_m);
   if (densest->cars + 1 > capacity) {
@@ -145,6 +146,7 @@ int execute(const EvalCliOptions& o, const std::string& command_line) {
   if (!o.record.empty()) opts.record = o.record == "none" ? RecordSteps::None : RecordSteps::All;
   opts.shard = parse_shard(o.shard);
   opts.command_line = command_line;
+  opts.sumo_version = SumoTraffic::version();
   if (o.check) require_checks(campaign);
   DistributedRanks* ranks = distributed_ranks();
   if (ranks != nullptr && ranks->rank() != 0) {

@@ -6,6 +6,7 @@
 
 #include "jobs/distributed.hpp"
 #include "jobs/run_job.hpp"
+#include "sumo/sumo_traffic.hpp"
 
 namespace ecosim {
 

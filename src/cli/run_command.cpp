@@ -11,6 +11,7 @@
 #include "plan/command_inputs.hpp"
 #include "plan/plan.hpp"
 #include "plan/run_record.hpp"
+#include "sumo/sumo_traffic.hpp"
 #include "util/errors.hpp"
 #include "util/whole_numbers.hpp"
 
@@ -64,11 +65,12 @@ void print_summary(const RunSummary& s, const std::filesystem::path& out, std::i
 
 int execute(const RunOptions& o, const std::string& command_line) {
   PlanRequest request;
-  request.kind = "run";
+  request.kind = RunKind::Run;
   request.config = load_run_config(o.sumocfg, o.config);
   request.config_role = "experiment";
   request.overrides = overrides_of(o);
   request.command_line = command_line;
+  request.sumo_version = SumoTraffic::version();
   const Plan plan = make_plan(std::move(request));
   const ExperimentConfig& c = plan.config;
   DistributedRanks* ranks = distributed_ranks();

@@ -8,6 +8,7 @@
 #include "cli/progress.hpp"
 #include "jobs/interrupt.hpp"
 #include "jobs/run_job.hpp"
+#include "sumo/sumo_traffic.hpp"
 #include "training/trainer.hpp"
 
 namespace ecosim {
@@ -24,7 +25,7 @@ int execute(const TrainCliOptions& o, const std::string& command_line) {
   const TrainingConfig c = load_training_config(o.config);
   ConfigOverrides overrides;
   overrides.episodes = o.episodes;
-  const Plan plan = make_training_plan(c, overrides, command_line);
+  const Plan plan = make_training_plan(c, overrides, command_line, SumoTraffic::version());
   const ExperimentConfig& x = plan.config;
   Progress progress("training " + c.name, x.episodes, !o.quiet);
   TrainingOptions opt;

@@ -27,7 +27,8 @@ const T& named(const std::vector<T>& v, const std::string& name) {
 
 EvalSettings eval_settings(const Campaign& c, const EvalOptions& o) {
   EvalSettings s{o.out ? *o.out : c.out, o.record ? *o.record : c.record_steps,
-                 o.episodes_per_cell ? *o.episodes_per_cell : c.episodes_per_cell, o.command_line};
+                 o.episodes_per_cell ? *o.episodes_per_cell : c.episodes_per_cell, o.command_line,
+                 o.sumo_version};
   if (s.out.empty()) {
     throw InputError(c.file.string() +
                      ": record.out: expected a results database (or --out FILE), found none");
@@ -52,11 +53,12 @@ Plan make_cell_plan(const Campaign& c, const CampaignCell& cell, const EvalSetti
   x.record_steps = s.record;
   x.out = s.out;
   PlanRequest r;
-  r.kind = "eval";
+  r.kind = RunKind::Eval;
   r.config = std::move(x);
   r.config_role = "experiment";
   r.vehicle_streams = true;
   r.command_line = s.command_line;
+  r.sumo_version = s.sumo_version;
   r.inputs = inputs;
   return make_plan(std::move(r));
 }
@@ -126,7 +128,7 @@ EpisodeWork eval_episode_work(const Campaign& c, const EvalSettings& s,
     // One simulator for every cell, started with the campaign's seed whatever the cell.
     Plan first = make_cell_plan(c, c.cells.front(), s, inputs.get());
     first.config.seed = c.seed;
-    return make_traffic(first);
+    return make_traffic(traffic_request(first));
   };
   w.run = [&c, s, cur, inputs](Traffic& traffic, int group, const std::vector<int>& eps,
                                SqliteDb& db, std::int64_t run_id, EpisodeSink* extra,

@@ -30,6 +30,7 @@ struct EvalOptions {
   std::optional<RecordSteps> record;
   std::pair<int, int> shard{0, 1};
   std::string command_line;
+  std::optional<std::string> sumo_version;  // for the run rows (SumoTraffic::version())
 };
 
 // What the campaign and the options decide together.
@@ -38,6 +39,7 @@ struct EvalSettings {
   RecordSteps record;
   int episodes;  // per cell
   std::string command_line;
+  std::optional<std::string> sumo_version;
 };
 // Throws InputError if neither names a results database.
 EvalSettings eval_settings(const Campaign& c, const EvalOptions& o);

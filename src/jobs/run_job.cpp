@@ -27,7 +27,7 @@ void run_share(const Plan& plan, std::int64_t run_id, const std::vector<int>& sh
 EpisodeWork run_episode_work(const Plan& plan, const TrafficFactory& make_traffic) {
   auto ego = std::shared_ptr<Driver>(make_ego_driver(plan));
   EpisodeWork w;
-  w.make_traffic = [&plan, make_traffic] { return make_traffic(plan); };
+  w.make_traffic = [&plan, make_traffic] { return make_traffic(traffic_request(plan)); };
   w.run = [&plan, ego](Traffic& traffic, int, const std::vector<int>& episodes, SqliteDb& db,
                        std::int64_t run_id, EpisodeSink* extra, const std::atomic<bool>* stop) {
     run_into_database(traffic, plan, *ego, episodes, db, run_id, extra, stop);
@@ -35,15 +35,8 @@ EpisodeWork run_episode_work(const Plan& plan, const TrafficFactory& make_traffi
   return w;
 }
 
-std::unique_ptr<Traffic> make_sumo_traffic(const Plan& plan) {
-  SumoOptions o{plan.config.sumocfg, plan.config.seed};
-  o.route_length_m = plan.config.episode_steps * plan.config.kinematics.speed_max_mps;
-  o.lane_change_steps = lane_change_steps(plan.config.kinematics);
-  return std::make_unique<SumoTraffic>(o);
-}
-
 void check_scenario(const Plan& plan) {
-  const std::unique_ptr<Traffic> t = make_sumo_traffic(plan);
+  const std::unique_ptr<Traffic> t = make_sumo_traffic(traffic_request(plan));
   check_ring_capacity(plan.config, t->road(), t->vehicle_length_m());
 }
 

@@ -17,10 +17,6 @@
 
 namespace ecosim {
 
-using TrafficFactory = std::function<std::unique_ptr<Traffic>(const Plan&)>;
-
-// SUMO, in-process through libsumo, on the plan's scenario.
-std::unique_ptr<Traffic> make_sumo_traffic(const Plan& plan);
 // Starts SUMO on the plan's scenario and stops it again (about 0.1 s): a scenario SUMO cannot
 // load, one that is not a 3-lane ring with the two vehicle types, or one too short for the
 // largest n_c (check_ring_capacity), fails here with exit 2,

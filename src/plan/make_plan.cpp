@@ -1,7 +1,7 @@
+#include "driving/actions.hpp"
 #include "experiment/policy_factory.hpp"
 #include "plan/input_cache.hpp"
 #include "plan/plan.hpp"
-#include "sumo/sumo_traffic.hpp"
 #include "util/canonical_path.hpp"
 #include "util/errors.hpp"
 #include "util/utc_time.hpp"
@@ -48,6 +48,15 @@ std::vector<InputFile> plan_inputs(const PlanRequest& r, const ExperimentConfig&
 }
 
 }  // namespace
+
+TrafficRequest traffic_request(const Plan& plan) {
+  TrafficRequest r;
+  r.sumocfg = plan.config.sumocfg;
+  r.seed = plan.config.seed;
+  r.route_length_m = plan.config.episode_steps * plan.config.kinematics.speed_max_mps;
+  r.lane_change_steps = lane_change_steps(plan.config.kinematics);
+  return r;
+}
 
 Plan make_plan(PlanRequest r) {
   Plan p;
@@ -97,7 +106,7 @@ Plan make_plan(PlanRequest r) {
   run.run_key = yaml(identity) + input_fingerprints(run.files, {r.config_role});
   p.vehicle_streams = r.vehicle_streams;
   if (r.vehicle_streams) *run.run_key += "random streams: one per vehicle\n";
-  run.sumo_version = SumoTraffic::version();
+  run.sumo_version = r.sumo_version;
   run.seed = static_cast<std::int64_t>(c.seed);
   run.started_at = utc_now_iso8601();
   return p;

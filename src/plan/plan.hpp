@@ -17,6 +17,7 @@
 #include "plan/input_cache.hpp"
 #include "plan/run_record.hpp"
 #include "policy/policy.hpp"
+#include "traffic/traffic.hpp"
 
 namespace ecosim {
 
@@ -54,9 +55,9 @@ struct ConfigOverrides {
 };
 
 struct PlanRequest {
-  std::string kind;         // "run" or "train": the run row's kind
-  ExperimentConfig config;  // as read from the file
-  std::string config_role;  // the role of that file among the run's inputs
+  RunKind kind = RunKind::Run;  // the run row's kind
+  ExperimentConfig config;      // as read from the file
+  std::string config_role;      // the role of that file among the run's inputs
   ConfigOverrides overrides;
   bool ego_learns = false;       // train: the ego is the learner
   bool vehicle_streams = false;  // Plan::vehicle_streams; part of the run's identity when true
@@ -68,7 +69,13 @@ struct PlanRequest {
   // Where to read the files from; none: read them for this plan alone. A command that makes many
   // plans from the same files passes one cache to all of them (input_cache.hpp).
   InputCache* inputs = nullptr;
+  // The simulator's version for the run row (e.g. "SUMO 1.15.0", from SumoTraffic::version());
+  // none: a run without SUMO. Given by the command, so that the plan layer needs no libsumo.
+  std::optional<std::string> sumo_version;
 };
+
+// What the simulator needs to start for this plan (a TrafficFactory's argument).
+TrafficRequest traffic_request(const Plan& plan);
 
 // Applies the overrides, checks the configuration, loads the vehicle and every policy, reads the
 // scenario files, and fills the run record. Throws InputError naming the file and key at fault.

@@ -2,10 +2,32 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <utility>
 
 #include "util/binary_io.hpp"
 
 namespace ecosim {
+
+namespace {
+constexpr std::pair<RunKind, const char*> kRunKinds[] = {{RunKind::Cycle, "cycle"},
+                                                         {RunKind::Run, "run"},
+                                                         {RunKind::Train, "train"},
+                                                         {RunKind::Eval, "eval"}};
+}  // namespace
+
+const char* run_kind_text(RunKind kind) {
+  for (const auto& [k, text] : kRunKinds) {
+    if (k == kind) return text;
+  }
+  return "?";
+}
+
+std::optional<RunKind> parse_run_kind(std::string_view text) {
+  for (const auto& [k, name] : kRunKinds) {
+    if (text == name) return k;
+  }
+  return std::nullopt;
+}
 
 std::string input_fingerprints(const std::vector<InputFile>& files,
                                const std::vector<std::string>& skip) {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "util/distinct_files.hpp"
@@ -11,8 +12,15 @@
 
 namespace ecosim {
 
+// Which command made a run: stored as text in `runs.kind` (the text is written and read only
+// through run_kind_text and parse_run_kind).
+enum class RunKind { Cycle, Run, Train, Eval };
+const char* run_kind_text(RunKind kind);  // "cycle", "run", "train", "eval"
+// The kind a `runs.kind` text names, or none for a text no ecosim writes.
+std::optional<RunKind> parse_run_kind(std::string_view text);
+
 struct RunRecord {
-  std::string kind;  // "cycle", "run", "train"
+  RunKind kind = RunKind::Run;
   std::optional<std::string> run_key;
   std::string command_line;
   std::string config_text;

@@ -183,7 +183,7 @@ RunHandle open_run(SqliteDb& db, const RunRecord& run) {
   RunHandle h;
   SqliteStatement find(
       db, "SELECT run_id FROM runs WHERE kind = ?1 AND run_key = ?2 ORDER BY run_id LIMIT 1");
-  find.bind(1, run.kind).bind(2, run.run_key);
+  find.bind(1, run_kind_text(run.kind)).bind(2, run.run_key);
   if (find.step()) {
     h.run_id = find.column_int(0);
     h.resumed = true;

@@ -1,10 +1,12 @@
 #include "results/merge_results.hpp"
 
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 #include <string>
 
+#include "plan/run_record.hpp"
 #include "results/results_schema.hpp"
 #include "results/row_copy.hpp"
 #include "results/sqlite_db.hpp"
@@ -64,7 +66,8 @@ Input read_input(const std::filesystem::path& file) {
   while (runs.step()) {
     const std::int64_t run_id = runs.column_int(0);
     const std::string kind = runs.column_text(1);
-    if (kind != "run" && kind != "eval") {
+    const std::optional<RunKind> k = parse_run_kind(kind);
+    if (k != RunKind::Run && k != RunKind::Eval) {
       throw InputError(file.string() + ": run " + std::to_string(run_id) + " is a '" + kind +
                        "' run; merge joins the shards of `run` and `eval` commands");
     }

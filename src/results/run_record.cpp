@@ -9,7 +9,7 @@ std::int64_t insert_run(SqliteDb& db, const RunRecord& run) {
   InsertStatement ins(db, "runs",
                       {"kind", "command_line", "config_text", "ecosim_version", "git_revision",
                        "sumo_version", "seed", "started_at", "finished_at", "run_key"});
-  ins.set("kind", run.kind).set("command_line", run.command_line);
+  ins.set("kind", run_kind_text(run.kind)).set("command_line", run.command_line);
   ins.set("config_text", run.config_text).set("ecosim_version", version());
   ins.set("git_revision", git_revision()).set("sumo_version", run.sumo_version);
   ins.set("seed", run.seed).set("started_at", run.started_at);

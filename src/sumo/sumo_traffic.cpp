@@ -40,6 +40,13 @@ double lane_width(const RingRoad& road, const std::string& source) {
 
 }  // namespace
 
+std::unique_ptr<Traffic> make_sumo_traffic(const TrafficRequest& request) {
+  SumoOptions o{request.sumocfg, request.seed};
+  o.route_length_m = request.route_length_m;
+  o.lane_change_steps = request.lane_change_steps;
+  return std::make_unique<SumoTraffic>(o);
+}
+
 std::string SumoTraffic::version() {
   // The Debian 1.15 build reports its version without a running simulation.
   return libsumo::Simulation::getVersion().second;  // "SUMO 1.15.0"

@@ -19,6 +19,9 @@ struct SumoOptions {
   int lane_change_steps = 2;  // kinematics.lane_change_s: 1 or 2 steps of 1 s
 };
 
+// SUMO on the request's scenario (a TrafficFactory).
+std::unique_ptr<Traffic> make_sumo_traffic(const TrafficRequest& request);
+
 class SumoTraffic final : public Traffic {
  public:
   // Starts SUMO and checks the scenario: one closed ring of `lanes` lanes, the two vehicle types.

@@ -2,6 +2,10 @@
 // The narrow interface between the controller and whatever moves the vehicles: SUMO through
 // libsumo for runs (src/sumo), an in-memory fake for unit tests (fake_traffic.hpp). Vehicles are
 // addressed by their index in the placement list of the current episode.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -83,5 +87,18 @@ class Traffic {
   // Pairs (collider, victim) that the simulator itself reported in the last step.
   virtual std::vector<std::pair<int, int>> reported_collisions() = 0;
 };
+
+// What a simulator needs to start for a run: the scenario, SUMO's seed, how far a vehicle drives
+// in one episode and how many steps a lane change takes. The plan layer fills it from a plan
+// (traffic_request in plan/plan.hpp); the factory that starts SUMO is in sumo/sumo_traffic.hpp,
+// tests pass one that builds a FakeTraffic.
+struct TrafficRequest {
+  std::filesystem::path sumocfg;
+  std::uint64_t seed = 0;
+  double route_length_m = 0;
+  int lane_change_steps = 2;
+};
+
+using TrafficFactory = std::function<std::unique_ptr<Traffic>(const TrafficRequest&)>;
 
 }  // namespace ecosim

@@ -186,9 +186,10 @@ std::uint64_t resume_point(const TrainingConfig& c, const Plan& plan, bool resta
 }  // namespace
 
 Plan make_training_plan(const TrainingConfig& c, const ConfigOverrides& overrides,
-                        const std::string& command_line) {
+                        const std::string& command_line, std::optional<std::string> sumo_version) {
   PlanRequest r;
-  r.kind = "train";
+  r.sumo_version = std::move(sumo_version);
+  r.kind = RunKind::Train;
   r.config = c.experiment;
   r.config_role = "training";
   r.overrides = overrides;
@@ -217,8 +218,9 @@ TrainingSummary train(const Plan& plan, const TrainingConfig& c, const TrainingO
   // use, fails before the run row is written and before any episode.
   check_can_write(c.policy_out, "policy file");
   check_can_write(c.checkpoint, "checkpoint");
-  const std::unique_ptr<Traffic> traffic =
-      done < static_cast<std::uint64_t>(episodes) ? opt.make_traffic(plan) : nullptr;
+  const std::unique_ptr<Traffic> traffic = done < static_cast<std::uint64_t>(episodes)
+                                               ? opt.make_traffic(traffic_request(plan))
+                                               : nullptr;
   SqliteDb db = SqliteDb::open_for_writing(plan.config.out);
   const RunHandle h = open_run(db, plan.run);
   // One training per run: a second would race for the checkpoint and the policy file.

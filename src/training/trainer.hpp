@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "plan/plan.hpp"
@@ -20,7 +21,7 @@ struct TrainingOptions {
   bool restart = false;                               // ignore an existing checkpoint
   std::function<void(int done, int total)> progress;  // after every episode
   // Made only if there are episodes to run.
-  std::function<std::unique_ptr<Traffic>(const Plan&)> make_traffic;
+  TrafficFactory make_traffic;
   // Once true (Ctrl-C, SIGTERM), the training stops at the end of the learning-curve block in
   // progress and writes a checkpoint there; rerunning resumes from it.
   const std::atomic<bool>* interrupt = nullptr;
@@ -42,8 +43,9 @@ struct TrainingSummary {
 };
 
 // The plan of a training configuration (`episodes` overridden if given).
+// `sumo_version`: the simulator's, for the run row (none: a training without SUMO, as in tests).
 Plan make_training_plan(const TrainingConfig& config, const ConfigOverrides& overrides,
-                        const std::string& command_line);
+                        const std::string& command_line, std::optional<std::string> sumo_version);
 
 TrainingSummary train(const Plan& plan, const TrainingConfig& config,
                       const TrainingOptions& options);

@@ -159,7 +159,7 @@ TEST(EvalCommand, EndToEndStoresEveryCellAsARun) {
             1);
   EXPECT_EQ(count_rows(db,
                        "SELECT count(*) FROM runs WHERE kind = 'eval' AND finished_at IS NOT "
-                       "NULL"),
+                       "NULL AND sumo_version LIKE 'SUMO 1.15%'"),
             kCells);
   EXPECT_EQ(count_rows(db, "SELECT count(DISTINCT run_id) FROM campaign_cells"), kCells);
   EXPECT_EQ(count_rows(db, "SELECT count(*) FROM episodes"), kCells * kEpisodes);

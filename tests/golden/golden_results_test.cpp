@@ -151,6 +151,11 @@ TEST_F(GoldenResults, RunTrainAndTrainedPolicyHashToTheStoredValues) {
                 .code,
             0);
 
+  // Every command names the simulator in its run row (run, train: given to the plan by the
+  // command).
+  EXPECT_EQ(test::count_rows(db, "SELECT count(*) FROM runs WHERE sumo_version LIKE 'SUMO 1.15%'"),
+            test::count_rows(db, "SELECT count(*) FROM runs"));
+  EXPECT_EQ(test::count_rows(db, "SELECT count(*) FROM runs WHERE kind = 'train'"), 1);
   // The fixture covers what it must: lane changes, ego and other collisions, FSM modes.
   EXPECT_GT(test::count_rows(db, "SELECT sum(lane_changes_total) FROM episodes"), 20);
   EXPECT_GT(test::count_rows(db, "SELECT count(*) FROM episodes WHERE collision_step IS NOT NULL"),

@@ -59,7 +59,7 @@ TEST(InputCache, RemembersNoFailure) {
 // run record through one cache as it does alone.
 TEST(InputCache, GivesTheSamePlansAsReadingEveryFile) {
   const Campaign c = load_campaign(test::shipped_scenario().parent_path() / "paper-campaign.yaml");
-  EvalSettings s{"/tmp/unused.db", RecordSteps::None, 3, "ecosim eval"};
+  EvalSettings s{"/tmp/unused.db", RecordSteps::None, 3, "ecosim eval", std::nullopt};
   InputCache cache;
   for (std::size_t i = 0; i < c.cells.size(); i += 7) {
     const Plan alone = make_cell_plan(c, c.cells[i], s);

@@ -24,7 +24,7 @@ DriveCycle tiny_cycle() {
 
 RunRecord record() {
   RunRecord r;
-  r.kind = "cycle";
+  r.kind = RunKind::Cycle;
   r.command_line = "ecosim cycle tiny";
   r.config_text = "name: simple\n";
   r.started_at = "2026-01-01T00:00:00.000Z";

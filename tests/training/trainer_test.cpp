@@ -173,11 +173,11 @@ struct FakeTraining {
     config = load_training_config(cfg);
     ConfigOverrides o;
     o.episodes = episodes;
-    plan = make_training_plan(config, o, "test");
+    plan = make_training_plan(config, o, "test", std::nullopt);
   }
   TrainingSummary run() {
     TrainingOptions opt;
-    opt.make_traffic = [this](const Plan&) -> std::unique_ptr<Traffic> {
+    opt.make_traffic = [this](const TrafficRequest&) -> std::unique_ptr<Traffic> {
       ++traffics_made;
       return std::make_unique<FakeTraffic>(make_test_ring(1000, 3), 5.0);
     };
