@@ -67,7 +67,8 @@ add_executable(ecosim_tests
 # PROJECT_SOURCE_DIR: the fuzz targets' feeds (fuzz/feed/*_feed.hpp), shared with the fuzz test.
 target_include_directories(ecosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 find_package(PNG REQUIRED)
-target_link_libraries(ecosim_tests PRIVATE ecosim_cli GTest::gtest_main GTest::gmock PNG::PNG)
+target_link_libraries(ecosim_tests PRIVATE ecosim_cli GTest::gtest_main GTest::gmock PNG::PNG
+                                           SQLite::SQLite3)  # sqlite_db_test opens a file with the C API
 ecosim_warnings(ecosim_tests)
 # Tests read the shipped data from the source tree.
 gtest_discover_tests(ecosim_tests

@@ -5,5 +5,5 @@ add_library(ecosim_results STATIC sqlite_db.cpp run_claim.cpp insert_statement.c
                                   training_blocks.cpp run_summary.cpp episode_listing.cpp
                                   stored_episode.cpp campaign_records.cpp merge_results.cpp row_copy.cpp
                                   batch_transfer.cpp)
-target_link_libraries(ecosim_results PUBLIC ecosim_episode SQLite::SQLite3)
+target_link_libraries(ecosim_results PUBLIC ecosim_episode PRIVATE SQLite::SQLite3)
 ecosim_warnings(ecosim_results)

@@ -1,5 +1,7 @@
 #include "results/sqlite_db.hpp"
 
+#include <sqlite3.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -265,5 +267,19 @@ void SqliteTransaction::commit() {
   db_.exec("COMMIT");
   done_ = true;
 }
+
+std::int64_t SqliteDb::last_insert_rowid() const { return sqlite3_last_insert_rowid(db_); }
+std::int64_t SqliteDb::changes() const { return sqlite3_changes64(db_); }
+
+double SqliteStatement::column_double(int i) const { return sqlite3_column_double(stmt_, i); }
+std::int64_t SqliteStatement::column_int(int i) const { return sqlite3_column_int64(stmt_, i); }
+bool SqliteStatement::column_is_null(int i) const {
+  return sqlite3_column_type(stmt_, i) == SQLITE_NULL;
+}
+bool SqliteStatement::column_is_real(int i) const {
+  return sqlite3_column_type(stmt_, i) == SQLITE_FLOAT;
+}
+int SqliteStatement::column_count() const { return sqlite3_column_count(stmt_); }
+std::string SqliteStatement::column_name(int i) const { return sqlite3_column_name(stmt_, i); }
 
 }  // namespace ecosim

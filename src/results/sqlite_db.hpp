@@ -1,13 +1,15 @@
 #pragma once
 // A thin RAII layer over the SQLite C API: a connection and prepared statements. Every failure
-// throws ecosim::Error naming the database file and SQLite's message.
-#include <sqlite3.h>
-
+// throws ecosim::Error naming the database file and SQLite's message. SQLite's own header stays
+// in src/results (the .cpp files): the layers above see these classes, not the C API.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
+
+struct sqlite3;
+struct sqlite3_stmt;
 
 namespace ecosim {
 
@@ -31,8 +33,8 @@ class SqliteDb {
   ~SqliteDb();
 
   void exec(const std::string& sql);
-  std::int64_t last_insert_rowid() const { return sqlite3_last_insert_rowid(db_); }
-  std::int64_t changes() const { return sqlite3_changes64(db_); }  // rows of the last statement
+  std::int64_t last_insert_rowid() const;
+  std::int64_t changes() const;  // rows of the last statement
   const std::filesystem::path& path() const { return path_; }
   [[noreturn]] void fail(const std::string& what) const;
 
@@ -90,13 +92,13 @@ class SqliteStatement {
   }  // for statements without results, ready to bind again
   void reset();
 
-  double column_double(int i) const { return sqlite3_column_double(stmt_, i); }
-  std::int64_t column_int(int i) const { return sqlite3_column_int64(stmt_, i); }
+  double column_double(int i) const;
+  std::int64_t column_int(int i) const;
   std::string column_text(int i) const;
-  bool column_is_null(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
-  bool column_is_real(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_FLOAT; }
-  int column_count() const { return sqlite3_column_count(stmt_); }
-  std::string column_name(int i) const { return sqlite3_column_name(stmt_, i); }
+  bool column_is_null(int i) const;
+  bool column_is_real(int i) const;
+  int column_count() const;
+  std::string column_name(int i) const;
 
  private:
   const SqliteDb& db_;

@@ -2,6 +2,7 @@
 // database reads in a read-only directory (issue 12, items 7 and 10).
 #include "results/sqlite_db.hpp"
 
+#include <sqlite3.h>
 #include <sys/stat.h>
 
 #include "results/results_schema.hpp"
