@@ -10,6 +10,8 @@
 
 namespace ecosim {
 
+struct Plan;
+
 struct EgoDecision {
   std::int64_t observed;  // the observation index the ego chose on, -1 if its driver has none
   Action action;
@@ -35,6 +37,15 @@ class SinkList final : public EpisodeSink {
 
  private:
   std::vector<EpisodeSink*> sinks_;
+};
+
+// Where a job's episodes go, group by group (a run has one group, a campaign one per cell): the
+// episode work asks for a group's sink with the plan it runs that group with, before its episodes.
+// The results layer provides the one that stores them (results_sink.hpp).
+class GroupSinks {
+ public:
+  virtual ~GroupSinks() = default;
+  virtual EpisodeSink& of_group(int group, const Plan& plan) = 0;
 };
 
 }  // namespace ecosim

@@ -8,6 +8,7 @@
 #include "jobs/worker_pool.hpp"
 #include "results/episode_results.hpp"
 #include "results/results_schema.hpp"
+#include "results/results_sink.hpp"
 #include "util/errors.hpp"
 #include "util/text_file.hpp"
 #include "util/utc_time.hpp"
@@ -131,15 +132,14 @@ EpisodeWork eval_episode_work(const Campaign& c, const EvalSettings& s,
     return make_traffic(traffic_request(first));
   };
   w.run = [&c, s, cur, inputs](Traffic& traffic, int group, const std::vector<int>& eps,
-                               SqliteDb& db, std::int64_t run_id, EpisodeSink* extra,
-                               const std::atomic<bool>* stop) {
+                               GroupSinks& sinks, const std::atomic<bool>* stop) {
     if (cur->group != group) {
       cur->plan = std::make_unique<Plan>(
           make_cell_plan(c, c.cells[static_cast<std::size_t>(group)], s, inputs.get()));
       cur->ego = make_ego_driver(*cur->plan);
       cur->group = group;
     }
-    run_into_database(traffic, *cur->plan, *cur->ego, eps, db, run_id, extra, stop);
+    run_episodes(traffic, *cur->plan, *cur->ego, eps, sinks.of_group(group, *cur->plan), stop);
   };
   return w;
 }
@@ -154,7 +154,8 @@ void EvalJob::run_share(const std::vector<int>& share, const TrafficFactory& mak
   SqliteDb db = SqliteDb::open_for_writing(settings_.out);
   const std::unique_ptr<Traffic> traffic = work.make_traffic();
   ProgressSink counter(progress);
-  run_episode_items(work, *traffic, items, db, &run_of_cell_, &counter, stop);
+  DatabaseSinks sinks(db, &run_of_cell_, &counter);
+  run_episode_items(work, *traffic, items, sinks, stop);
 }
 
 void EvalJob::execute_distributed(DistributedRanks& ranks, const TrafficFactory& make_traffic,

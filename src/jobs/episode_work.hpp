@@ -12,34 +12,25 @@
 #include "episode/episode_sink.hpp"
 #include "plan/plan.hpp"
 #include "policy/driver.hpp"
-#include "results/sqlite_db.hpp"
 #include "traffic/traffic.hpp"
 
 namespace ecosim {
 
 struct EpisodeWork {
   std::function<std::unique_ptr<Traffic>()> make_traffic;
-  // Runs `episodes` of group `group` on `traffic`, writing each into `db` under `run_id` (and
-  // telling `extra`, if given, of each); stops before the next episode once `*stop` is true.
-  std::function<void(Traffic& traffic, int group, const std::vector<int>& episodes, SqliteDb& db,
-                     std::int64_t run_id, EpisodeSink* extra, const std::atomic<bool>* stop)>
+  // Runs `episodes` of group `group` on `traffic`, each finished one into
+  // sinks.of_group(group, the group's plan); stops before the next episode once `*stop` is true.
+  std::function<void(Traffic& traffic, int group, const std::vector<int>& episodes,
+                     GroupSinks& sinks, const std::atomic<bool>* stop)>
       run;
 };
 
 // (group, episode) pairs.
 using EpisodeItems = std::vector<std::pair<int, int>>;
 
-// Runs `items` in their order, consecutive items of one group in one call of work.run; group g
-// goes into run `run_of_group[g]` of `db`, or into run g when `run_of_group` is null (a batch
-// database of an MPI rank).
+// Runs `items` in their order, consecutive items of one group in one call of work.run.
 void run_episode_items(const EpisodeWork& work, Traffic& traffic, const EpisodeItems& items,
-                       SqliteDb& db, const std::vector<std::int64_t>* run_of_group,
-                       EpisodeSink* extra, const std::atomic<bool>* stop);
-
-// The body of an EpisodeWork::run: `episodes` of `plan` into run `run_id` of `db`, and to `extra`.
-void run_into_database(Traffic& traffic, const Plan& plan, Driver& ego,
-                       const std::vector<int>& episodes, SqliteDb& db, std::int64_t run_id,
-                       EpisodeSink* extra, const std::atomic<bool>* stop);
+                       GroupSinks& sinks, const std::atomic<bool>* stop);
 
 // Counts finished episodes for a progress display: `progress(n)` after the n-th.
 class ProgressSink final : public EpisodeSink {

@@ -19,7 +19,9 @@ void run_share(const Plan& plan, std::int64_t run_id, const std::vector<int>& sh
   const std::unique_ptr<Traffic> traffic = work.make_traffic();
   SqliteDb db = SqliteDb::open_for_writing(plan.config.out);
   ProgressSink counter(progress);
-  work.run(*traffic, 0, share, db, run_id, &counter, stop);
+  const std::vector<std::int64_t> run_of_group{run_id};
+  DatabaseSinks sinks(db, &run_of_group, &counter);
+  work.run(*traffic, 0, share, sinks, stop);
 }
 
 }  // namespace
@@ -28,9 +30,9 @@ EpisodeWork run_episode_work(const Plan& plan, const TrafficFactory& make_traffi
   auto ego = std::shared_ptr<Driver>(make_ego_driver(plan));
   EpisodeWork w;
   w.make_traffic = [&plan, make_traffic] { return make_traffic(traffic_request(plan)); };
-  w.run = [&plan, ego](Traffic& traffic, int, const std::vector<int>& episodes, SqliteDb& db,
-                       std::int64_t run_id, EpisodeSink* extra, const std::atomic<bool>* stop) {
-    run_into_database(traffic, plan, *ego, episodes, db, run_id, extra, stop);
+  w.run = [&plan, ego](Traffic& traffic, int group, const std::vector<int>& episodes,
+                       GroupSinks& sinks, const std::atomic<bool>* stop) {
+    run_episodes(traffic, plan, *ego, episodes, sinks.of_group(group, plan), stop);
   };
   return w;
 }

@@ -7,6 +7,7 @@
 #include <deque>
 
 #include "results/batch_transfer.hpp"
+#include "results/results_sink.hpp"
 #include "util/errors.hpp"
 
 namespace ecosim {
@@ -132,7 +133,8 @@ void MpiSession::serve(const EpisodeItems& items, const EpisodeWork& work, Sqlit
       // Rank 0 runs one episode itself, then looks at its messages again.
       if (!traffic) traffic = work.make_traffic();
       const EpisodeItems one{items[--end]};
-      run_episode_items(work, *traffic, one, out, &run_of_group, nullptr, nullptr);
+      DatabaseSinks sinks(out, &run_of_group, nullptr);
+      run_episode_items(work, *traffic, one, sinks, nullptr);
       done += 1;
       if (progress) progress(done);
       continue;
@@ -163,7 +165,8 @@ void MpiSession::work(const EpisodeWork& work) {
     for (int i = 0; i + 1 < n; i += 2)
       items.emplace_back(flat[static_cast<std::size_t>(i)], flat[static_cast<std::size_t>(i) + 1]);
     SqliteDb batch = open_results_in_memory();
-    run_episode_items(work, *traffic, items, batch, nullptr, nullptr, nullptr);
+    DatabaseSinks sinks(batch, nullptr, nullptr);
+    run_episode_items(work, *traffic, items, sinks, nullptr);
     const std::string bytes = batch.serialize();
     check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, kTagRequest,
                    MPI_COMM_WORLD),
