@@ -125,11 +125,13 @@ EpisodeWork eval_episode_work(const Campaign& c, const EvalSettings& s,
   };
   auto cur = std::make_shared<Current>();
   EpisodeWork w;
-  w.make_traffic = [&c, s, make_traffic, inputs] {
-    // One simulator for every cell, started with the campaign's seed whatever the cell.
-    Plan first = make_cell_plan(c, c.cells.front(), s, inputs.get());
-    first.config.seed = c.seed;
-    return make_traffic(traffic_request(first));
+  w.make_traffic = [&c, make_traffic] {
+    // One simulator for every cell, started with the campaign's seed whatever the cell: the
+    // scenario, route length and lane changes are the campaign's, the same in every cell.
+    ExperimentConfig x = c.base;
+    x.seed = c.seed;
+    x.episode_steps = c.episode_steps;
+    return make_traffic(traffic_request(x));
   };
   w.run = [&c, s, cur, inputs](Traffic& traffic, int group, const std::vector<int>& eps,
                                GroupSinks& sinks, const std::atomic<bool>* stop) {

@@ -49,12 +49,12 @@ std::vector<InputFile> plan_inputs(const PlanRequest& r, const ExperimentConfig&
 
 }  // namespace
 
-TrafficRequest traffic_request(const Plan& plan) {
+TrafficRequest traffic_request(const ExperimentConfig& c) {
   TrafficRequest r;
-  r.sumocfg = plan.config.sumocfg;
-  r.seed = plan.config.seed;
-  r.route_length_m = plan.config.episode_steps * plan.config.kinematics.speed_max_mps;
-  r.lane_change_steps = lane_change_steps(plan.config.kinematics);
+  r.sumocfg = c.sumocfg;
+  r.seed = c.seed;
+  r.route_length_m = c.episode_steps * c.kinematics.speed_max_mps;
+  r.lane_change_steps = lane_change_steps(c.kinematics);
   return r;
 }
 

@@ -74,8 +74,10 @@ struct PlanRequest {
   std::optional<std::string> sumo_version;
 };
 
-// What the simulator needs to start for this plan (a TrafficFactory's argument).
-TrafficRequest traffic_request(const Plan& plan);
+// What the simulator needs to start for this plan (a TrafficFactory's argument), or for a
+// configuration that has no plan of its own (a campaign's one simulator for all its cells).
+TrafficRequest traffic_request(const ExperimentConfig& config);
+inline TrafficRequest traffic_request(const Plan& plan) { return traffic_request(plan.config); }
 
 // Applies the overrides, checks the configuration, loads the vehicle and every policy, reads the
 // scenario files, and fills the run record. Throws InputError naming the file and key at fault.
