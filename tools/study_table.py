@@ -29,6 +29,8 @@ SETTINGS = {
 
 
 def last_block(db, where="1"):
+    if not os.path.exists(db):  # study outputs are not in git (policies/README.md): make them first
+        return None
     con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
     cols = {r[1] for r in con.execute("PRAGMA table_info(training_blocks)")}
     extra = "visit_entropy, kept_visit_share" if "visit_entropy" in cols else "NULL, NULL"
