@@ -2,6 +2,7 @@
 
 #include "cli/progress.hpp"
 #include "jobs/interrupt.hpp"
+#include "sumo/sumo_traffic.hpp"
 
 namespace ecosim {
 
@@ -17,6 +18,17 @@ JobEnd run_with_progress(
   }
   progress.finish();
   return end;
+}
+
+JobEnd run_job(EpisodeJob& job, int total, bool show, int workers, DistributedRanks* ranks) {
+  return run_with_progress(
+      total, show, [&](const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
+        if (ranks != nullptr) {
+          job.execute_distributed(*ranks, make_sumo_traffic, progress, stop);
+          return true;
+        }
+        return job.execute(workers, make_sumo_traffic, progress, stop);
+      });
 }
 
 }  // namespace ecosim

@@ -5,8 +5,7 @@
 #include <functional>
 
 #include "jobs/distributed.hpp"
-#include "jobs/run_job.hpp"
-#include "sumo/sumo_traffic.hpp"
+#include "jobs/episode_job.hpp"
 
 namespace ecosim {
 
@@ -21,18 +20,8 @@ JobEnd run_with_progress(int total, bool show,
                          const std::function<bool(const std::function<void(int)>& progress,
                                                   const std::atomic<bool>* stop)>& work);
 
-// Runs a RunJob or an EvalJob with a progress line and Ctrl-C: over the ranks of an MPI job if
-// `ranks` is given (this is rank 0), else on `workers` processes of this machine.
-template <class Job>
-JobEnd run_job(Job& job, int total, bool show, int workers, DistributedRanks* ranks) {
-  return run_with_progress(
-      total, show, [&](const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
-        if (ranks != nullptr) {
-          job.execute_distributed(*ranks, make_sumo_traffic, progress, stop);
-          return true;
-        }
-        return job.execute(workers, make_sumo_traffic, progress, stop);
-      });
-}
+// Runs a job (`run`'s or `eval`'s) on SUMO with a progress line and Ctrl-C: over the ranks of an
+// MPI job if `ranks` is given (this is rank 0), else on `workers` processes of this machine.
+JobEnd run_job(EpisodeJob& job, int total, bool show, int workers, DistributedRanks* ranks);
 
 }  // namespace ecosim

@@ -15,6 +15,7 @@
 
 #include "eval/campaign.hpp"
 #include "jobs/distributed.hpp"
+#include "jobs/episode_job.hpp"
 #include "jobs/episode_work.hpp"
 #include "jobs/run_job.hpp"
 #include "plan/plan.hpp"
@@ -57,7 +58,7 @@ EpisodeWork eval_episode_work(const Campaign& c, const EvalSettings& s,
                               const TrafficFactory& make_traffic,
                               std::shared_ptr<InputCache> inputs = nullptr);
 
-class EvalJob {
+class EvalJob final : public EpisodeJob {
  public:
   // Plans every cell (so that any bad input fails before an episode runs), opens the database,
   // and finds or inserts the campaign, its cells' runs and their rows.
@@ -70,14 +71,12 @@ class EvalJob {
   std::size_t todo() const { return items_.size(); }
   bool resumed() const { return resumed_; }
 
-  // Runs the episodes to do; `progress(n)` is told how many are done. Stops between episodes once
-  // `*stop` is true. Returns false if a worker failed.
   bool execute(int workers, const TrafficFactory& make_traffic,
-               const std::function<void(int done)>& progress, const std::atomic<bool>* stop);
-  // The same over the ranks of an MPI job (this is rank 0, which owns the database).
+               const std::function<void(int done)>& progress,
+               const std::atomic<bool>* stop) override;
   void execute_distributed(DistributedRanks& ranks, const TrafficFactory& make_traffic,
                            const std::function<void(int done)>& progress,
-                           const std::atomic<bool>* stop);
+                           const std::atomic<bool>* stop) override;
   // Marks finished cells and the campaign; returns the episodes stored in all cells.
   std::int64_t finish();
   std::vector<CellMetrics> metrics() { return read_cell_metrics(db_, campaign_id_); }

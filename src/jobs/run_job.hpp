@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "jobs/distributed.hpp"
+#include "jobs/episode_job.hpp"
 #include "plan/plan.hpp"
 #include "results/run_claim.hpp"
 #include "results/run_summary.hpp"
@@ -26,7 +27,7 @@ void check_scenario(const Plan& plan);
 // How any process runs the plan's episodes (one group, 0); needs no database.
 EpisodeWork run_episode_work(const Plan& plan, const TrafficFactory& make_traffic);
 
-class RunJob {
+class RunJob final : public EpisodeJob {
  public:
   // Opens (or creates) the results database and finds or inserts the run; lists the episodes
   // k < episodes with k mod n == i (shard i/n) that are not stored yet.
@@ -36,14 +37,12 @@ class RunJob {
   bool resumed() const { return resumed_; }
   const std::vector<int>& todo() const { return todo_; }
 
-  // Runs the episodes to do on `workers` processes; `progress(n)` is told how many are done.
-  // Stops between episodes once `*stop` is true. Returns false if a worker failed.
   bool execute(int workers, const TrafficFactory& make_traffic,
-               const std::function<void(int done)>& progress, const std::atomic<bool>* stop);
-  // The same over the ranks of an MPI job (this is rank 0, which owns the database).
+               const std::function<void(int done)>& progress,
+               const std::atomic<bool>* stop) override;
   void execute_distributed(DistributedRanks& ranks, const TrafficFactory& make_traffic,
                            const std::function<void(int done)>& progress,
-                           const std::atomic<bool>* stop);
+                           const std::atomic<bool>* stop) override;
   // Marks the run finished if all its episodes are stored; returns how many are.
   std::int64_t finish();
   RunSummary summary() { return read_run_summary(db_, run_id_); }
