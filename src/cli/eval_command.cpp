@@ -14,7 +14,6 @@
 #include "eval/gates.hpp"
 #include "experiment/episode_setup.hpp"
 #include "jobs/distributed.hpp"
-#include "jobs/run_job.hpp"
 #include "plan/command_inputs.hpp"
 #include "plan/run_record.hpp"
 #include "sumo/sumo_traffic.hpp"

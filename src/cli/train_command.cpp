@@ -7,7 +7,6 @@
 #include "cli/command_options.hpp"
 #include "cli/progress.hpp"
 #include "jobs/interrupt.hpp"
-#include "jobs/run_job.hpp"
 #include "sumo/sumo_traffic.hpp"
 #include "training/trainer.hpp"
 

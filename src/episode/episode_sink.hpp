@@ -41,6 +41,8 @@ class SinkList final : public EpisodeSink {
 
 // Where a job's episodes go, group by group (a run has one group, a campaign one per cell): the
 // episode work asks for a group's sink with the plan it runs that group with, before its episodes.
+// The sink returned is valid until the next of_group call and refers to `plan`, which must outlive
+// its use.
 // The results layer provides the one that stores them (results_sink.hpp).
 class GroupSinks {
  public:

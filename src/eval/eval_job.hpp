@@ -17,7 +17,6 @@
 #include "jobs/distributed.hpp"
 #include "jobs/episode_job.hpp"
 #include "jobs/episode_work.hpp"
-#include "jobs/run_job.hpp"
 #include "plan/plan.hpp"
 #include "results/campaign_records.hpp"
 #include "results/run_claim.hpp"

@@ -10,8 +10,6 @@
 #include <vector>
 
 #include "episode/episode_sink.hpp"
-#include "plan/plan.hpp"
-#include "policy/driver.hpp"
 #include "traffic/traffic.hpp"
 
 namespace ecosim {

@@ -1,8 +1,8 @@
 #pragma once
 // The plan: everything a command resolves once before it runs an episode (the configuration with
 // its command-line overrides, the vehicle, the drivers' policies, the run record and its identity,
-// the seed), in one value that does not change while the command works. `run`, `train` and the
-// coming `eval` make theirs with make_plan and hand it to the episode loop (src/episode).
+// the seed), in one value that does not change while the command works. `run`, `train` and
+// `eval` make theirs with make_plan and hand it to the episode loop (src/episode).
 #include <array>
 #include <cstdint>
 #include <filesystem>

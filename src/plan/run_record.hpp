@@ -12,8 +12,9 @@
 
 namespace ecosim {
 
-// Which command made a run: stored as text in `runs.kind` (the text is written and read only
-// through run_kind_text and parse_run_kind).
+// Which command made a run: stored as text in `runs.kind`, written only through run_kind_text;
+// where a kind read back decides something, parse_run_kind names it (merge compares the text of
+// two databases as it is).
 enum class RunKind { Cycle, Run, Train, Eval };
 const char* run_kind_text(RunKind kind);  // "cycle", "run", "train", "eval"
 // The kind a `runs.kind` text names, or none for a text no ecosim writes.
