@@ -145,7 +145,8 @@ const Timing& median(std::vector<Timing>& v) {
 int run(const Options& o) {
   const ecosim::Plan plan = load_plan(o.scenario);
   const ecosim::ExperimentConfig& c = plan.config;
-  ecosim::SumoTraffic traffic({c.sumocfg, c.seed});  // libsumo: one per process, shared by all arms
+  ecosim::SumoTraffic traffic(
+      ecosim::SumoOptions{{c.sumocfg, c.seed}});  // libsumo: one per process, shared by all arms
   const std::unique_ptr<ecosim::Driver> ego = ecosim::make_ego_driver(plan);
   ecosim::EpisodeLoop loop(traffic, plan, *ego);
 

@@ -272,7 +272,8 @@ int run(const Options& o) {
   }
   // libsumo: one SUMO per process, for both recordings. Fully commanded runs do not depend on
   // SUMO's seed, so the AV recording equals one started with the AV configuration's seed.
-  ecosim::SumoTraffic traffic({level1.experiment.sumocfg, level1.experiment.seed});
+  ecosim::SumoTraffic traffic(
+      ecosim::SumoOptions{{level1.experiment.sumocfg, level1.experiment.seed}});
 
   std::printf("learner_bench: %s, %s via libsumo\n", level1.experiment.sumocfg.c_str(),
               ecosim::SumoTraffic::version().c_str());

@@ -7,7 +7,6 @@ the newest training run of each policy name (a later database wins for a name in
     tools/plot_training.py [--db FILE...] [--png FILE] [--md FILE]
 """
 import argparse
-import glob
 import os
 import re
 import sqlite3
@@ -19,8 +18,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 ORDER = ["level1", "level2", "av_with_e", "av_without_e"]
-SHIPPED = [f"policies/{n}.train.db" for n in ["level1", "level2", "av_with_e", "av_without_e"]
-           if glob.glob(f"policies/{n}.train.db")]
+SHIPPED = [p for p in (f"policies/{n}.train.db" for n in ["level1", "level2", "av_with_e",
+                                                          "av_without_e"]) if os.path.exists(p)]
 LABEL = {"level1": "level-1", "level2": "level-2", "av_with_e": "AV w/ e", "av_without_e": "AV w/o e"}
 
 

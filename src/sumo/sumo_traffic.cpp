@@ -41,10 +41,7 @@ double lane_width(const RingRoad& road, const std::string& source) {
 }  // namespace
 
 std::unique_ptr<Traffic> make_sumo_traffic(const TrafficRequest& request) {
-  SumoOptions o{request.sumocfg, request.seed};
-  o.route_length_m = request.route_length_m;
-  o.lane_change_steps = request.lane_change_steps;
-  return std::make_unique<SumoTraffic>(o);
+  return std::make_unique<SumoTraffic>(SumoOptions{request});
 }
 
 std::string SumoTraffic::version() {

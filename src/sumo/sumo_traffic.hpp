@@ -11,12 +11,10 @@
 
 namespace ecosim {
 
-struct SumoOptions {
-  std::filesystem::path sumocfg;
-  std::uint64_t seed = 0;     // SUMO's --seed; fully commanded runs do not depend on it
-  SumoScenario scenario{};    // lanes and vehicle types the scenario must have
-  double route_length_m = 0;  // the farthest a vehicle drives in one episode (route_laps)
-  int lane_change_steps = 2;  // kinematics.lane_change_s: 1 or 2 steps of 1 s
+// The request (scenario, SUMO's --seed, which fully commanded runs do not depend on, the farthest a
+// vehicle drives in one episode for route_laps, lane-change steps) and what the scenario must have.
+struct SumoOptions : TrafficRequest {
+  SumoScenario scenario{};  // lanes and vehicle types the scenario must have
 };
 
 // SUMO on the request's scenario (a TrafficFactory).

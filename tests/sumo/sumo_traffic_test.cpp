@@ -12,7 +12,7 @@ namespace ecosim {
 namespace {
 using ::testing::HasSubstr;
 
-SumoOptions shipped() { return {test::shipped_scenario(), 1}; }
+SumoOptions shipped() { return {{test::shipped_scenario(), 1}}; }
 // Lane changes within the step (kinematics.lane_change_s: 1), as before issue 18.
 SumoOptions one_step_changes() {
   SumoOptions o = shipped();
