@@ -12,8 +12,9 @@
 #   plan        what a command resolves once: the Plan and make_plan
 #   episode     the one episode loop and its sink interface
 #   results     SQLite: the only library with SQL
-#   training    the learning ego, Algorithm 1, checkpoints (no SUMO: the caller gives the traffic)
-#   jobs        episodes on SUMO over worker processes, Ctrl-C
+#   jobs        the one job of run, eval and train: runs, claims, episodes over worker processes
+#               or MPI ranks, Ctrl-C
+#   training    the learning ego, Algorithm 1 as a job, checkpoints (the caller gives the traffic)
 #   mpi         Open MPI ranks behind jobs/distributed.hpp (optional; only the executable links it)
 #   eval        campaigns of cells (policy x traffic x n_c) as runs, policy gates
 #   replay      stored episodes in sumo-gui through libtraci
@@ -30,8 +31,8 @@ add_subdirectory(experiment)
 add_subdirectory(plan)
 add_subdirectory(episode)
 add_subdirectory(results)
-add_subdirectory(training)
 add_subdirectory(jobs)
+add_subdirectory(training)
 add_subdirectory(eval)
 if(MPI_CXX_FOUND)
   add_subdirectory(mpi)

@@ -11,6 +11,7 @@
 #include "plan/command_inputs.hpp"
 #include "plan/plan.hpp"
 #include "plan/run_record.hpp"
+#include "results/run_summary.hpp"
 #include "sumo/sumo_traffic.hpp"
 #include "util/errors.hpp"
 #include "util/whole_numbers.hpp"
@@ -82,18 +83,19 @@ int execute(const RunOptions& o, const std::string& command_line) {
   const auto shard = parse_shard(o.shard);
   check_outputs_distinct({{"record.out", c.out}}, named_inputs(plan.run.files));
   check_scenario(plan);
-  RunJob job(plan, shard);
+  Job job = make_run_job(plan, shard);
+  const std::int64_t run_id = job.run_ids().front();
   if (!o.quiet) {
     std::fprintf(stderr,
                  "ecosim run: %s, run %lld%s: %zu of %d episodes to run (seed %llu, %d %s)\n",
-                 c.out.c_str(), static_cast<long long>(job.run_id()),
+                 c.out.c_str(), static_cast<long long>(run_id),
                  job.resumed() ? " (continuing)" : "", job.todo().size(), c.episodes,
                  static_cast<unsigned long long>(c.seed), ranks ? ranks->size() : o.workers,
                  ranks ? "MPI ranks" : (o.workers == 1 ? "worker" : "workers"));
   }
   const JobEnd end = run_job(job, static_cast<int>(job.todo().size()), !o.quiet, o.workers, ranks);
   const std::int64_t have = job.finish();
-  if (!o.quiet) print_summary(job.summary(), c.out, job.run_id());
+  if (!o.quiet) print_summary(read_run_summary(job.db(), run_id), c.out, run_id);
   if (!end.ok)
     throw Error("a worker failed; the episodes it finished are stored, rerun to complete");
   if (end.interrupted) {

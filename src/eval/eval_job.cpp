@@ -1,14 +1,8 @@
 #include "eval/eval_job.hpp"
 
-#include <algorithm>
 #include <memory>
-#include <set>
 
 #include "episode/episode_loop.hpp"
-#include "jobs/worker_pool.hpp"
-#include "results/episode_results.hpp"
-#include "results/results_schema.hpp"
-#include "results/results_sink.hpp"
 #include "util/errors.hpp"
 #include "util/text_file.hpp"
 #include "util/utc_time.hpp"
@@ -64,54 +58,46 @@ Plan make_cell_plan(const Campaign& c, const CampaignCell& cell, const EvalSetti
   return make_plan(std::move(r));
 }
 
+namespace {
+
+// The campaign's groups: one per cell, every plan made first so that a bad policy or scenario
+// stops the command before any row is written.
+JobRequest eval_request(const Campaign& c, const EvalSettings& s, std::pair<int, int> shard,
+                        InputCache* inputs) {
+  JobRequest r;
+  r.out = s.out;
+  r.episodes = s.episodes;
+  r.shard = shard;
+  for (const CampaignCell& cell : c.cells) {
+    r.runs.push_back(make_cell_plan(c, cell, s, inputs).run);
+  }
+  CampaignRow row;
+  row.name = c.name;
+  row.campaign_key = campaign_key(c);
+  row.file = c.file.string();
+  row.file_text = read_text_file(c.file);
+  row.command_line = s.command_line;
+  row.episodes_per_cell = s.episodes;
+  row.started_at = utc_now_iso8601();
+  r.campaign = std::move(row);
+  r.record_cell = [&c, episodes = s.episodes](SqliteDb& db, std::int64_t campaign, int group,
+                                              std::int64_t run) {
+    const CampaignCell& cell = c.cells[static_cast<std::size_t>(group)];
+    record_campaign_cell(db, campaign, group, cell.policy, cell.environment, cell.cars, run,
+                         episodes);
+  };
+  return r;
+}
+
+}  // namespace
+
 EvalJob::EvalJob(const Campaign& campaign, const EvalOptions& options)
     : campaign_(campaign),
       settings_(eval_settings(campaign, options)),
-      db_(SqliteDb::open_for_writing(settings_.out)) {
-  // Every plan first: a bad policy or scenario stops the command before any row is written.
-  std::vector<RunRecord> runs;
-  for (const CampaignCell& cell : campaign.cells) {
-    runs.push_back(make_cell_plan(campaign, cell, settings_, inputs_.get()).run);
-  }
-  CampaignRow row;
-  row.name = campaign.name;
-  row.campaign_key = campaign_key(campaign);
-  row.file = campaign.file.string();
-  row.file_text = read_text_file(campaign.file);
-  row.command_line = settings_.command_line;
-  row.episodes_per_cell = settings_.episodes;
-  row.started_at = utc_now_iso8601();
-  ensure_results_schema(db_);
-  campaign_id_ = open_campaign(db_, row);
-  claim_ = std::make_unique<RunClaim>(settings_.out, "campaign " + std::to_string(campaign_id_),
-                                      options.shard);
-  const auto [shard, shards] = options.shard;
-  std::set<std::int64_t> planned_runs;
-  for (std::size_t i = 0; i < campaign.cells.size(); ++i) {
-    const RunHandle h = open_run(db_, runs[i]);
-    const CampaignCell& cell = campaign.cells[i];
-    record_campaign_cell(db_, campaign_id_, static_cast<int>(i), cell.policy, cell.environment,
-                         cell.cars, h.run_id, settings_.episodes);
-    run_of_cell_.push_back(h.run_id);
-    // Two cells that run the same (the same policy under two names, or two environments with the
-    // same mix and policies) are one run: its episodes are done once, for the first of them.
-    if (!planned_runs.insert(h.run_id).second) continue;
-    resumed_ = resumed_ || h.resumed;
-    bool todo = false;
-    for (int k = 0; k < settings_.episodes; ++k) {
-      if (k % shards == shard && !h.episodes_done.count(k)) {
-        if (!todo) {
-          run_claims_.push_back(std::make_unique<RunClaim>(
-              settings_.out, "run " + std::to_string(h.run_id), options.shard));
-        }
-        items_.emplace_back(static_cast<int>(i), k);
-        todo = true;
-      }
-    }
-    if (h.resumed && todo) mark_run_unfinished(db_, h.run_id);
-  }
-  if (!items_.empty()) set_campaign_finished(db_, campaign_id_, std::nullopt);
-}
+      job_(eval_request(campaign, settings_, options.shard, inputs_.get()),
+           [this](const TrafficFactory& make_traffic) {
+             return eval_episode_work(campaign_, settings_, make_traffic, inputs_);
+           }) {}
 
 EpisodeWork eval_episode_work(const Campaign& c, const EvalSettings& s,
                               const TrafficFactory& make_traffic,
@@ -144,57 +130,6 @@ EpisodeWork eval_episode_work(const Campaign& c, const EvalSettings& s,
     run_episodes(traffic, *cur->plan, *cur->ego, eps, sinks.of_group(group, *cur->plan), stop);
   };
   return w;
-}
-
-void EvalJob::run_share(const std::vector<int>& share, const TrafficFactory& make_traffic,
-                        const std::function<void(int)>& progress,
-                        const std::atomic<bool>* stop) const {
-  if (share.empty()) return;
-  EpisodeItems items;
-  for (int j : share) items.push_back(items_[static_cast<std::size_t>(j)]);
-  const EpisodeWork work = eval_episode_work(campaign_, settings_, make_traffic, inputs_);
-  SqliteDb db = SqliteDb::open_for_writing(settings_.out);
-  const std::unique_ptr<Traffic> traffic = work.make_traffic();
-  ProgressSink counter(progress);
-  DatabaseSinks sinks(db, &run_of_cell_, &counter);
-  run_episode_items(work, *traffic, items, sinks, stop);
-}
-
-void EvalJob::execute_distributed(DistributedRanks& ranks, const TrafficFactory& make_traffic,
-                                  const std::function<void(int)>& progress,
-                                  const std::atomic<bool>* stop) {
-  ranks.serve(items_, eval_episode_work(campaign_, settings_, make_traffic, inputs_), db_,
-              run_of_cell_, progress, stop);
-}
-
-bool EvalJob::execute(int workers, const TrafficFactory& make_traffic,
-                      const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
-  std::vector<int> all(items_.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  if (workers <= 1 || all.size() <= 1) {
-    run_share(all, make_traffic, progress, stop);
-    return true;
-  }
-  return run_in_workers(
-      workers, all,
-      [&](const std::vector<int>& share, const std::function<void(int)>& report) {
-        run_share(share, make_traffic, report, stop);
-      },
-      progress);
-}
-
-std::int64_t EvalJob::finish() {
-  bool all = true;
-  const std::string now = utc_now_iso8601();
-  for (std::int64_t run : run_of_cell_) {
-    if (stored_episodes(db_, run) >= settings_.episodes) {
-      finish_run(db_, run, now);
-    } else {
-      all = false;
-    }
-  }
-  if (all) set_campaign_finished(db_, campaign_id_, now);
-  return campaign_episodes_stored(db_, campaign_id_);
 }
 
 }  // namespace ecosim

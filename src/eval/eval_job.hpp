@@ -17,10 +17,9 @@
 #include "jobs/distributed.hpp"
 #include "jobs/episode_job.hpp"
 #include "jobs/episode_work.hpp"
+#include "jobs/job.hpp"
 #include "plan/plan.hpp"
 #include "results/campaign_records.hpp"
-#include "results/run_claim.hpp"
-#include "results/sqlite_db.hpp"
 
 namespace ecosim {
 
@@ -57,46 +56,40 @@ EpisodeWork eval_episode_work(const Campaign& c, const EvalSettings& s,
                               const TrafficFactory& make_traffic,
                               std::shared_ptr<InputCache> inputs = nullptr);
 
+// The campaign as one job (jobs/job.hpp): a group per cell, each cell a run.
 class EvalJob final : public EpisodeJob {
  public:
   // Plans every cell (so that any bad input fails before an episode runs), opens the database,
   // and finds or inserts the campaign, its cells' runs and their rows.
   EvalJob(const Campaign& campaign, const EvalOptions& options);
 
-  std::int64_t campaign_id() const { return campaign_id_; }
+  std::int64_t campaign_id() const { return job_.campaign_id(); }
   const std::filesystem::path& out() const { return settings_.out; }
   int episodes_per_cell() const { return settings_.episodes; }
-  std::size_t cells() const { return run_of_cell_.size(); }
-  std::size_t todo() const { return items_.size(); }
-  bool resumed() const { return resumed_; }
+  std::size_t cells() const { return job_.run_ids().size(); }
+  std::size_t todo() const { return job_.todo().size(); }
+  bool resumed() const { return job_.resumed(); }
 
   bool execute(int workers, const TrafficFactory& make_traffic,
                const std::function<void(int done)>& progress,
-               const std::atomic<bool>* stop) override;
+               const std::atomic<bool>* stop) override {
+    return job_.execute(workers, make_traffic, progress, stop);
+  }
   void execute_distributed(DistributedRanks& ranks, const TrafficFactory& make_traffic,
                            const std::function<void(int done)>& progress,
-                           const std::atomic<bool>* stop) override;
+                           const std::atomic<bool>* stop) override {
+    job_.execute_distributed(ranks, make_traffic, progress, stop);
+  }
   // Marks finished cells and the campaign; returns the episodes stored in all cells.
-  std::int64_t finish();
-  std::vector<CellMetrics> metrics() { return read_cell_metrics(db_, campaign_id_); }
+  std::int64_t finish() { return job_.finish(); }
+  std::vector<CellMetrics> metrics() { return read_cell_metrics(job_.db(), campaign_id()); }
 
  private:
-  void run_share(const std::vector<int>& share, const TrafficFactory& make_traffic,
-                 const std::function<void(int)>& progress, const std::atomic<bool>* stop) const;
-
   const Campaign& campaign_;
   EvalSettings settings_;
   // The files every cell's plan reads, loaded once (worker processes inherit them).
   std::shared_ptr<InputCache> inputs_ = std::make_shared<InputCache>();
-  SqliteDb db_;
-  std::unique_ptr<RunClaim> claim_;  // held while this process may write the campaign's runs
-  // And one claim per run (cell) with episodes to do, as `run` takes: another campaign that
-  // shares a cell, or a `run` of it, is refused before it works (issue 19 G).
-  std::vector<std::unique_ptr<RunClaim>> run_claims_;
-  std::int64_t campaign_id_ = 0;
-  bool resumed_ = false;
-  std::vector<std::int64_t> run_of_cell_;  // cell i's run
-  EpisodeItems items_;                     // (cell, episode) to run, in campaign order
+  Job job_;
 };
 
 }  // namespace ecosim

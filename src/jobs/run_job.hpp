@@ -1,19 +1,12 @@
 #pragma once
-// The job of `ecosim run`: the plan's episodes (those of this shard not yet stored) on one or more
-// worker processes, each episode into the results database as it finishes.
-#include <atomic>
+// The job of `ecosim run`: one group, the plan's run; its episodes (those of this shard not yet
+// stored) on the one job (jobs/job.hpp), each into the results database as it finishes.
 #include <cstdint>
-#include <functional>
-#include <memory>
 #include <utility>
-#include <vector>
 
-#include "jobs/distributed.hpp"
-#include "jobs/episode_job.hpp"
+#include "jobs/episode_work.hpp"
+#include "jobs/job.hpp"
 #include "plan/plan.hpp"
-#include "results/run_claim.hpp"
-#include "results/run_summary.hpp"
-#include "results/sqlite_db.hpp"
 #include "traffic/traffic.hpp"
 
 namespace ecosim {
@@ -27,33 +20,8 @@ void check_scenario(const Plan& plan);
 // How any process runs the plan's episodes (one group, 0); needs no database.
 EpisodeWork run_episode_work(const Plan& plan, const TrafficFactory& make_traffic);
 
-class RunJob final : public EpisodeJob {
- public:
-  // Opens (or creates) the results database and finds or inserts the run; lists the episodes
-  // k < episodes with k mod n == i (shard i/n) that are not stored yet.
-  RunJob(const Plan& plan, std::pair<int, int> shard);
-
-  std::int64_t run_id() const { return run_id_; }
-  bool resumed() const { return resumed_; }
-  const std::vector<int>& todo() const { return todo_; }
-
-  bool execute(int workers, const TrafficFactory& make_traffic,
-               const std::function<void(int done)>& progress,
-               const std::atomic<bool>* stop) override;
-  void execute_distributed(DistributedRanks& ranks, const TrafficFactory& make_traffic,
-                           const std::function<void(int done)>& progress,
-                           const std::atomic<bool>* stop) override;
-  // Marks the run finished if all its episodes are stored; returns how many are.
-  std::int64_t finish();
-  RunSummary summary() { return read_run_summary(db_, run_id_); }
-
- private:
-  const Plan& plan_;
-  SqliteDb db_;
-  std::unique_ptr<RunClaim> claim_;  // held while this process may write the run
-  std::int64_t run_id_ = 0;
-  bool resumed_ = false;
-  std::vector<int> todo_;
-};
+// The job of the plan's run, shard i/n: episodes k < episodes with k mod n == i not stored yet.
+// `plan` must outlive the job.
+Job make_run_job(const Plan& plan, std::pair<int, int> shard);
 
 }  // namespace ecosim

@@ -5,10 +5,10 @@
 #include <cmath>
 
 #include "episode/episode_loop.hpp"
+#include "jobs/job.hpp"
 #include "plan/run_record.hpp"
 #include "policy/policy_file.hpp"
 #include "results/episode_results.hpp"
-#include "results/run_claim.hpp"
 #include "results/training_blocks.hpp"
 #include "training/checkpoint.hpp"
 #include "training/learning_ego.hpp"
@@ -215,31 +215,47 @@ TrainingSummary train(const Plan& plan, const TrainingConfig& c, const TrainingO
   const int episodes = plan.config.episodes;
 
   // Outputs and SUMO first: an unwritable policy or checkpoint path, or a scenario SUMO cannot
-  // use, fails before the run row is written and before any episode.
+  // use, fails before the run row is written and before any episode. The simulator started here
+  // is the one the job's single worker runs on.
   check_can_write(c.policy_out, "policy file");
   check_can_write(c.checkpoint, "checkpoint");
-  const std::unique_ptr<Traffic> traffic = done < static_cast<std::uint64_t>(episodes)
-                                               ? opt.make_traffic(traffic_request(plan))
-                                               : nullptr;
-  SqliteDb db = SqliteDb::open_for_writing(plan.config.out);
-  const RunHandle h = open_run(db, plan.run);
-  // One training per run: a second would race for the checkpoint and the policy file.
-  const RunClaim claim(plan.config.out, "run " + std::to_string(h.run_id), {0, 1});
+  std::unique_ptr<Traffic> traffic = done < static_cast<std::uint64_t>(episodes)
+                                         ? opt.make_traffic(traffic_request(plan))
+                                         : nullptr;
+  // The training as the one job (jobs/job.hpp): one group, its episodes counted from the
+  // checkpoint's, not stored; one training per run, since a second would race for the checkpoint
+  // and the policy file.
+  JobRequest request;
+  request.out = plan.config.out;
+  request.runs = {plan.run};
+  request.episodes = episodes;
+  request.counted_from = static_cast<int>(done);
+  std::unique_ptr<TrainingMonitor> monitor;  // made once the job knows the run
+  Job job(std::move(request), [&](const TrafficFactory&) {
+    EpisodeWork w;
+    w.make_traffic = [&traffic] { return std::move(traffic); };
+    // Stops where the monitor says (at a block end after an interrupt), not between any episodes.
+    w.run = [&](Traffic& t, int group, const std::vector<int>& todo, GroupSinks& sinks,
+                const std::atomic<bool>*) {
+      SinkList list({&ego, monitor.get(), &sinks.of_group(group, plan)});  // the learner first
+      run_episodes(t, plan, ego, todo, list, monitor->stopped());
+    };
+    return w;
+  });
+  const std::int64_t run_id = job.run_ids().front();
+  monitor = std::make_unique<TrainingMonitor>(job.db(), run_id, c, plan, ego, opt,
+                                              static_cast<int>(done));
   TrainingSummary sum;
-  sum.run_id = h.run_id;
+  sum.run_id = run_id;
   sum.resumed = done > 0;
   const auto t0 = std::chrono::steady_clock::now();
   const std::uint64_t steps_before = learner.steps();
-  if (traffic) {
-    TrainingMonitor monitor(db, h.run_id, c, plan, ego, opt, static_cast<int>(done));
-    SinkList sinks({&ego, &monitor});  // the learner first: blocks see every update
-    std::vector<int> todo;
-    for (auto k = static_cast<int>(done); k < episodes; ++k) todo.push_back(k);
-    run_episodes(*traffic, plan, ego, todo, sinks, monitor.stopped());
-    sum.episodes_this_call = monitor.episodes_run();
-    if (monitor.stopped()->load()) {
+  if (!job.todo().empty()) {
+    job.execute(1, opt.make_traffic, nullptr, nullptr);
+    sum.episodes_this_call = monitor->episodes_run();
+    if (monitor->stopped()->load()) {
       sum.interrupted = true;
-      sum.checkpoint_episodes = monitor.finished();
+      sum.checkpoint_episodes = monitor->finished();
       sum.episodes = episodes;
       return sum;
     }
@@ -249,7 +265,7 @@ TrainingSummary train(const Plan& plan, const TrainingConfig& c, const TrainingO
   sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const PolicyFileContents policy = policy_contents(c, plan, learner);
   write_policy_file(c.policy_out, policy);
-  finish_run(db, h.run_id, utc_now_iso8601());
+  job.finish();
 
   sum.episodes = episodes;
   sum.steps = learner.steps();
