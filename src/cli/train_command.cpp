@@ -5,8 +5,7 @@
 #include <optional>
 
 #include "cli/command_options.hpp"
-#include "cli/progress.hpp"
-#include "jobs/interrupt.hpp"
+#include "cli/job_progress.hpp"
 #include "sumo/sumo_traffic.hpp"
 #include "training/trainer.hpp"
 
@@ -26,20 +25,24 @@ int execute(const TrainCliOptions& o, const std::string& command_line) {
   overrides.episodes = o.episodes;
   const Plan plan = make_training_plan(c, overrides, command_line, SumoTraffic::version());
   const ExperimentConfig& x = plan.config;
-  Progress progress("training " + c.name, x.episodes, !o.quiet);
   TrainingOptions opt;
   opt.restart = o.restart;
-  opt.progress = [&progress](int done, int) { progress.update(done); };
   opt.make_traffic = make_sumo_traffic;
-  const InterruptFlag interrupt;
-  opt.interrupt = interrupt.flag();
   if (!o.quiet) {
     std::fprintf(stderr, "ecosim train: %s, %d episodes (seed %llu), curves in %s\n",
                  c.name.c_str(), x.episodes, static_cast<unsigned long long>(x.seed),
                  x.out.c_str());
   }
-  const TrainingSummary s = train(plan, c, opt);
-  progress.finish();
+  // The progress line and Ctrl-C of every long job (cli/job_progress.hpp); the training counts
+  // the episodes of its checkpoint as done.
+  TrainingSummary s;
+  run_with_progress(x.episodes, !o.quiet,
+                    [&](const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
+                      opt.progress = [&progress](int done, int) { progress(done); };
+                      opt.interrupt = stop;
+                      s = train(plan, c, opt);
+                      return true;
+                    });
   if (s.interrupted) {
     std::fprintf(stderr,
                  "ecosim train: interrupted; checkpoint at episode %d of %d in %s; run the same "

@@ -48,7 +48,9 @@ struct CampaignCell {
 
 struct Campaign {
   std::filesystem::path file;
-  std::string name;       // default: the file's stem
+  std::string name;  // default: the file's stem
+  std::filesystem::path scenario,
+      experiment;         // as given (experiment: the one `base` was read from)
   ExperimentConfig base;  // the experiment file's keys (kinematics, reward, vehicle, ...)
   std::uint64_t seed = 1;
   int episodes_per_cell = 10000;                          // [paper]
@@ -63,15 +65,16 @@ struct Campaign {
   std::filesystem::path out;
 };
 
-// Reads and checks the file; every error names the file, line and key.
+// Reads and checks the file through its key table (campaign_keys.hpp); every error names the
+// file, line and key.
 Campaign load_campaign(const std::filesystem::path& path);
 
 // The seed of every cell at density n_c, whatever its policy or environment: episode k of any two
 // cells with the same n_c draws the same placements, speeds and SOC (common random numbers).
 std::uint64_t cell_seed(std::uint64_t campaign_seed, int cars);
 
-// The campaign's identity: what it runs, without episodes_per_cell, checks and out (a rerun with
-// more episodes continues it).
+// The campaign's identity: its resolved YAML (campaign_keys.hpp) without name, episodes_per_cell,
+// checks and out (a rerun with more episodes continues it).
 std::string campaign_key(const Campaign& c);
 
 const char* check_metric_name(CheckMetric m);

@@ -31,26 +31,31 @@ EvalSettings eval_settings(const Campaign& c, const EvalOptions& o) {
   return s;
 }
 
+ConfigOverrides cell_overrides(const Campaign& c, const CampaignCell& cell, const EvalSettings& s) {
+  const CampaignEnvironment& env = named(c.environments, cell.environment);
+  const CampaignPolicy& policy = named(c.policies, cell.policy);
+  ConfigOverrides o;
+  o.seed = cell_seed(c.seed, cell.cars);
+  o.episodes = s.episodes;
+  o.episode_steps = c.episode_steps;
+  o.cars = std::pair{cell.cars, cell.cars};
+  o.mix = env.mix;
+  o.level_policies = env.policies;
+  o.ego_policy = policy.spec;
+  o.ego_addon = policy.addon;
+  o.soc_start_pct = std::pair{c.soc_start_min_pct, c.soc_start_max_pct};
+  o.record = s.record;
+  o.out = s.out;
+  return o;
+}
+
 Plan make_cell_plan(const Campaign& c, const CampaignCell& cell, const EvalSettings& s,
                     InputCache* inputs) {
-  ExperimentConfig x = c.base;
-  x.seed = cell_seed(c.seed, cell.cars);
-  x.episodes = s.episodes;
-  x.episode_steps = c.episode_steps;
-  x.cars_min = x.cars_max = cell.cars;
-  const CampaignEnvironment& env = named(c.environments, cell.environment);
-  x.mix = env.mix;
-  x.level_policy = env.policies;
-  x.ego_policy = named(c.policies, cell.policy).spec;
-  x.ego_addon = named(c.policies, cell.policy).addon;
-  x.soc_start_min_pct = c.soc_start_min_pct;
-  x.soc_start_max_pct = c.soc_start_max_pct;
-  x.record_steps = s.record;
-  x.out = s.out;
   PlanRequest r;
   r.kind = RunKind::Eval;
-  r.config = std::move(x);
+  r.config = c.base;
   r.config_role = "experiment";
+  r.overrides = cell_overrides(c, cell, s);
   r.vehicle_streams = true;
   r.command_line = s.command_line;
   r.sumo_version = s.sumo_version;

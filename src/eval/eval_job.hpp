@@ -43,9 +43,13 @@ struct EvalSettings {
 // Throws InputError if neither names a results database.
 EvalSettings eval_settings(const Campaign& c, const EvalOptions& o);
 
-// The plan of one cell: the campaign's base experiment with the cell's policy, environment and
-// density, and the density's seed (cell_seed); one random stream per vehicle. Files are read
-// through `inputs` if given.
+// A cell as overrides of the campaign's base experiment: the cell's policy, environment and
+// density, the density's seed (cell_seed), and the campaign's episodes, steps, SOC range and
+// record keys. The cell's identity is then its resolved configuration, as for any run.
+ConfigOverrides cell_overrides(const Campaign& c, const CampaignCell& cell, const EvalSettings& s);
+
+// The plan of one cell: the base experiment with the cell's overrides; one random stream per
+// vehicle. Files are read through `inputs` if given.
 Plan make_cell_plan(const Campaign& c, const CampaignCell& cell, const EvalSettings& s,
                     InputCache* inputs = nullptr);
 

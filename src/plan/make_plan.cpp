@@ -17,6 +17,9 @@ void apply_overrides(const ConfigOverrides& o, ExperimentConfig& c) {
   if (o.episode_steps) c.episode_steps = *o.episode_steps;
   if (o.record) c.record_steps = *o.record;
   if (o.ego_addon) c.ego_addon = *o.ego_addon;
+  if (o.mix) c.mix = *o.mix;
+  if (o.level_policies) c.level_policy = *o.level_policies;
+  if (o.soc_start_pct) std::tie(c.soc_start_min_pct, c.soc_start_max_pct) = *o.soc_start_pct;
   if (o.ego_policy) {
     // A policy file on the command line is relative to the working directory.
     c.ego_policy =

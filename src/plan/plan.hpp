@@ -52,6 +52,11 @@ struct ConfigOverrides {
   std::optional<RecordSteps> record;
   std::optional<std::string> ego_policy;
   std::optional<EgoAddon> ego_addon;
+  // A campaign's cell (src/eval) also sets the traffic and the ego's start; its policy specs are
+  // resolved against the campaign file already.
+  std::optional<std::array<double, 3>> mix;
+  std::optional<std::array<std::string, 3>> level_policies;
+  std::optional<std::pair<double, double>> soc_start_pct;
 };
 
 struct PlanRequest {

@@ -1,9 +1,10 @@
 // Every key of the experiment and training tables is documented: a row of the key table in
-// docs/experiment-config.md (training.*: docs/training.md) that starts with the key and gives the
-// values it takes as the reader says them.
+// docs/experiment-config.md (training.*: docs/training.md; campaign files: docs/evaluation.md) that
+// starts with the key and gives the values it takes as the reader says them.
 #include <sstream>
 #include <string>
 
+#include "eval/campaign_keys.hpp"
 #include "experiment/experiment_config_keys.hpp"
 #include "support/error_matchers.hpp"
 #include "training/training_config_keys.hpp"
@@ -42,6 +43,10 @@ TEST(ConfigKeysDocs, EveryTrainingKeyIsInTheTrainingDoc) {
     ++training;
   }
   EXPECT_EQ(training + experiment_keys().keys().size(), training_keys().keys().size());
+}
+
+TEST(ConfigKeysDocs, EveryCampaignKeyIsInTheEvaluationDoc) {
+  for (const auto& k : campaign_keys().keys()) expect_documented("evaluation.md", k);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <set>
 #include <tuple>
 
+#include "eval/campaign_keys.hpp"
 #include "support/error_matchers.hpp"
 #include "support/scenario_builder.hpp"
 #include "support/temp_dir.hpp"
@@ -333,6 +334,26 @@ TEST(Campaign, CellSeedDependsOnSeedAndDensityOnly) {
   EXPECT_EQ(seeds.size(), 31u);
 }
 
+// The campaign is read through its key table, which also writes it: the resolved YAML, read
+// again, is the same campaign (the same cells, checks and identity).
+TEST(Campaign, ItsResolvedYamlReadsBackAsTheSameCampaign) {
+  test::TempDir dir;
+  const Campaign c = load_campaign(dir.write(
+      "a.yaml", "episodes_per_cell: 5\n" +
+                    two_by_two("checks:\n  - {policy: a, environment: mixed, cars: 8, metric: "
+                               "mean_speed, min: 3}\n")));
+  const std::string resolved = campaign_keys().yaml(c);
+  const Campaign again = load_campaign(dir.write("again.yaml", resolved));
+  EXPECT_EQ(cells_of(again), cells_of(c));
+  EXPECT_EQ(campaign_key(again), campaign_key(c));
+  EXPECT_EQ(campaign_keys().yaml(again), resolved);
+  EXPECT_EQ(again.episodes_per_cell, 5);
+  ASSERT_EQ(again.checks.size(), 1u);
+  EXPECT_EQ(again.checks[0].metric, CheckMetric::MeanSpeed);
+  EXPECT_EQ(again.checks[0].statistic, CheckStatistic::Lower);
+  EXPECT_EQ(again.environments[1].policies[1], "random");
+}
+
 TEST(Campaign, KeyLeavesOutEpisodesPerCellAndChecksButNotTheSeed) {
   test::TempDir dir;
   const std::string checks =
@@ -394,8 +415,9 @@ TEST(Campaign, APolicyWithTheAddOnIsASeriesOfItsOwn) {
   EXPECT_EQ(c.policies[1].addon, EgoAddon::ReturnToLane);
   EXPECT_THAT(cells_of(c), ElementsAre(std::tuple{"p", "e", 0}, std::tuple{"p+addon", "e", 0}));
   EXPECT_EQ(c.checks.at(0).policy, "p+addon");
-  EXPECT_THAT(campaign_key(c), HasSubstr("policy p+addon fsm addon return_to_lane\n"));
-  EXPECT_THAT(campaign_key(c), HasSubstr("policy p fsm\n"));
+  // The identity is the resolved campaign: only the policy with the add-on says so.
+  EXPECT_THAT(campaign_key(c), HasSubstr("  p+addon: {policy: fsm, addon: return_to_lane}\n"));
+  EXPECT_THAT(campaign_key(c), HasSubstr("  p: fsm\n"));
   // addon: none is the plain policy.
   const Campaign d = load_campaign(dir.write(
       "b.yaml", head() + "policies: {p: fsm, p+addon: {policy: fsm, addon: none}}\n" + body));
