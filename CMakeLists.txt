@@ -14,6 +14,7 @@ option(ECOSIM_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; the 
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(EcosimWarnings)
+include(EcosimLayers)
 include(EcosimVersion)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

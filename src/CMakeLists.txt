@@ -1,11 +1,12 @@
 # One static library per folder, added bottom-up; each depends only on libraries above it in
-# this list (docs/architecture.md has the table):
+# this list (docs/architecture.md has the table). Each sees only the headers of the libraries it
+# links (cmake/EcosimLayers.cmake): an include that runs up the list does not compile.
 #   util        errors, CSV, files, RNG, binary I/O, version
 #   powertrain  the BEV model (no files, SUMO, SQLite or YAML)
 #   config      schema-checked YAML, the vehicle file
 #   traffic     the Traffic interface, ring geometry, FakeTraffic
-#   sumo        SumoTraffic over libsumo (the only libsumo user besides jobs' factory)
 #   driving     neighbours, observations, actions, collisions, reward
+#   sumo        SumoTraffic over libsumo (the only libsumo user); the scenario's files without SUMO
 #   policy      policies, policy files, drivers (Policy / FSM) behind one interface
 #   rl          the Jaakkola learner
 #   experiment  the experiment configuration, policies by name, episode setup
@@ -23,8 +24,8 @@ add_subdirectory(util)
 add_subdirectory(powertrain)
 add_subdirectory(config)
 add_subdirectory(traffic)
-add_subdirectory(sumo)
 add_subdirectory(driving)
+add_subdirectory(sumo)
 add_subdirectory(policy)
 add_subdirectory(rl)
 add_subdirectory(experiment)

@@ -5,6 +5,7 @@ add_library(ecosim_cli STATIC cli_app.cpp command_options.cpp cycle_command.cpp 
                               progress.cpp job_progress.cpp)
 target_link_libraries(ecosim_cli PUBLIC ecosim_training ecosim_jobs ecosim_eval ecosim_replay CLI11::CLI11)
 ecosim_warnings(ecosim_cli)
+ecosim_layer(ecosim_cli cli)
 
 add_executable(ecosim main.cpp)
 target_link_libraries(ecosim PRIVATE ecosim_cli)

@@ -4,3 +4,4 @@ add_library(ecosim_driving STATIC actions.cpp neighbours.cpp observation.cpp col
             problem_scenarios.cpp reward.cpp)
 target_link_libraries(ecosim_driving PUBLIC ecosim_traffic)
 ecosim_warnings(ecosim_driving)
+ecosim_layer(ecosim_driving driving)

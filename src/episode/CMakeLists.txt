@@ -3,3 +3,4 @@
 add_library(ecosim_episode STATIC episode_loop.cpp episode_sink.cpp)
 target_link_libraries(ecosim_episode PUBLIC ecosim_plan)
 ecosim_warnings(ecosim_episode)
+ecosim_layer(ecosim_episode episode)

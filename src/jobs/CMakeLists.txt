@@ -4,3 +4,4 @@ add_library(ecosim_jobs STATIC worker_pool.cpp interrupt.cpp job.cpp run_job.cpp
                                episode_work.cpp)
 target_link_libraries(ecosim_jobs PUBLIC ecosim_results ecosim_sumo)
 ecosim_warnings(ecosim_jobs)
+ecosim_layer(ecosim_jobs jobs)

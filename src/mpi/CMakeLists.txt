@@ -3,3 +3,4 @@
 add_library(ecosim_mpi STATIC mpi_ranks.cpp)
 target_link_libraries(ecosim_mpi PUBLIC ecosim_jobs MPI::MPI_CXX)
 ecosim_warnings(ecosim_mpi)
+ecosim_layer(ecosim_mpi mpi)

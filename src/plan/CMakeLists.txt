@@ -4,3 +4,4 @@
 add_library(ecosim_plan STATIC run_record.cpp make_plan.cpp command_inputs.cpp input_cache.cpp)
 target_link_libraries(ecosim_plan PUBLIC ecosim_experiment ecosim_scenario_files)
 ecosim_warnings(ecosim_plan)
+ecosim_layer(ecosim_plan plan)

@@ -4,3 +4,4 @@ add_library(ecosim_policy STATIC policy.cpp level0_policy.cpp tabular_policy.cpp
                           fsm_controller.cpp)
 target_link_libraries(ecosim_policy PUBLIC ecosim_driving)
 ecosim_warnings(ecosim_policy)
+ecosim_layer(ecosim_policy policy)

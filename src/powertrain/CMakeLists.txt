@@ -4,3 +4,4 @@ add_library(ecosim_powertrain STATIC lookup_table.cpp map_loading.cpp bev_powert
                                      drive_cycle.cpp diagnostics.cpp cycle_simulation.cpp)
 target_link_libraries(ecosim_powertrain PUBLIC ecosim_util Eigen3::Eigen)
 ecosim_warnings(ecosim_powertrain)
+ecosim_layer(ecosim_powertrain powertrain)

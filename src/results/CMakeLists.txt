@@ -7,3 +7,4 @@ add_library(ecosim_results STATIC sqlite_db.cpp run_claim.cpp insert_statement.c
                                   batch_transfer.cpp)
 target_link_libraries(ecosim_results PUBLIC ecosim_episode PRIVATE SQLite::SQLite3)
 ecosim_warnings(ecosim_results)
+ecosim_layer(ecosim_results results)

@@ -6,6 +6,8 @@ find_package(pugixml REQUIRED)  # the .sumocfg read as XML, as SUMO reads it (sc
 add_library(ecosim_scenario_files STATIC scenario_files.cpp)
 target_link_libraries(ecosim_scenario_files PUBLIC ecosim_util PRIVATE pugixml::pugixml)
 ecosim_warnings(ecosim_scenario_files)
+ecosim_layer(ecosim_scenario_files sumo)
 add_library(ecosim_sumo STATIC sumo_traffic.cpp)
 target_link_libraries(ecosim_sumo PUBLIC ecosim_traffic PRIVATE SUMO::libsumocpp)
 ecosim_warnings(ecosim_sumo)
+ecosim_layer(ecosim_sumo sumo)

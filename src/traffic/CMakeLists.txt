@@ -3,3 +3,4 @@
 add_library(ecosim_traffic STATIC ring_road.cpp ring_check.cpp fake_traffic.cpp sumo_scenario.cpp)
 target_link_libraries(ecosim_traffic PUBLIC ecosim_util)
 ecosim_warnings(ecosim_traffic)
+ecosim_layer(ecosim_traffic traffic)

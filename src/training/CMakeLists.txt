@@ -4,3 +4,4 @@ add_library(ecosim_training STATIC training_config.cpp training_config_keys.cpp 
                                    learning_ego.cpp trainer.cpp)
 target_link_libraries(ecosim_training PUBLIC ecosim_rl ecosim_jobs)
 ecosim_warnings(ecosim_training)
+ecosim_layer(ecosim_training training)
