@@ -278,6 +278,29 @@ SELECT campaign_id, position, policy, environment, cars, planned AS episodes_pla
 FROM cell_sums, z WHERE n > 0;
 )sql";
 
+// The views over the runs (issue 21), made anew like kViews: per run with stored episodes, the
+// average reward per step of its ego, sum(R) / sum(T) over the episodes (the objective of
+// Algorithm 1 measured on a frozen policy; tools/policy-reward.sh), with the delta-method 95 %
+// half-width of that ratio estimator over episodes, var = sum((R_i - r T_i)^2) / (n - 1) /
+// (n mean(T)^2) (NULL for a single episode), and the ego collisions. A view of its own, so the
+// text of the campaign views stored in existing databases is not touched; no schema version: a
+// database without it has incomplete views and gets them on its next write.
+constexpr const char* kRunViews = R"sql(
+DROP VIEW IF EXISTS run_rewards;
+CREATE VIEW run_rewards AS
+WITH r AS (SELECT run_id, min(policy) AS policy, count(*) AS n, sum(steps) AS t,
+                  sum(reward_r) AS total, sum(collision_step IS NOT NULL) AS k
+           FROM episodes GROUP BY run_id)
+SELECT r.run_id, r.policy, r.n AS episodes, r.t AS steps, r.total AS reward_total,
+       r.total / r.t AS reward_per_step,
+       CASE WHEN r.n > 1 AND r.t > 0 THEN 1.959963984540054 * sqrt(
+         sum((e.reward_r - r.total / r.t * e.steps) * (e.reward_r - r.total / r.t * e.steps))
+         / (r.n - 1) / (1.0 * r.t * r.t / r.n)) END AS reward_per_step_half,
+       r.k AS ego_collisions, 100.0 * r.k / r.n AS collision_rate_pct
+FROM r JOIN episodes e ON e.run_id = r.run_id
+GROUP BY r.run_id;
+)sql";
+
 int user_version(SqliteDb& db) {
   SqliteStatement s(db, "PRAGMA user_version");
   return s.step() ? static_cast<int>(s.column_int(0)) : 0;
@@ -327,8 +350,8 @@ void check_columns(SqliteDb& db) {
 bool views_complete(SqliteDb& db) {
   SqliteStatement q(db,
                     "SELECT count(*) FROM sqlite_master WHERE type = 'view' AND name IN "
-                    "('cell_episodes', 'cell_sums', 'cell_metrics')");
-  return q.step() && q.column_int(0) == 3;
+                    "('cell_episodes', 'cell_sums', 'cell_metrics', 'run_rewards')");
+  return q.step() && q.column_int(0) == 4;
 }
 
 }  // namespace
@@ -350,7 +373,10 @@ void ensure_results_schema(SqliteDb& db) {
   // A new database has just been made by the scripts; one that existed may have been altered.
   if (v > 0) check_columns(db);
   // The views hold no data: made anew after an upgrade, or when one was dropped.
-  if (v < kResultsSchemaVersion || !views_complete(db)) db.exec(kViews);
+  if (v < kResultsSchemaVersion || !views_complete(db)) {
+    db.exec(kViews);
+    db.exec(kRunViews);
+  }
   db.exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
   tx.commit();
 }

@@ -352,5 +352,45 @@ TEST(CampaignRecords, OpenCampaignFindsItsKeyAndRecordsTheLastRun) {
   EXPECT_EQ(c.column_int(2), 8);
 }
 
+// Issue 21: the run_rewards view, per run the ego's reward per step sum(R) / sum(T) with the
+// delta-method half-width of the ratio estimator, on four episodes worked out by hand:
+// (R, T) = (-30, 10), (-50, 20), (-20, 10), (-100, 40): r = -200 / 80 = -2.5, the residuals
+// R - r T are -5, 0, 5, 0, so var = (25 + 25) / (n - 1) / (n mean(T)^2) with n = 4, mean(T) = 20.
+// A database whose view was dropped gets it back; a run of one episode has no half-width.
+TEST(RunRewards, RewardPerStepWithTheDeltaMethodInterval) {
+  test::TempDir dir;
+  SqliteDb db = SqliteDb::open_for_writing(dir.path() / "r.db");
+  ensure_results_schema(db);
+  db.exec("DROP VIEW run_rewards");
+  ensure_results_schema(db);
+  const std::int64_t run = insert_run(db, "a"), single = insert_run(db, "b");
+  const double reward[] = {-30, -50, -20, -100};
+  const int steps[] = {10, 20, 10, 40};
+  for (int k = 0; k < 4; ++k) {
+    insert_episode(db, run, {k, k == 2, 0, 100, 20.0});
+    db.exec("UPDATE episodes SET reward_r = " + sql_number(reward[k]) +
+            ", steps = " + std::to_string(steps[k]) + " WHERE run_id = " + std::to_string(run) +
+            " AND episode = " + std::to_string(k));
+  }
+  insert_episode(db, single, {0, false, 0, 100, 20.0});
+  SqliteStatement q(db,
+                    "SELECT policy, episodes, steps, reward_total, reward_per_step, "
+                    "reward_per_step_half, ego_collisions, collision_rate_pct, "
+                    "reward_per_step_half IS NULL FROM run_rewards ORDER BY run_id");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.column_text(0), "random");
+  EXPECT_EQ(q.column_int(1), 4);
+  EXPECT_EQ(q.column_int(2), 80);
+  EXPECT_DOUBLE_EQ(q.column_double(3), -200);
+  EXPECT_DOUBLE_EQ(q.column_double(4), -2.5);
+  EXPECT_NEAR(q.column_double(5), kZ * std::sqrt(50.0 / 3 / (4 * 20.0 * 20.0)), 1e-12);
+  EXPECT_EQ(q.column_int(6), 1);
+  EXPECT_DOUBLE_EQ(q.column_double(7), 25);
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.column_int(1), 1);
+  EXPECT_EQ(q.column_int(8), 1);
+  EXPECT_FALSE(q.step());
+}
+
 }  // namespace
 }  // namespace ecosim
