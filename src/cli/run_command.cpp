@@ -6,6 +6,7 @@
 
 #include "cli/command_options.hpp"
 #include "cli/job_progress.hpp"
+#include "config/yaml_reader.hpp"
 #include "jobs/distributed.hpp"
 #include "jobs/run_job.hpp"
 #include "plan/command_inputs.hpp"
@@ -13,7 +14,9 @@
 #include "plan/run_record.hpp"
 #include "results/run_summary.hpp"
 #include "sumo/sumo_traffic.hpp"
+#include "training/training_config.hpp"
 #include "util/errors.hpp"
+#include "util/file_kind.hpp"
 #include "util/whole_numbers.hpp"
 
 namespace ecosim {
@@ -50,6 +53,18 @@ ConfigOverrides overrides_of(const RunOptions& o) {
   return v;
 }
 
+// --config may name a training file: an experiment file plus a `training` section. run reads it
+// as the experiment it is; the section is checked with the training key table and not used, so
+// that the file's world (traffic, n_c, reward) can be run with a frozen policy
+// (tools/policy-reward.sh) without a copy of the file.
+ExperimentConfig config_of(const RunOptions& o) {
+  if (!o.config.empty() && file_exists(o.config) &&
+      YamlReader::load_file(o.config).has("training")) {
+    return run_config_of(o.sumocfg, load_training_config(o.config).experiment);
+  }
+  return load_run_config(o.sumocfg, o.config);
+}
+
 void print_summary(const RunSummary& s, const std::filesystem::path& out, std::int64_t run_id) {
   std::printf("%10s %16s %19s %8s %12s %18s\n", "episodes", "collision rate", "lane changes / ep",
               "MPGe", "mean speed", "MPGe w/o collision");
@@ -67,7 +82,7 @@ void print_summary(const RunSummary& s, const std::filesystem::path& out, std::i
 int execute(const RunOptions& o, const std::string& command_line) {
   PlanRequest request;
   request.kind = RunKind::Run;
-  request.config = load_run_config(o.sumocfg, o.config);
+  request.config = config_of(o);
   request.config_role = "experiment";
   request.overrides = overrides_of(o);
   request.command_line = command_line;
@@ -121,7 +136,8 @@ std::function<int()> add_run_command(CLI::App& app, const std::string& command_l
   add_input_file(cmd, "SCENARIO", o->sumocfg,
                  "SUMO configuration (.sumocfg) of a 3-lane ring scenario");
   cmd->add_option("--config", o->config,
-                  "Experiment YAML (default: experiment.yaml beside SCENARIO)");
+                  "Experiment YAML, or a training YAML run as the experiment it holds (default: "
+                  "experiment.yaml beside SCENARIO)");
   add_episodes_option(cmd, o->episodes, "Number of episodes (episodes)");
   add_whole_option(cmd, "--seed", o->seed, 0, kMaxSeed,
                    "Run seed (seed); episode k draws from (seed, k)");

@@ -20,7 +20,10 @@ ExperimentConfig load_run_config(const std::filesystem::path& sumocfg,
         file.string() + ": no experiment configuration" +
         (config_file.empty() ? " beside " + sumocfg.string() + " (pass --config FILE)" : ""));
   }
-  ExperimentConfig c = load_experiment_config(file);
+  return run_config_of(sumocfg, load_experiment_config(file));
+}
+
+ExperimentConfig run_config_of(const std::filesystem::path& sumocfg, ExperimentConfig c) {
   c.sumocfg = canonical_path(sumocfg);
   if (c.vehicle.empty()) c.vehicle = default_vehicle_path();
   c.vehicle = canonical_path(c.vehicle);

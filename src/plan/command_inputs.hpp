@@ -14,6 +14,8 @@ namespace ecosim {
 // shipped default unless it names one.
 ExperimentConfig load_run_config(const std::filesystem::path& sumocfg,
                                  const std::filesystem::path& config_file);
+// The same for a configuration already read (a training file's experiment, run_command.cpp).
+ExperimentConfig run_config_of(const std::filesystem::path& sumocfg, ExperimentConfig c);
 
 // "25" or "21-30" (0..200): the --cars option.
 std::pair<int, int> parse_cars(const std::string& text);
