@@ -13,8 +13,12 @@
    in MPGe per density is in the report's add-on table).
 """
 import argparse
+import os
 import sqlite3
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "report"))
+import results_views  # noqa: E402
 
 LABEL = {"av_with_e": "AV w/ e", "av_without_e": "AV w/o e", "fsm": "FSM", "level0": "level-0",
          "level1": "level-1", "level2": "level-2", "av_with_e+addon": "AV w/ e + add-on",
@@ -34,17 +38,18 @@ def main(argv):
     ap.add_argument("--cars", default="0,10,20,30")
     a = ap.parse_args(argv)
     try:
-        con = sqlite3.connect(f"file:{a.db}?mode=ro", uri=True)
-        q = "SELECT campaign_id, name FROM campaigns"
-        rows = con.execute(q + (" WHERE name = ?" if a.campaign else "") + " ORDER BY campaign_id",
-                           (a.campaign,) if a.campaign else ()).fetchall()
+        con = results_views.connect(a.db)
+        rows = results_views.campaign_ids(con, a.campaign)
+    except results_views.ViewsError as e:
+        sys.exit(str(e))
     except sqlite3.DatabaseError as e:
         sys.exit(f"{a.db}: expected an ecosim results database ({e})")
     if not rows:
         sys.exit(f"{a.db}: no campaign" + (f" named {a.campaign}" if a.campaign else ""))
     cid = rows[-1][0]
     cars = [int(c) for c in a.cars.split(",")]
-    cm = {(r["policy"], r["environment"], r["cars"]): r for r in metrics(con, cid)}
+    cm = {(r["policy"], r["environment"], r["cars"]): r
+          for r in results_views.cell_metrics(con, cid)}
     order = [p for p in LABEL if any(k[0] == p for k in cm)]
     envs = [e for e in ["mix", "level0", "level1"] if any(k[1] == e for k in cm)]
 
@@ -82,21 +87,11 @@ def main(argv):
               "add-on aborts | lane changes / ep | speed m/s |")
         print("|---|---|---|---|---|---|---|---|")
         for p in [q for a_ in addon for q in (a_[:-len("+addon")], a_)]:
-            s = con.execute(
-                "SELECT sum(c.episodes), sum(c.ego_collisions), sum(c.ego_collisions_filtered), "
-                "sum(c.addon_aborts), sum(c.lane_changes * c.episodes), "
-                "sum(c.mean_speed_mps * c.episodes) FROM cell_metrics c WHERE "
-                "c.campaign_id = ? AND c.policy = ? AND c.environment = 'mix'", (cid, p)).fetchone()
-            n, coll, filt, aborts, lc, sp = s
+            n, coll, filt, aborts, lc, sp = results_views.cell_totals(con, cid, p, "mix")
             if not n:
                 continue
             print(f"| {LABEL[p]} | {n} | {coll} | {100 * coll / n:.2f} | {100 * filt / n:.2f} | "
                   f"{aborts} | {lc / n:.2f} | {sp / n:.2f} |")
-
-
-def metrics(con, cid):
-    con.row_factory = sqlite3.Row
-    return con.execute("SELECT * FROM cell_metrics WHERE campaign_id = ?", (cid,)).fetchall()
 
 
 if __name__ == "__main__":

@@ -12,9 +12,11 @@ of policies/eps-0.2 (policies/eps-0.2/training-curves.db) is setting E0, seed 10
 import glob
 import os
 import re
-import sqlite3
 import statistics
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "report"))
+import results_views  # noqa: E402
 
 SETTINGS = {
     "S0": "off / visited / tried (shipped)",
@@ -28,24 +30,35 @@ SETTINGS = {
 }
 
 
-def last_block(db, where="1"):
+def last_block(db, training_file=None):
+    """(episodes_end, average_reward, mean_reward, collision_rate, visit_entropy,
+    kept_visit_share) of the last block of the first training run in db, or of the first run that
+    read `training_file` (run_files, role 'training'); None if there is none."""
     if not os.path.exists(db):  # study outputs are not in git (policies/README.md): make them first
         return None
-    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
-    cols = {r[1] for r in con.execute("PRAGMA table_info(training_blocks)")}
-    extra = "visit_entropy, kept_visit_share" if "visit_entropy" in cols else "NULL, NULL"
-    return con.execute(f"SELECT episodes_end, average_reward, mean_reward, collision_rate, {extra} FROM "
-                       f"training_blocks WHERE {where} ORDER BY run_id, block DESC LIMIT 1").fetchone()
+    con = results_views.connect(db)
+    run_id = None
+    if training_file:
+        runs = results_views.runs_with_file(con, "training", training_file)
+        if not runs:
+            return None
+        run_id = runs[0]
+    b = results_views.last_training_block(con, run_id)
+    return None if b is None else (b["episodes_end"], b["average_reward"], b["mean_reward"],
+                                   b["collision_rate"], b["visit_entropy"], b["kept_visit_share"])
 
 
 def frozen_rewards(db="results/policy-reward/policies-level1.db"):
-    """Mean R per step of each frozen policy file in its training traffic, from
-    `tools/policy-reward.sh policies/level1.train.yaml 1000 P...` (absent: no column values)."""
+    """Mean R per step of each frozen policy file in its training traffic (the run_rewards view),
+    from `tools/policy-reward.sh policies/level1.train.yaml 1000 P...` (absent: no column
+    values)."""
     if not os.path.exists(db):
         return {}
-    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
-    return {os.path.relpath(p): r for p, r in con.execute(
-        "SELECT policy, sum(reward_r) / sum(steps) FROM episodes GROUP BY run_id")}
+    try:
+        rows = results_views.run_rewards(results_views.connect(db))
+    except results_views.ViewsError as e:
+        sys.exit(f"study_table: {db}: {e}")
+    return {os.path.relpath(r["policy"]): r["reward_per_step"] for r in rows}
 
 
 def main():
@@ -54,14 +67,12 @@ def main():
     os.chdir(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     frozen = frozen_rewards()
     rows = []
-    shipped = last_block("policies/study/shipped-before-world18.db", "run_id = (SELECT run_id FROM runs WHERE "
-                         "command_line LIKE '%level1.train.yaml%' ORDER BY run_id LIMIT 1)")
+    shipped = last_block("policies/study/shipped-before-world18.db", "level1.train.yaml")
     if shipped:
         rows.append(("S0", 101, shipped, "policies/study/level1-S0-seed101.policy"))
     eps02 = "policies/eps-0.2/training-curves.db"
     if os.path.exists(eps02):
-        r = last_block(eps02, "run_id = (SELECT run_id FROM runs WHERE command_line LIKE "
-                       "'%level1.train.yaml%' ORDER BY run_id LIMIT 1)")
+        r = last_block(eps02, "level1.train.yaml")
         if r:
             rows.append(("E0", 101, r, "policies/eps-0.2/level1.policy"))
     for db in sorted(glob.glob(os.path.join(d, "level1-[SEG]*-seed*.db"))):

@@ -6,21 +6,28 @@ policy entropy, and the kept states. The table of docs/world.md, part 4.
 
     tools/training-table.py CURVES.db...
 """
+import os
 import re
-import sqlite3
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "report"))
+import results_views  # noqa: E402
 
 
 def row(db):
-    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
-    rows = con.execute("SELECT block, steps_total, average_reward, mean_reward, collision_rate, "
-                       "entropy FROM training_blocks ORDER BY block").fetchall()
+    try:
+        con = results_views.connect(db)
+    except results_views.ViewsError as e:
+        sys.exit(f"training-table: {e}")
+    # The curve of the database's last training run (the only one in a NAME.db of `ecosim train`).
+    runs = results_views.training_run_ids(con)
+    rows = results_views.training_blocks(con, runs[-1]) if runs else []
     if not rows:
         sys.exit(f"training-table: {db}: no training blocks")
     last = rows[-1]
     means = []
     for lo in (60, 70, 80, 90):
-        v = [r[3] for r in rows if lo <= r[0] < lo + 10]
+        v = [r["mean_reward"] for r in rows if lo <= r["block"] < lo + 10]
         means.append(f"{sum(v) / len(v):.2f}" if v else "-")
     log = db[:-3] + ".log"
     try:
@@ -28,8 +35,9 @@ def row(db):
     except (OSError, AttributeError):
         kept = "-"
     name = db.split("/")[-1][:-3]
-    return (f"| {name} | {last[1]:,} | {last[2]:.2f} | {' / '.join(means)} | "
-            f"{100 * last[4]:.1f} % | {last[5]:.3f} | {kept} |")
+    return (f"| {name} | {last['steps_total']:,} | {last['average_reward']:.2f} | "
+            f"{' / '.join(means)} | {100 * last['collision_rate']:.1f} % | {last['entropy']:.3f} | "
+            f"{kept} |")
 
 
 if __name__ == "__main__":
