@@ -346,6 +346,51 @@ TEST(RunCommand, MissingOrBadExperimentConfigurationExitsWithTwo) {
   EXPECT_EQ(r.code, 2);
 }
 
+// Issue 21: --config may name a training file, run as the experiment it holds: the same episodes
+// and the same run as the experiment file without the training section (which is checked, not
+// used: nothing is trained, no policy written).
+TEST(RunCommand, ATrainingFileRunsAsTheExperimentItHolds) {
+  test::TempDir dir;
+  const std::string experiment =
+      "traffic:\n  policies: {level0: level0, level1: level0, level2: level0}\n";
+  const std::string world = experiment + "scenario: " + test::shipped_scenario().string() +
+                            "\nrecord: {steps: none, out: curves.db}\n";
+  const auto e = dir.write("e.yaml", experiment);
+  const auto t = dir.write("t.train.yaml",
+                           world + "training: {name: t, observations: 11, policy: t.policy}\n");
+  const auto args = [&](const std::filesystem::path& config, const std::filesystem::path& db) {
+    return std::vector<std::string>{"run",
+                                    test::shipped_scenario().string(),
+                                    "--config",
+                                    config.string(),
+                                    "--episodes",
+                                    "2",
+                                    "--episode-steps",
+                                    "40",
+                                    "--seed",
+                                    "7",
+                                    "--record",
+                                    "none",
+                                    "--out",
+                                    db.string(),
+                                    "--quiet"};
+  };
+  const auto a = dir.path() / "a.db", b = dir.path() / "b.db";
+  ASSERT_EQ(test::run_ecosim(args(e, a)).code, 0);
+  const auto r = test::run_ecosim(args(t, b));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(dump_table(b, "episodes", "episode"), dump_table(a, "episodes", "episode"));
+  ASSERT_EQ(test::run_ecosim(args(t, a)).code, 0);
+  EXPECT_EQ(count_rows(a, "SELECT count(*) FROM runs"), 1);
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "t.policy"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "curves.db"));
+  const auto bad = dir.write("bad.train.yaml",
+                             world + "training: {name: t, observations: 12, policy: t.policy}\n");
+  const auto refused = test::run_ecosim(args(bad, dir.path() / "c.db"));
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_THAT(refused.err, HasSubstr("training.observations: expected 11 or 13"));
+}
+
 // Issue 20: the safety add-on is part of a run's identity; off (the default, or --addon none) the
 // run is the one without it, which adds nothing when run again.
 TEST(RunCommand, TheAddOnIsARunOfItsOwnAndOffIsTheRunWithoutIt) {
