@@ -1,64 +1,45 @@
 #!/usr/bin/env bash
-# Sanity figures of the shipped policies: collision rate, lane changes and mean speed over 100
-# episodes at n_c = 25 for each ego (level-0, level-1, level-2, AV w/ e, AV w/o e, FSM) against
-# all-level-0 traffic and in the 15/55/30 mix. Prints a table with Wilson's 95 % interval of each
-# collision rate.
-#   tools/sanity-eval.sh [ECOSIM_BINARY] [POLICY_DIR] [EPISODES]
-# POLICY_DIR (default policies) holds level1/level2/av_with_e/av_without_e.policy; its level-1 and
-# level-2 policies also drive the mix's cars. EPISODES (default 100, as the configurations say)
-# per ego and traffic; episode k is the same whatever EPISODES, so 1000 extends the 100. Results
-# go to results/sanity-eval.db for the shipped policies and 100 episodes, else to
-# results/sanity-eval-<name of POLICY_DIR>[-<EPISODES>].db.
+# Sanity figures of a set of policies: collision rate with its Wilson 95 % interval, lane changes,
+# mean speed and MPGe per ego and traffic, from `ecosim eval` of a campaign file and its
+# cell_metrics view (docs/evaluation.md, docs/results-schema.md); nothing is recomputed here.
+#   tools/sanity-eval.sh [CAMPAIGN.yaml] [ECOSIM_BINARY] [EVAL_OPTION...]
+# CAMPAIGN (default sumo_scenarios/highway3/sanity-campaign.yaml: the six egos level-0, level-1,
+# level-2, AV w/ e, AV w/o e and FSM against all-level-0 traffic and in the 15/55/30 mix at
+# n_c = 25, 100 episodes per cell, into results/sanity-eval.db). For another set of policies
+# (a retrained policy directory), write a campaign file of its own: a copy of sanity-campaign.yaml
+# whose `policies`, mix `policies` and `record.out` name that directory's files and database
+# (paths are relative to the campaign file; policies/eps-0.2/sanity-campaign.yaml is one); nothing
+# rewrites it here. EVAL_OPTIONs go to
+# `ecosim eval`, e.g. `--episodes-per-cell 1000` (episode k of a cell is the same whatever the
+# number, so 1000 extends the 100) or `--out DB` (not `--quiet`: the last line eval prints names
+# the database and campaign read here). Paths are from the repository top.
+# The cells' seeds come from the campaign seed and n_c (common random numbers: every ego meets
+# the same starts), so the figures differ from those of the script before issue 21, which ran
+# `ecosim run` with the seeds of eval-vs-level0.yaml (1000) and eval-vs-mix.yaml (2000).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-ecosim="${1:-build/release/ecosim}"
-dir="${2:-policies}"
-dir="${dir%/}"
-episodes="${3:-100}"
-[[ "$episodes" =~ ^[1-9][0-9]*$ ]] || { echo "sanity-eval: EPISODES: expected a positive integer, found '$episodes'" >&2; exit 2; }
-[ -d "$dir" ] || { echo "sanity-eval: $dir: no such policy directory" >&2; exit 2; }
-scenario=sumo_scenarios/highway3/scenario.sumocfg
-configs=sumo_scenarios/highway3
-out=results/sanity-eval.db
-tmp=""
-if [ "$dir" != policies ] || [ "$episodes" != 100 ]; then
-  # The same evaluation configurations, with the mix's policies and the output redirected; paths
-  # made absolute because a configuration's relative paths are read from its own folder.
-  absdir=$(cd "$dir" && pwd)
-  out="results/sanity-eval-$(basename "$absdir")$([ "$episodes" = 100 ] || echo "-$episodes").db"
-  tmp=$(mktemp -d)
-  trap 'rm -rf "$tmp"' EXIT
-  top=$(pwd)
-  for env in level0 mix; do
-    sed -e "s#\.\./\.\./policies/#$absdir/#g" -e "s#\.\./\.\./results/sanity-eval.db#$top/$out#" \
-        -e "s#\.\./\.\./#$top/#g" "$configs/eval-vs-$env.yaml" > "$tmp/eval-vs-$env.yaml"
-  done
-  configs="$tmp"
-fi
+campaign="${1:-sumo_scenarios/highway3/sanity-campaign.yaml}"
+ecosim="${2:-build/release/ecosim}"
+shift $(($# < 2 ? $# : 2))
+[ -f "$campaign" ] || { echo "sanity-eval: $campaign: no such campaign file" >&2; exit 2; }
 mkdir -p results
-egos=(level0 "$dir/level1.policy" "$dir/level2.policy" "$dir/av_with_e.policy"
-      "$dir/av_without_e.policy" fsm)
-for env in level0 mix; do
-  for ego in "${egos[@]}"; do
-    [ "$ego" = level0 ] || [ "$ego" = fsm ] || [ -f "$ego" ] || { echo "skipping $ego (not trained)"; continue; }
-    "$ecosim" run "$scenario" --config "$configs/eval-vs-$env.yaml" \
-      --ego-policy "$ego" --episodes "$episodes" --workers 2 --quiet
-  done
-done
-sqlite3 -header -column "$out" "
-  SELECT CASE WHEN e.traffic LIKE 'mix 1/0/0%' THEN 'level-0' ELSE 'mix' END AS traffic,
-         replace(replace(e.policy, rtrim(e.policy, replace(e.policy, '/', '')), ''), '.policy', '') AS ego,
-         count(*) AS episodes,
-         printf('%.1f %%', 100.0 * avg(e.collision_step IS NOT NULL)) AS collision_rate,
-         printf('[%.1f, %.1f]', 100 * (w.centre - w.half), 100 * (w.centre + w.half)) AS wilson95,
-         printf('%.2f', avg(e.ego_lane_changes)) AS lane_changes,
-         printf('%.2f', avg(e.mean_speed_mps)) AS speed_mps,
-         printf('%.1f', avg(e.mpge)) AS mpge
-  FROM episodes e JOIN (
-    -- Wilson's 95 % interval of each run's ego collision rate (z = 1.96).
-    SELECT run_id,
-           (p + 1.9208 / n) / (1 + 3.8416 / n) AS centre,
-           1.96 * sqrt(p * (1 - p) / n + 0.9604 / (n * n)) / (1 + 3.8416 / n) AS half
-    FROM (SELECT run_id, avg(collision_step IS NOT NULL) AS p, count(*) * 1.0 AS n
-          FROM episodes GROUP BY run_id)) w USING (run_id)
-  GROUP BY e.run_id ORDER BY traffic DESC, e.run_id"
+# ecosim eval's last line names the database and the campaign: "results: DB (campaign N; ...)".
+last=$("$ecosim" eval "$campaign" --workers 2 "$@" | tail -n 1)
+[[ "$last" =~ ^results:\ (.*)\ \(campaign\ ([0-9]+)\; ]] ||
+  { echo "sanity-eval: ecosim eval: expected 'results: DB (campaign N; ...)', found '$last'" >&2; exit 1; }
+/usr/bin/python3 - "${BASH_REMATCH[1]}" "${BASH_REMATCH[2]}" <<'PY'
+import sys
+sys.path.insert(0, "tools/report")
+import results_views
+rows = results_views.cell_metrics(results_views.connect(sys.argv[1]), int(sys.argv[2]))
+envs = list(dict.fromkeys(r["environment"] for r in rows))  # in the campaign's order
+print("| traffic | ego | n_c | episodes | collision rate | Wilson 95 % | lane changes / episode | "
+      "mean speed m/s | MPGe |")
+print("|---|---|---|---|---|---|---|---|---|")
+for r in sorted(rows, key=lambda r: (envs.index(r["environment"]), r["position"])):
+    mpge = "-" if r["mpge"] is None else f"{r['mpge']:.1f}"
+    print(f"| {r['environment']} | {r['policy']} | {r['cars']} | {r['episodes']} | "
+          f"{r['collision_rate_pct']:.1f} % | [{r['collision_rate_lo_pct']:.1f}, "
+          f"{r['collision_rate_hi_pct']:.1f}] | {r['lane_changes']:.2f} | "
+          f"{r['mean_speed_mps']:.2f} | {mpge} |")
+PY

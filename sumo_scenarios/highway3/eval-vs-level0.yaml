@@ -1,4 +1,5 @@
-# Evaluation against all-level-0 traffic (spec section 7, "vs level-0"), for tools/sanity-eval.sh:
+# Evaluation against all-level-0 traffic (spec section 7, "vs level-0"), for `ecosim run` by hand
+# and tools/world-sensitivity.sh (the sanity figures are a campaign now: sanity-campaign.yaml):
 #   ecosim run sumo_scenarios/highway3/scenario.sumocfg --config sumo_scenarios/highway3/eval-vs-level0.yaml --ego-policy P
 seed: 1000
 episodes: 100
@@ -13,4 +14,4 @@ ego:
   vehicle: ../../data/vehicles/leaf40/vehicle.yaml
 record:
   steps: none
-  out: ../../results/sanity-eval.db
+  out: ../../results/eval-vs-level0.db

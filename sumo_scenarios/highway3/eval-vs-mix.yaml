@@ -1,5 +1,6 @@
 # Evaluation in the 15/55/30 mix of level-0, level-1 and level-2 cars (spec section 7, "vs mix"),
-# with the shipped level-1 and level-2 policies, for tools/sanity-eval.sh:
+# with the shipped level-1 and level-2 policies, for `ecosim run` by hand (the sanity figures are
+# a campaign now: sanity-campaign.yaml):
 #   ecosim run sumo_scenarios/highway3/scenario.sumocfg --config sumo_scenarios/highway3/eval-vs-mix.yaml --ego-policy P
 seed: 2000
 episodes: 100
@@ -14,4 +15,4 @@ ego:
   vehicle: ../../data/vehicles/leaf40/vehicle.yaml
 record:
   steps: none
-  out: ../../results/sanity-eval.db
+  out: ../../results/eval-vs-mix.db
