@@ -9,10 +9,10 @@
 # (a retrained policy directory), write a campaign file of its own: a copy of sanity-campaign.yaml
 # whose `policies`, mix `policies` and `record.out` name that directory's files and database
 # (paths are relative to the campaign file; policies/eps-0.2/sanity-campaign.yaml is one); nothing
-# rewrites it here. EVAL_OPTIONs go to
-# `ecosim eval`, e.g. `--episodes-per-cell 1000` (episode k of a cell is the same whatever the
-# number, so 1000 extends the 100) or `--out DB` (not `--quiet`: the last line eval prints names
-# the database and campaign read here). Paths are from the repository top.
+# rewrites it here. EVAL_OPTIONs go to `ecosim eval`, e.g. `--episodes-per-cell 1000` (episode k
+# of a cell is the same whatever the number, so 1000 extends the 100) or `--out DB` (not
+# `--quiet`: the last line eval prints names the database and campaign read here). Paths are from
+# the repository top.
 # The cells' seeds come from the campaign seed and n_c (common random numbers: every ego meets
 # the same starts), so the figures differ from those of the script before issue 21, which ran
 # `ecosim run` with the seeds of eval-vs-level0.yaml (1000) and eval-vs-mix.yaml (2000).
