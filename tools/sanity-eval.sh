@@ -22,7 +22,6 @@ campaign="${1:-sumo_scenarios/highway3/sanity-campaign.yaml}"
 ecosim="${2:-build/release/ecosim}"
 shift $(($# < 2 ? $# : 2))
 [ -f "$campaign" ] || { echo "sanity-eval: $campaign: no such campaign file" >&2; exit 2; }
-mkdir -p results
 # ecosim eval's last line names the database and the campaign: "results: DB (campaign N; ...)".
 last=$("$ecosim" eval "$campaign" --workers 2 "$@" | tail -n 1)
 [[ "$last" =~ ^results:\ (.*)\ \(campaign\ ([0-9]+)\; ]] ||
