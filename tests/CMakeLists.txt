@@ -146,3 +146,12 @@ add_test(NAME reliability_kill_resume
 set_tests_properties(reliability_kill_resume PROPERTIES
   ENVIRONMENT "ECOSIM_DATA_DIR=${PROJECT_SOURCE_DIR}/data;SUMO_HOME=/usr/share/sumo"
   TIMEOUT 180 RUN_SERIAL TRUE)
+
+# The study tools against the binary (issue 21): sanity-eval.sh on its campaign prints the
+# cell_metrics intervals, the run_rewards view equals the ratio estimator, results_views.py finds
+# a training run by its file.
+add_test(NAME tools_against_the_binary
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/tools_check.py
+                 --ecosim $<TARGET_FILE:ecosim>)
+set_tests_properties(tools_against_the_binary PROPERTIES ENVIRONMENT "${ecosim_test_env}"
+                     TIMEOUT 120)
