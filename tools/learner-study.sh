@@ -30,21 +30,16 @@ jobs_file=$(mktemp)
 for s in "${names[@]}"; do
   [[ -n "${settings[$s]:-}" ]] || { echo "learner-study: unknown setting $s" >&2; exit 2; }
   for seed in "${seeds[@]}"; do
-    cfg="$out/level1-$s-seed$seed.train.yaml"
-    # The shipped configuration with the seed, the learner setting and the outputs replaced.
-    sed -e "s|^scenario: \.\./|scenario: ../../|" \
-        -e "s|^  vehicle: \.\./|  vehicle: ../../|" \
-        -e "s|^seed: .*|seed: $seed|" \
-        -e "s|^  out: .*|  out: level1-$s-seed$seed.db|" \
-        -e "s|^  policy: .*|  policy: level1-$s-seed$seed.policy\n  learner: ${settings[$s]}|" \
-        policies/level1.train.yaml > "$cfg"
-    echo "$cfg" >> "$jobs_file"
+    name="level1-$s-seed$seed"
+    # The shipped configuration with the seed, the learner setting and the outputs set from the
+    # command line (ecosim train --set); paths are relative to the configuration, in policies/.
+    printf '%s\n' "train policies/level1.train.yaml --set seed=$seed --set record.out=study/$name.db --set training.policy=study/$name.policy --set 'training.learner=${settings[$s]}' > $out/$name.log 2>&1" >> "$jobs_file"
   done
 done
-# CONFIGS_ONLY=1 writes the configurations and stops (for tools/train-queue.sh).
-[[ "${CONFIGS_ONLY:-0}" == 1 ]] && { cat "$jobs_file"; rm -f "$jobs_file"; exit 0; }
-# Two trainings at a time (2 cores); each logs to its .log beside its configuration.
-xargs -P 2 -I{} sh -c "'$ecosim' train {} > \"\$(dirname {})/\$(basename {} .train.yaml).log\" 2>&1" < "$jobs_file"
+# COMMANDS_ONLY=1 prints the ecosim arguments of each training and stops (for tools/train-queue.sh).
+[[ "${COMMANDS_ONLY:-0}" == 1 ]] && { cat "$jobs_file"; rm -f "$jobs_file"; exit 0; }
+# Two trainings at a time (2 cores); each logs to its .log under policies/study/.
+xargs -P 2 -d '\n' -I{} sh -c "'$ecosim' {}" < "$jobs_file"
 rm -f "$jobs_file"
 for db in "$out"/level1-*.db; do
   printf '%s ' "$(basename "$db" .db)"

@@ -29,14 +29,14 @@ mkdir -p "$out" && out=$(cd "$out" && pwd)
 eval_cfg="$top/sumo_scenarios/highway3/eval-vs-level0.yaml"
 
 # evaluate NAME SUMOCFG CARS EGO [OBSERVATION_YAML]: one run into $out/NAME.db (idempotent: a
-# finished run adds nothing when repeated).
+# finished run adds nothing when repeated). The evaluation configuration as it is, with the output
+# and the observation set from the command line (--set), not a rewritten copy.
 evaluate() {
   local name=$1 sumocfg=$2 cars=$3 ego=$4 obs=${5:-}
-  local cfg="$out/$name.eval.yaml"
-  sed -e "s#\.\./\.\./#$top/#g" -e "s#^  out: .*#  out: $out/$name.db#" "$eval_cfg" > "$cfg"
-  [ -z "$obs" ] || printf 'observation: %s\n' "$obs" >> "$cfg"
-  "$ecosim" run "$sumocfg" --config "$cfg" --ego-policy "$ego" --cars "$cars" \
-    --episodes "$episodes" --workers 2 --quiet
+  local sets=()
+  [ -z "$obs" ] || sets=(--set "observation=$obs")
+  "$ecosim" run "$sumocfg" --config "$eval_cfg" --out "$out/$name.db" "${sets[@]}" \
+    --ego-policy "$ego" --cars "$cars" --episodes "$episodes" --workers 2 --quiet
 }
 
 parts="${PARTS:-AB}"
@@ -60,32 +60,25 @@ declare -A variants=(
 [[ "$parts" == *B* ]] && for v in ${VARIANTS:-base close10 close30 rate1.5}; do
   [[ -n "${variants[$v]:-}" ]] || { echo "world-sensitivity: VARIANTS: unknown variant '$v' (known: ${!variants[*]})" >&2; exit 2; }
   obs=${variants[$v]}
-  cfg="$out/B-$v.train.yaml"
-  sed -e "s#^scenario: \.\./#scenario: $top/#" -e "s#^  vehicle: \.\./#  vehicle: $top/#" \
-      -e "s#^  out: .*#  out: $out/B-$v-training.db#" \
-      -e "s#^  policy: .*#  policy: $out/B-$v.policy${LEARNER:+\n  learner: $LEARNER}#" \
-      policies/level1.train.yaml > "$cfg"
-  printf 'observation: %s\n' "$obs" >> "$cfg"
-  [ -f "$out/B-$v.policy" ] || "$ecosim" train "$cfg" --episodes "$train_episodes" --quiet > "$out/B-$v.train.log" 2>&1
+  # The shipped configuration with its outputs, the observation and LEARNER set from the command
+  # line; the policy file records the resolved configuration it was trained with.
+  sets=(--set "record.out=$out/B-$v-training.db" --set "training.policy=$out/B-$v.policy"
+        --set "observation=$obs")
+  [ -z "${LEARNER:-}" ] || sets+=(--set "training.learner=$LEARNER")
+  [ -f "$out/B-$v.policy" ] || "$ecosim" train policies/level1.train.yaml "${sets[@]}" \
+    --episodes "$train_episodes" --quiet > "$out/B-$v.train.log" 2>&1
   sumocfg="$top/sumo_scenarios/highway3/scenario.sumocfg"
   evaluate "B-$v-policy" "$sumocfg" 25 "$out/B-$v.policy" "$obs"
   evaluate "B-$v-level0" "$sumocfg" 25 level0 "$obs"
 done
 
-# The table: ego collision rate with its Wilson 95 % interval.
+# The table: ego collision rate with its Wilson 95 % interval, from the run_rewards view.
 echo "| run | episodes | ego collisions | rate | Wilson 95 % | mean speed m/s | lane changes / episode |"
 echo "|---|---|---|---|---|---|---|"
 for db in "$out"/A-*.db "$out"/B-*-policy.db "$out"/B-*-level0.db; do
   [ -f "$db" ] || continue
-  sqlite3 -separator ' ' "$db" "SELECT count(*), sum(collision_step IS NOT NULL), avg(mean_speed_mps), avg(ego_lane_changes) FROM episodes" |
-  while read -r n k speed lc; do
-    /usr/bin/python3 - "$(basename "$db" .db)" "$n" "$k" "$speed" "$lc" <<'EOF'
-import math, sys
-name, n, k, speed, lc = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
-z, p = 1.959964, k / n
-centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-print(f"| {name} | {n} | {k} | {100 * p:.1f} % | [{100 * (centre - half):.1f}, {100 * (centre + half):.1f}] | {speed:.2f} | {lc:.2f} |")
-EOF
-  done
+  sqlite3 -separator ' | ' "$db" "SELECT '| $(basename "$db" .db)', episodes, ego_collisions,
+      printf('%.1f %%', collision_rate_pct),
+      printf('[%.1f, %.1f]', collision_rate_lo_pct, collision_rate_hi_pct),
+      printf('%.2f', mean_speed_mps), printf('%.2f |', lane_changes) FROM run_rewards"
 done

@@ -69,6 +69,15 @@ void add_episodes_option(CLI::App* cmd, std::optional<int>& target, const std::s
   add_whole_option(cmd, "--episodes", target, 1, kMaxCount, what);
 }
 
+void add_set_option(CLI::App* cmd, std::vector<std::string>& target) {
+  cmd->add_option("--set", target,
+                  "KEY=VALUE: a key of the configuration file set from the command line, in YAML "
+                  "(e.g. --set seed=7 --set 'training.learner={epsilon: 0.2}'); repeatable; "
+                  "relative paths are relative to the file")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+}
+
 void add_quiet_flag(CLI::App* cmd, bool& target) {
   cmd->add_flag("--quiet", target, "No progress or summary output");
 }

@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace ecosim {
 
@@ -46,5 +47,8 @@ void add_number_option(CLI::App* cmd, const std::string& name, double& target, d
                        const std::string& what);
 // --quiet: no progress or summary output.
 void add_quiet_flag(CLI::App* cmd, bool& target);
+// --set KEY=VALUE (repeatable): any key of the configuration file, in YAML
+// (docs/experiment-config.md).
+void add_set_option(CLI::App* cmd, std::vector<std::string>& target);
 
 }  // namespace ecosim

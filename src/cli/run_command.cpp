@@ -35,6 +35,7 @@ struct RunOptions {
   std::string addon;
   int workers = 1;
   std::string shard;
+  std::vector<std::string> sets;
   bool quiet = false;
 };
 
@@ -60,9 +61,9 @@ ConfigOverrides overrides_of(const RunOptions& o) {
 ExperimentConfig config_of(const RunOptions& o) {
   if (!o.config.empty() && file_exists(o.config) &&
       YamlReader::load_file(o.config).has("training")) {
-    return run_config_of(o.sumocfg, load_training_config(o.config).experiment);
+    return run_config_of(o.sumocfg, load_training_config(o.config, o.sets).experiment);
   }
-  return load_run_config(o.sumocfg, o.config);
+  return load_run_config(o.sumocfg, o.config, o.sets);
 }
 
 void print_summary(const RunSummary& s, const std::filesystem::path& out, std::int64_t run_id) {
@@ -160,6 +161,7 @@ std::function<int()> add_run_command(CLI::App& app, const std::string& command_l
   cmd->add_option("--shard", o->shard,
                   "Run only episodes k with k mod N == I (I/N), for several machines writing "
                   "separate databases or one shared one");
+  add_set_option(cmd, o->sets);
   add_quiet_flag(cmd, o->quiet);
   return [o, command_line]() { return execute(*o, command_line); };
 }

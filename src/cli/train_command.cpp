@@ -16,11 +16,12 @@ struct TrainCliOptions {
   std::string config;
   std::optional<int> episodes;
   bool restart = false;
+  std::vector<std::string> sets;
   bool quiet = false;
 };
 
 int execute(const TrainCliOptions& o, const std::string& command_line) {
-  const TrainingConfig c = load_training_config(o.config);
+  const TrainingConfig c = load_training_config(o.config, o.sets);
   ConfigOverrides overrides;
   overrides.episodes = o.episodes;
   const Plan plan = make_training_plan(c, overrides, command_line, SumoTraffic::version());
@@ -81,6 +82,7 @@ std::function<int()> add_train_command(CLI::App& app, const std::string& command
   add_input_file(cmd, "CONFIG", o->config, "Training configuration YAML");
   add_episodes_option(cmd, o->episodes, "Training episodes (episodes)");
   cmd->add_flag("--restart", o->restart, "Ignore an existing checkpoint and train from scratch");
+  add_set_option(cmd, o->sets);
   add_quiet_flag(cmd, o->quiet);
   return [o, command_line]() { return execute(*o, command_line); };
 }

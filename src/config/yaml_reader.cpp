@@ -86,6 +86,63 @@ YamlReader YamlReader::load_file(const std::filesystem::path& path) {
   return load_text(read_text_file(path), path.string());
 }
 
+YamlReader YamlReader::load_file(const std::filesystem::path& path,
+                                 const std::vector<std::string>& sets) {
+  YamlReader r = load_file(path);
+  if (sets.empty()) return r;
+  auto parsed = std::make_shared<std::vector<std::pair<std::string, std::string>>>();
+  for (const std::string& set : sets) {
+    const std::size_t eq = set.find('=');
+    const std::string key = set.substr(0, eq);
+    if (eq == std::string::npos || key.empty() || key.front() == '.' || key.back() == '.' ||
+        key.find("..") != std::string::npos) {
+      throw InputError("--set " + set + ": expected KEY=VALUE with a dotted key of " +
+                       path.string() + " (e.g. seed=7), found '" + set + "'");
+    }
+    YAML::Node value;
+    try {
+      value = YAML::Load(set.substr(eq + 1));
+    } catch (const YAML::ParserException& e) {
+      throw InputError("--set " + set + ": expected a YAML value, found a syntax error: " + e.msg);
+    }
+    // Walks down the dotted key through handles (YAML::Node is one), making missing maps.
+    std::vector<std::string> parts;
+    for (std::size_t b = 0, e = 0; e != std::string::npos; b = e + 1) {
+      e = key.find('.', b);
+      parts.push_back(key.substr(b, e == std::string::npos ? e : e - b));
+    }
+    YAML::Node at = r.node_;
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+      if (!at[parts[i]].IsMap()) at[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      at.reset(at[parts[i]]);
+    }
+    at[parts.back()] = value;
+    parsed->emplace_back(key, set);
+  }
+  r.sets_ = std::move(parsed);
+  return r;
+}
+
+YamlReader YamlReader::sub(YAML::Node node, std::string path) const {
+  YamlReader r(std::move(node), file_, std::move(path));
+  r.sets_ = sets_;
+  return r;
+}
+
+std::string YamlReader::position(const YAML::Mark& m, const std::string& dotted_key) const {
+  if (sets_) {
+    for (const auto& [key, text] : *sets_) {
+      if (dotted_key == key || dotted_key.rfind(key + ".", 0) == 0 ||
+          dotted_key.rfind(key + "[", 0) == 0) {
+        return "--set " + text;
+      }
+      // A section the setting made (it has no place in the file).
+      if (m.is_null() && key.rfind(dotted_key + ".", 0) == 0) return "--set " + text;
+    }
+  }
+  return mark_text(*file_, m);
+}
+
 std::string YamlReader::dotted(std::string_view key) const {
   if (key.empty()) return path_.empty() ? "(top level)" : path_;
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
@@ -97,7 +154,7 @@ std::string YamlReader::where(std::string_view key) const {
     const YAML::Node v = node_[std::string(key)];
     if (v.IsDefined()) m = v.Mark();
   }
-  return mark_text(*file_, m) + ": " + dotted(key);
+  return position(m, dotted(key)) + ": " + dotted(key);
 }
 
 void YamlReader::fail(std::string_view key, const std::string& expected,
@@ -118,7 +175,7 @@ void YamlReader::expect_keys(const std::vector<std::string>& allowed) const {
     if (!known) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw InputError(mark_text(*file_, it->first.Mark()) + ": " + dotted(k) +
+      throw InputError(position(it->first.Mark(), dotted(k)) + ": " + dotted(k) +
                        ": expected one of the keys " + list + ", found unknown key '" + k + "'");
     }
   }
@@ -131,7 +188,7 @@ bool YamlReader::has(std::string_view key) const {
 YAML::Node YamlReader::value(std::string_view key, const char* expected) const {
   const YAML::Node v = node_[std::string(key)];
   if (!v.IsDefined()) {
-    throw InputError(mark_text(*file_, node_.Mark()) + ": " + dotted(key) + ": expected " +
+    throw InputError(position(node_.Mark(), dotted(key)) + ": " + dotted(key) + ": expected " +
                      expected + ", found no such key");
   }
   return v;
@@ -217,10 +274,10 @@ std::vector<YamlReader> YamlReader::items(std::string_view key) const {
   for (std::size_t i = 0; i < v.size(); ++i) {
     const std::string name = dotted(key) + "[" + std::to_string(i) + "]";
     if (!v[i].IsMap()) {
-      throw InputError(mark_text(*file_, v[i].Mark()) + ": " + name + ": expected a map, found " +
+      throw InputError(position(v[i].Mark(), name) + ": " + name + ": expected a map, found " +
                        describe_yaml_node(v[i]));
     }
-    out.push_back(YamlReader(v[i], file_, name));
+    out.push_back(sub(v[i], name));
   }
   return out;
 }
@@ -234,7 +291,7 @@ std::vector<std::string> YamlReader::strings(std::string_view key) const {
   std::vector<std::string> out;
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (!v[i].IsScalar() || v[i].Scalar().empty()) {
-      throw InputError(mark_text(*file_, v[i].Mark()) + ": " + dotted(key) + "[" +
+      throw InputError(position(v[i].Mark(), dotted(key)) + ": " + dotted(key) + "[" +
                        std::to_string(i) + "]: expected a non-empty string, found " +
                        describe_yaml_node(v[i]));
     }
@@ -253,7 +310,7 @@ std::vector<std::int64_t> YamlReader::whole_numbers_in(std::string_view key, std
   for (std::size_t i = 0; i < v.size(); ++i) {
     std::int64_t n = 0;
     if (!v[i].IsScalar() || !YAML::convert<std::int64_t>::decode(v[i], n) || n < lo || n > hi) {
-      throw InputError(mark_text(*file_, v[i].Mark()) + ": " + dotted(key) + "[" +
+      throw InputError(position(v[i].Mark(), dotted(key)) + ": " + dotted(key) + "[" +
                        std::to_string(i) + "]: expected a whole number in [" + std::to_string(lo) +
                        ", " + std::to_string(hi) + "], found " + describe_yaml_node(v[i]));
     }
@@ -274,11 +331,11 @@ std::filesystem::path YamlReader::file_path(std::string_view key) const {
 YamlReader YamlReader::child(std::string_view key) const {
   const YAML::Node v = value(key, "a map");
   if (!v.IsMap()) fail(key, "a map", describe_yaml_node(v));
-  return YamlReader(v, file_, dotted(key));
+  return sub(v, dotted(key));
 }
 
 YamlReader YamlReader::child_or_empty(std::string_view key) const {
-  if (!has(key)) return YamlReader(YAML::Node(YAML::NodeType::Map), file_, dotted(key));
+  if (!has(key)) return sub(YAML::Node(YAML::NodeType::Map), dotted(key));
   return child(key);
 }
 

@@ -18,6 +18,12 @@ class YamlReader {
  public:
   // Parses a file; syntax errors become InputErrors with the file, line and column.
   static YamlReader load_file(const std::filesystem::path& path);
+  // The same with settings from the command line, each "dotted.key=value" (the value in YAML, e.g.
+  // `seed=7`, `training.learner={epsilon: 0.2}`), put in place of the file's value or added
+  // before anything is read. Errors about such a key name it as "--set dotted.key=value" instead of
+  // a line of the file; relative paths in a value are relative to the file, as in the file.
+  static YamlReader load_file(const std::filesystem::path& path,
+                              const std::vector<std::string>& sets);
   // Parses text; `source` names it in errors.
   static YamlReader load_text(const std::string& text, const std::string& source);
   YamlReader(const YamlReader&) = default;
@@ -71,9 +77,14 @@ class YamlReader {
  private:
   YamlReader(YAML::Node node, std::shared_ptr<const std::filesystem::path> file, std::string path);
   YAML::Node value(std::string_view key, const char* expected) const;  // fails if missing
+  YamlReader sub(YAML::Node node, std::string path) const;  // a reader of part of this document
+  // "file:line:col" of `m`, or "--set k=v" if the key `dotted_key` is (within) a set one.
+  std::string position(const YAML::Mark& m, const std::string& dotted_key) const;
 
   YAML::Node node_;
   std::shared_ptr<const std::filesystem::path> file_;
+  // The --set settings by dotted key (shared by every reader of the document).
+  std::shared_ptr<const std::vector<std::pair<std::string, std::string>>> sets_;
   std::string path_;  // dotted path of this node, empty at the root
 };
 

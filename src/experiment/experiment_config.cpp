@@ -7,8 +7,9 @@
 
 namespace ecosim {
 
-ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
-  const YamlReader y = YamlReader::load_file(path);
+ExperimentConfig load_experiment_config(const std::filesystem::path& path,
+                                        const std::vector<std::string>& sets) {
+  const YamlReader y = YamlReader::load_file(path, sets);
   ExperimentConfig c;
   c.file = path;
   experiment_keys().read(y, c);

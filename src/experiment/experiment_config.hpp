@@ -50,8 +50,10 @@ struct ExperimentConfig {
 };
 
 // Reads and checks the file (every key: experiment_config_keys.hpp); paths inside it are relative
-// to its directory.
-ExperimentConfig load_experiment_config(const std::filesystem::path& path);
+// to its directory. `sets`: "dotted.key=value" settings from the command line, in place of the
+// file's (YamlReader::load_file).
+ExperimentConfig load_experiment_config(const std::filesystem::path& path,
+                                        const std::vector<std::string>& sets = {});
 // Cross-field checks, after command-line overrides; throws InputError.
 void validate_experiment_config(const ExperimentConfig& c);
 // The complete resolved configuration as YAML, every key with its value: stored in the run row,

@@ -12,7 +12,8 @@
 namespace ecosim {
 
 ExperimentConfig load_run_config(const std::filesystem::path& sumocfg,
-                                 const std::filesystem::path& config_file) {
+                                 const std::filesystem::path& config_file,
+                                 const std::vector<std::string>& sets) {
   const std::filesystem::path file =
       config_file.empty() ? sumocfg.parent_path() / "experiment.yaml" : config_file;
   if (!file_exists(file)) {
@@ -20,7 +21,7 @@ ExperimentConfig load_run_config(const std::filesystem::path& sumocfg,
         file.string() + ": no experiment configuration" +
         (config_file.empty() ? " beside " + sumocfg.string() + " (pass --config FILE)" : ""));
   }
-  return run_config_of(sumocfg, load_experiment_config(file));
+  return run_config_of(sumocfg, load_experiment_config(file, sets));
 }
 
 ExperimentConfig run_config_of(const std::filesystem::path& sumocfg, ExperimentConfig c) {

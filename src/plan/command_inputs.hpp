@@ -13,7 +13,8 @@ namespace ecosim {
 // experiment.yaml beside the .sumocfg; its scenario is SCENARIO (absolute), its vehicle the
 // shipped default unless it names one.
 ExperimentConfig load_run_config(const std::filesystem::path& sumocfg,
-                                 const std::filesystem::path& config_file);
+                                 const std::filesystem::path& config_file,
+                                 const std::vector<std::string>& sets = {});
 // The same for a configuration already read (a training file's experiment, run_command.cpp).
 ExperimentConfig run_config_of(const std::filesystem::path& sumocfg, ExperimentConfig c);
 

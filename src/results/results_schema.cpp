@@ -282,22 +282,32 @@ FROM cell_sums, z WHERE n > 0;
 // average reward per step of its ego, sum(R) / sum(T) over the episodes (the objective of
 // Algorithm 1 measured on a frozen policy; tools/policy-reward.sh), with the delta-method 95 %
 // half-width of that ratio estimator over episodes, var = sum((R_i - r T_i)^2) / (n - 1) /
-// (n mean(T)^2) (NULL for a single episode), and the ego collisions. A view of its own, so the
-// text of the campaign views stored in existing databases is not touched; no schema version: a
-// database without it has incomplete views and gets them on its next write.
+// (n mean(T)^2) (NULL for a single episode), and the ego collisions with their Wilson 95 % interval
+// (as cell_metrics gives a cell's), the mean lane changes and speed per episode. A view of its own,
+// so the text of the campaign views stored in existing databases is not touched; no schema version:
+// a database without it has incomplete views and gets them on its next write.
 constexpr const char* kRunViews = R"sql(
 DROP VIEW IF EXISTS run_rewards;
 CREATE VIEW run_rewards AS
-WITH r AS (SELECT run_id, min(policy) AS policy, count(*) AS n, sum(steps) AS t,
-                  sum(reward_r) AS total, sum(collision_step IS NOT NULL) AS k
-           FROM episodes GROUP BY run_id)
+WITH z AS (SELECT 1.959963984540054 AS z),
+r AS (SELECT run_id, min(policy) AS policy, count(*) AS n, sum(steps) AS t,
+             sum(reward_r) AS total, sum(collision_step IS NOT NULL) AS k,
+             avg(ego_lane_changes) AS lc, avg(mean_speed_mps) AS v
+      FROM episodes GROUP BY run_id)
 SELECT r.run_id, r.policy, r.n AS episodes, r.t AS steps, r.total AS reward_total,
        r.total / r.t AS reward_per_step,
        CASE WHEN r.n > 1 AND r.t > 0 THEN 1.959963984540054 * sqrt(
          sum((e.reward_r - r.total / r.t * e.steps) * (e.reward_r - r.total / r.t * e.steps))
          / (r.n - 1) / (1.0 * r.t * r.t / r.n)) END AS reward_per_step_half,
-       r.k AS ego_collisions, 100.0 * r.k / r.n AS collision_rate_pct
-FROM r JOIN episodes e ON e.run_id = r.run_id
+       r.k AS ego_collisions, 100.0 * r.k / r.n AS collision_rate_pct,
+       CASE WHEN r.k = 0 THEN 0.0 ELSE 100.0 * ((1.0 * r.k / r.n + z * z / (2 * r.n)) - z * sqrt(
+         (1.0 * r.k / r.n) * (1 - 1.0 * r.k / r.n) / r.n + z * z / (4.0 * r.n * r.n)))
+         / (1 + z * z / r.n) END AS collision_rate_lo_pct,
+       CASE WHEN r.k = r.n THEN 100.0 ELSE 100.0 * ((1.0 * r.k / r.n + z * z / (2 * r.n)) + z * sqrt(
+         (1.0 * r.k / r.n) * (1 - 1.0 * r.k / r.n) / r.n + z * z / (4.0 * r.n * r.n)))
+         / (1 + z * z / r.n) END AS collision_rate_hi_pct,
+       r.lc AS lane_changes, r.v AS mean_speed_mps
+FROM r JOIN episodes e ON e.run_id = r.run_id, z
 GROUP BY r.run_id;
 )sql";
 

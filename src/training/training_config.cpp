@@ -5,8 +5,9 @@
 
 namespace ecosim {
 
-TrainingConfig load_training_config(const std::filesystem::path& path) {
-  const YamlReader y = YamlReader::load_file(path);
+TrainingConfig load_training_config(const std::filesystem::path& path,
+                                    const std::vector<std::string>& sets) {
+  const YamlReader y = YamlReader::load_file(path, sets);
   TrainingConfig c;
   c.experiment.file = path;
   training_keys().read(y, c);

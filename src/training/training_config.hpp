@@ -22,7 +22,10 @@ struct TrainingConfig {
   JaakkolaParams learner;
 };
 
-TrainingConfig load_training_config(const std::filesystem::path& path);
+// `sets`: "dotted.key=value" settings from the command line (`ecosim train --set`), in place of the
+// file's (YamlReader::load_file).
+TrainingConfig load_training_config(const std::filesystem::path& path,
+                                    const std::vector<std::string>& sets = {});
 // The resolved configuration: the experiment's keys and the training section.
 std::string resolved_training_yaml(const TrainingConfig& c);
 

@@ -1,6 +1,7 @@
 #include "config/yaml_reader.hpp"
 
 #include "support/error_matchers.hpp"
+#include "support/temp_dir.hpp"
 #include "util/errors.hpp"
 
 namespace ecosim {
@@ -62,6 +63,35 @@ TEST(YamlReader, TopLevelMustBeAMap) {
   EXPECT_THROW_MSG(
       load("- 1\n- 2\n"), InputError,
       HasSubstr("c.yaml:1:1: expected a map of settings at the top level, found a sequence"));
+}
+
+// --set: a setting from the command line replaces the file's value or adds a key, a whole section
+// included; errors about it name the setting, not a line of the file; the file's other keys keep
+// their lines.
+TEST(YamlReader, SettingsFromTheCommandLineReplaceOrAddKeys) {
+  test::TempDir dir;
+  const auto file = dir.write("c.yaml", "seed: 1\nm:\n  x: 2\n  y: 3\n");
+  const auto y = YamlReader::load_file(
+      file, {"seed=7", "m.x=5", "m.z={a: 1}", "n.deep.k=hello", "path=sub/f.txt"});
+  EXPECT_EQ(y.number("seed"), 7);
+  EXPECT_EQ(y.child("m").number("x"), 5);
+  EXPECT_EQ(y.child("m").number("y"), 3);
+  EXPECT_EQ(y.child("m").child("z").number("a"), 1);
+  EXPECT_EQ(y.child("n").child("deep").string("k"), "hello");
+  EXPECT_EQ(y.file_path("path"), dir.path() / "sub/f.txt");  // relative to the file
+
+  const auto bad = YamlReader::load_file(file, {"m.x=fast", "new.k=1"});
+  EXPECT_THROW_MSG(bad.child("m").number("x"), InputError,
+                   HasSubstr("--set m.x=fast: m.x: expected a finite number, found 'fast'"));
+  EXPECT_THROW_MSG(bad.child("m").number_in("y", 5, 9), InputError, HasSubstr("c.yaml:4:6: m.y"));
+  EXPECT_THROW_MSG(bad.expect_keys({"seed", "m"}), InputError,
+                   HasSubstr("--set new.k=1: new: expected one of the keys seed, m"));
+  EXPECT_THROW_MSG(YamlReader::load_file(file, {"seed"}), InputError,
+                   HasSubstr("--set seed: expected KEY=VALUE"));
+  EXPECT_THROW_MSG(YamlReader::load_file(file, {"m..x=1"}), InputError,
+                   HasSubstr("--set m..x=1: expected KEY=VALUE"));
+  EXPECT_THROW_MSG(YamlReader::load_file(file, {"seed=[1"}), InputError,
+                   HasSubstr("--set seed=[1: expected a YAML value, found a syntax error"));
 }
 
 }  // namespace

@@ -376,7 +376,8 @@ TEST(RunRewards, RewardPerStepWithTheDeltaMethodInterval) {
   SqliteStatement q(db,
                     "SELECT policy, episodes, steps, reward_total, reward_per_step, "
                     "reward_per_step_half, ego_collisions, collision_rate_pct, "
-                    "reward_per_step_half IS NULL FROM run_rewards ORDER BY run_id");
+                    "reward_per_step_half IS NULL, collision_rate_lo_pct, collision_rate_hi_pct "
+                    "FROM run_rewards ORDER BY run_id");
   ASSERT_TRUE(q.step());
   EXPECT_EQ(q.column_text(0), "random");
   EXPECT_EQ(q.column_int(1), 4);
@@ -386,6 +387,12 @@ TEST(RunRewards, RewardPerStepWithTheDeltaMethodInterval) {
   EXPECT_NEAR(q.column_double(5), kZ * std::sqrt(50.0 / 3 / (4 * 20.0 * 20.0)), 1e-12);
   EXPECT_EQ(q.column_int(6), 1);
   EXPECT_DOUBLE_EQ(q.column_double(7), 25);
+  // Wilson's interval of 1 collision in 4 episodes, by hand.
+  const double n = 4, p = 0.25, zz = kZ * kZ;
+  const double centre = (p + zz / (2 * n)) / (1 + zz / n);
+  const double half = kZ * std::sqrt(p * (1 - p) / n + zz / (4 * n * n)) / (1 + zz / n);
+  EXPECT_NEAR(q.column_double(9), 100 * (centre - half), 1e-9);
+  EXPECT_NEAR(q.column_double(10), 100 * (centre + half), 1e-9);
   ASSERT_TRUE(q.step());
   EXPECT_EQ(q.column_int(1), 1);
   EXPECT_EQ(q.column_int(8), 1);
