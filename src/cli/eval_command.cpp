@@ -186,16 +186,8 @@ int execute(const EvalCliOptions& o, const std::string& command_line) {
     std::printf("results: %s (campaign %lld; table cell_metrics)\n", job.out().c_str(),
                 static_cast<long long>(job.campaign_id()));
   }
-  if (!end.ok)
-    throw Error("a worker failed; the episodes it finished are stored, rerun to complete");
-  if (end.interrupted) {
-    std::fprintf(stderr,
-                 "ecosim eval: interrupted with %lld of %lld episodes stored; run the same "
-                 "command again to continue\n",
-                 static_cast<long long>(have),
-                 static_cast<long long>(job.cells()) * job.episodes_per_cell());
-    return 130;
-  }
+  const long long total = static_cast<long long>(job.cells()) * job.episodes_per_cell();
+  if (const int code = job_exit_code(end, "eval", have, total); code != 0) return code;
   if (o.check) {
     const std::filesystem::path junit =
         o.junit.empty() ? std::filesystem::path(job.out().string() + ".checks.xml")

@@ -1,8 +1,11 @@
 #include "cli/job_progress.hpp"
 
+#include <cstdio>
+
 #include "cli/progress.hpp"
 #include "jobs/interrupt.hpp"
 #include "sumo/sumo_traffic.hpp"
+#include "util/errors.hpp"
 
 namespace ecosim {
 
@@ -18,6 +21,18 @@ JobEnd run_with_progress(
   }
   progress.finish();
   return end;
+}
+
+int job_exit_code(const JobEnd& end, const char* command, long long stored, long long total) {
+  if (!end.ok) {
+    throw Error("a worker failed; the episodes it finished are stored, rerun to complete");
+  }
+  if (!end.interrupted) return 0;
+  std::fprintf(stderr,
+               "ecosim %s: interrupted with %lld of %lld episodes stored; run the same command "
+               "again to continue\n",
+               command, stored, total);
+  return 130;
 }
 
 JobEnd run_job(EpisodeJob& job, int total, bool show, int workers, DistributedRanks* ranks) {

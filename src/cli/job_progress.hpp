@@ -20,6 +20,11 @@ JobEnd run_with_progress(int total, bool show,
                          const std::function<bool(const std::function<void(int)>& progress,
                                                   const std::atomic<bool>* stop)>& work);
 
+// What a command returns after its job: throws Error if a worker failed (the episodes it finished
+// are stored); after Ctrl-C says on stderr how many of `total` episodes are stored and returns 130;
+// else 0.
+int job_exit_code(const JobEnd& end, const char* command, long long stored, long long total);
+
 // Runs a job (`run`'s or `eval`'s) on SUMO with a progress line and Ctrl-C: over the ranks of an
 // MPI job if `ranks` is given (this is rank 0), else on `workers` processes of this machine.
 JobEnd run_job(EpisodeJob& job, int total, bool show, int workers, DistributedRanks* ranks);

@@ -112,16 +112,7 @@ int execute(const RunOptions& o, const std::string& command_line) {
   const JobEnd end = run_job(job, static_cast<int>(job.todo().size()), !o.quiet, o.workers, ranks);
   const std::int64_t have = job.finish();
   if (!o.quiet) print_summary(read_run_summary(job.db(), run_id), c.out, run_id);
-  if (!end.ok)
-    throw Error("a worker failed; the episodes it finished are stored, rerun to complete");
-  if (end.interrupted) {
-    std::fprintf(stderr,
-                 "ecosim run: interrupted with %lld of %d episodes stored; run the same "
-                 "command again to continue\n",
-                 static_cast<long long>(have), c.episodes);
-    return 130;
-  }
-  return 0;
+  return job_exit_code(end, "run", have, c.episodes);
 }
 
 }  // namespace
