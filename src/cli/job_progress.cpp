@@ -11,8 +11,9 @@ namespace ecosim {
 
 JobEnd run_with_progress(
     int total, bool show,
-    const std::function<bool(const std::function<void(int)>&, const std::atomic<bool>*)>& work) {
-  Progress progress("episodes", total, show);
+    const std::function<bool(const std::function<void(int)>&, const std::atomic<bool>*)>& work,
+    const std::string& what) {
+  Progress progress(what, total, show);
   JobEnd end;
   {
     const InterruptFlag interrupt;

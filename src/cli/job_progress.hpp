@@ -3,6 +3,7 @@
 // turned into a stop between episodes.
 #include <atomic>
 #include <functional>
+#include <string>
 
 #include "jobs/distributed.hpp"
 #include "jobs/episode_job.hpp"
@@ -15,10 +16,11 @@ struct JobEnd {
 };
 
 // Runs `work(progress, stop)`: `progress(n)` is told how many of `total` are done, `stop` becomes
-// true on Ctrl-C; `work` returns false if a worker failed.
+// true on Ctrl-C; `work` returns false if a worker failed. `what` labels the line.
 JobEnd run_with_progress(int total, bool show,
                          const std::function<bool(const std::function<void(int)>& progress,
-                                                  const std::atomic<bool>* stop)>& work);
+                                                  const std::atomic<bool>* stop)>& work,
+                         const std::string& what = "episodes");
 
 // What a command returns after its job: throws Error if a worker failed (the episodes it finished
 // are stored); after Ctrl-C says on stderr how many of `total` episodes are stored and returns 130;

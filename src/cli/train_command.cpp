@@ -37,13 +37,15 @@ int execute(const TrainCliOptions& o, const std::string& command_line) {
   // The progress line and Ctrl-C of every long job (cli/job_progress.hpp); the training counts
   // the episodes of its checkpoint as done.
   TrainingSummary s;
-  run_with_progress(x.episodes, !o.quiet,
-                    [&](const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
-                      opt.progress = [&progress](int done, int) { progress(done); };
-                      opt.interrupt = stop;
-                      s = train(plan, c, opt);
-                      return true;
-                    });
+  run_with_progress(
+      x.episodes, !o.quiet,
+      [&](const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
+        opt.progress = [&progress](int done, int) { progress(done); };
+        opt.interrupt = stop;
+        s = train(plan, c, opt);
+        return true;
+      },
+      "training " + c.name);
   if (s.interrupted) {
     std::fprintf(stderr,
                  "ecosim train: interrupted; checkpoint at episode %d of %d in %s; run the same "
