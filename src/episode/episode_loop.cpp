@@ -157,9 +157,18 @@ void EpisodeLoop::remove_collided() {
 }
 
 EpisodeResult EpisodeLoop::run(const EpisodeSpec& spec, Rng& rng, EpisodeSink& sink) {
-  EpisodeResult out;
-  out.spec = spec;
-  const bool record = sink.wants_steps();
+  begin(spec, rng, sink);
+  while (step()) {
+  }
+  return finish();
+}
+
+void EpisodeLoop::begin(const EpisodeSpec& spec, Rng& rng, EpisodeSink& sink) {
+  out_ = {};
+  out_.spec = spec;
+  rng_ = &rng;
+  sink_ = &sink;
+  record_ = sink.wants_steps();
   if (plan_.vehicle_streams) {
     const std::uint64_t base = rng.next();
     vehicle_rng_.clear();
@@ -167,18 +176,36 @@ EpisodeResult EpisodeLoop::run(const EpisodeSpec& spec, Rng& rng, EpisodeSink& s
       vehicle_rng_.push_back(Rng::for_stream(base, i));
     }
   }
-  start(spec, out, record);
-  for (int t = 1; t <= plan_.config.episode_steps; ++t) {
-    command_all(out, rng);
-    traffic_.step();
-    std::swap(before_, now_);
-    traffic_.read_states(active_, now_);
-    const bool ego_hit = settle_collisions(t, out);
-    const RewardComponents& r = ego_energy_and_reward(t, ego_hit, out, record);
-    sink.on_ego_decision({command_[0].observed, command_[0].action, r});
-    if (ego_hit) break;  // an ego collision ends the episode
-    remove_collided();
+  start(spec, out_, record_);
+  t_ = 0;
+  over_ = plan_.config.episode_steps <= 0;
+}
+
+bool EpisodeLoop::step() {
+  if (over_) return false;
+  const int t = ++t_;
+  EpisodeResult& out = out_;
+  command_all(out, *rng_);
+  traffic_.step();
+  std::swap(before_, now_);
+  traffic_.read_states(active_, now_);
+  const bool ego_hit = settle_collisions(t, out);
+  const RewardComponents& r = ego_energy_and_reward(t, ego_hit, out, record_);
+  sink_->on_ego_decision({command_[0].observed, command_[0].action, r});
+  if (ego_hit) {  // an ego collision ends the episode
+    over_ = true;
+    return false;
   }
+  remove_collided();
+  over_ = t >= plan_.config.episode_steps;
+  return !over_;
+}
+
+EpisodeResult EpisodeLoop::finish() {
+  over_ = true;
+  EpisodeResult out = std::move(out_);
+  out_ = {};
+  const EpisodeSpec& spec = out.spec;
   out.sumo_only_collisions = static_cast<int>(sumo_only_.size());
   out.soc_end_pct = battery_.soc_pct;
   out.distance_m = battery_.distance_m;
@@ -188,7 +215,7 @@ EpisodeResult EpisodeLoop::run(const EpisodeSpec& spec, Rng& rng, EpisodeSink& s
   const double v0 = spec.placements.empty() ? 0.0 : spec.placements[0].speed;
   const double v1 = out.steps > 0 ? command_[0].speed_mps : v0;  // the powertrain's last speed
   out.kinetic_energy_change_j = 0.5 * plan_.vehicle.mass_kg * (v1 * v1 - v0 * v0);
-  sink.on_episode(out);
+  sink_->on_episode(out);
   return out;
 }
 

@@ -22,7 +22,20 @@ class EpisodeLoop {
 
   // Runs one episode; `rng` continues the stream that drew `spec` (and, with the plan's
   // vehicle_streams, seeds each vehicle's own stream). The result also goes to `sink`.
+  // It is begin, step until false, finish: a caller that acts between decisions (an environment
+  // stepped from Python, say) calls them itself and gets the same episode.
   EpisodeResult run(const EpisodeSpec& spec, Rng& rng, EpisodeSink& sink);
+
+  // Starts an episode (the vehicles placed, the ego's battery at the spec's SOC). `rng` and `sink`
+  // must outlive it.
+  void begin(const EpisodeSpec& spec, Rng& rng, EpisodeSink& sink);
+  // One decision of every vehicle and one step of the traffic; false once the episode is over
+  // (an ego collision, or its last step), true while there are decisions left.
+  bool step();
+  // Ends the episode begun: its result, also told to the sink.
+  EpisodeResult finish();
+  // The episode so far (steps, reward sums, collisions; the step rows if the sink wants them).
+  const EpisodeResult& current() const { return out_; }
 
  private:
   void start(const EpisodeSpec& spec, EpisodeResult& out, bool record);
@@ -48,6 +61,13 @@ class EpisodeLoop {
   std::vector<std::pair<int, int>> sumo_only_;  // pairs only SUMO reported, this episode
   BevState battery_;
   RewardComponents reward_;
+  // The episode under way (begin .. finish).
+  EpisodeResult out_;
+  Rng* rng_ = nullptr;
+  EpisodeSink* sink_ = nullptr;
+  bool record_ = false;
+  int t_ = 0;
+  bool over_ = true;
 };
 
 // The ego's driver for a plan whose ego is a policy or the FSM (a learner's comes from training).

@@ -123,6 +123,48 @@ TEST(EpisodeLoop, EgoSpeedFollowsTheCommandAndStopsAtTheBound) {
   EXPECT_NEAR(r.distance_m, 22.5 + 26.11 + 3 * 27.22, 1e-9);
 }
 
+// The loop one decision at a time (what an environment stepped from outside uses) is the same
+// episode as run(): begin, step until false, finish; current() grows by one step per step.
+TEST(EpisodeLoop, SteppedOneDecisionAtATimeItIsTheSameEpisodeAsRun) {
+  Rig rig("random", "random");
+  rig.config().cars_min = rig.config().cars_max = 20;
+  rig.config().episode_steps = 60;
+  for (int k = 0; k < 3; ++k) {
+    Rng draw = Rng::for_stream(5, static_cast<std::uint64_t>(k));
+    const EpisodeSpec spec =
+        draw_episode(rig.config(), rig.traffic.road(), rig.traffic.vehicle_length_m(), k, draw);
+    Rng a = draw, b = draw;
+    Collect whole, stepped;
+    const auto ego_a = make_ego_driver(rig.plan);
+    const EpisodeResult ra = EpisodeLoop(rig.traffic, rig.plan, *ego_a).run(spec, a, whole);
+    const auto ego_b = make_ego_driver(rig.plan);
+    EpisodeLoop loop(rig.traffic, rig.plan, *ego_b);
+    loop.begin(spec, b, stepped);
+    int steps = 0;
+    bool more = true;
+    while (more) {
+      more = loop.step();
+      EXPECT_EQ(loop.current().steps, ++steps);
+    }
+    EXPECT_FALSE(loop.step());  // over: nothing more happens
+    EXPECT_EQ(loop.current().steps, steps);
+    const EpisodeResult rb = loop.finish();
+    EXPECT_EQ(rb.steps, ra.steps);
+    EXPECT_EQ(rb.reward_sum.total, ra.reward_sum.total);
+    EXPECT_EQ(rb.energy_j, ra.energy_j);
+    EXPECT_EQ(rb.ego_collision_step, ra.ego_collision_step);
+    EXPECT_EQ(rb.lane_changes_total, ra.lane_changes_total);
+    ASSERT_EQ(rb.ego_steps.size(), ra.ego_steps.size());
+    for (std::size_t i = 0; i < ra.ego_steps.size(); ++i) {
+      EXPECT_EQ(rb.ego_steps[i].action, ra.ego_steps[i].action) << i;
+      EXPECT_EQ(rb.ego_steps[i].speed_mps, ra.ego_steps[i].speed_mps) << i;
+    }
+    EXPECT_EQ(stepped.decisions.size(), whole.decisions.size());
+    ASSERT_EQ(stepped.episodes.size(), 1u);
+    EXPECT_EQ(a.next(), b.next());  // the stream left where run() left it
+  }
+}
+
 TEST(EpisodeLoop, EgoCollisionEndsTheEpisode) {
   Rig rig("constant:hard_accelerate");
   // The ego at 25 m/s, 20 m behind a level-0 car at the lower bound that cannot slow further.
