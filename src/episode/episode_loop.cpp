@@ -81,6 +81,20 @@ void EpisodeLoop::command_all(EpisodeResult& out, Rng& rng) {
   }
 }
 
+void EpisodeLoop::with_ego_view(const std::function<void(const DriverView&)>& fn) const {
+  const RingRoad& road = traffic_.road();
+  const Kinematics& kin = plan_.config.kinematics;
+  const ObservationParams& op = plan_.config.observation;
+  // The ego's scan alone gives what the all-vehicle scan gives it (neighbours_test).
+  const NeighbourScan scan =
+      scan_neighbours(now_, active_, 0, road, traffic_.vehicle_length_m(), op.horizon_m);
+  const VehicleState& me = now_[0];
+  const ActionMask mask = action_mask(me.speed, me.lane, road.lanes, scan.left_overlap,
+                                      scan.right_overlap, kin, changing_lane(me));
+  const SceneView scene{now_, active_, 0, road, traffic_.vehicle_length_m()};
+  fn(DriverView{scan, me, road.lanes, battery_.soc_pct, mask, kin, op, &scene});
+}
+
 // Collisions by geometry, cross-checked against the simulator's own report.
 bool EpisodeLoop::settle_collisions(int t, EpisodeResult& out) {
   found_ = detect_collisions(before_, now_, active_, traffic_.road(), traffic_.vehicle_length_m(),

@@ -5,6 +5,7 @@
 // colliding cars leave, an ego collision ends the episode. `run`, `train` and `eval` all run their
 // episodes here and differ only in their sinks.
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -36,6 +37,9 @@ class EpisodeLoop {
   EpisodeResult finish();
   // The episode so far (steps, reward sums, collisions; the step rows if the sink wants them).
   const EpisodeResult& current() const { return out_; }
+  // What the ego's driver will be shown at the next step: `fn(view)` is called with the view
+  // command_all builds for vehicle 0 (its neighbours, mask, SOC, the scene).
+  void with_ego_view(const std::function<void(const DriverView&)>& fn) const;
 
  private:
   void start(const EpisodeSpec& spec, EpisodeResult& out, bool record);

@@ -1,0 +1,113 @@
+#include "episode/ego_env.hpp"
+
+#include "experiment/episode_setup.hpp"
+#include "util/errors.hpp"
+
+namespace ecosim {
+
+// The ego's driver: carries out the action given to step (the rule of spec section 2: one that
+// is not allowed is carried out as maintain), and keeps what the ego sees for the caller.
+class EgoEnv::ExternalEgo final : public Driver {
+ public:
+  explicit ExternalEgo(int count) : count_(count) {}
+  void set(Action a, double probability, PolicySource source) {
+    action_ = a;
+    probability_ = probability;
+    source_ = source;
+  }
+  Action carried_out() const { return carried_; }
+  DriverCommand decide(const DriverView& v, Rng&) override {
+    const Observation obs = driver_observation(v, /*av=*/true, count_);
+    carried_ = v.mask.allowed(action_) ? action_ : Action::Maintain;
+    return {commanded_speed(v.self.speed, carried_, v.kinematics),
+            commanded_lane(v.self.lane, carried_),
+            carried_,
+            -1,
+            static_cast<std::int64_t>(obs.index()),
+            probability_,
+            source_};
+  }
+
+ private:
+  int count_;
+  Action action_ = Action::Maintain, carried_ = Action::Maintain;
+  double probability_ = 0;
+  PolicySource source_ = PolicySource::None;
+};
+
+// Keeps the step rows when the plan records every step, and the last decision's reward.
+class EgoEnv::StepSink final : public EpisodeSink {
+ public:
+  explicit StepSink(bool steps) : steps_(steps) {}
+  bool wants_steps() const override { return steps_; }
+  void on_ego_decision(const EgoDecision& d) override { reward_ = d.reward; }
+  void on_episode(const EpisodeResult&) override {}
+  const RewardComponents& reward() const { return reward_; }
+
+ private:
+  bool steps_;
+  RewardComponents reward_;
+};
+
+EgoEnv::EgoEnv(Traffic& traffic, const Plan& plan, int observation_count)
+    : traffic_(traffic),
+      plan_(plan),
+      observation_count_(observation_count),
+      ego_(std::make_unique<ExternalEgo>(observation_count)),
+      sink_(std::make_unique<StepSink>(plan.config.record_steps == RecordSteps::All)),
+      loop_(std::make_unique<EpisodeLoop>(traffic, plan, *ego_)) {
+  if (observation_count != kAvObservations && observation_count != kLevelKObservations) {
+    throw InputError("observation count: expected 11 or 13, found " +
+                     std::to_string(observation_count));
+  }
+}
+
+EgoEnv::~EgoEnv() = default;
+
+void EgoEnv::reset(int episode) {
+  if (episode < 0) {
+    throw InputError("episode: expected a whole number >= 0, found " + std::to_string(episode));
+  }
+  const ExperimentConfig& c = plan_.config;
+  rng_ = Rng::for_stream(c.seed, static_cast<std::uint64_t>(episode));
+  const EpisodeSpec spec =
+      draw_episode(c, traffic_.road(), traffic_.vehicle_length_m(), episode, rng_);
+  loop_->begin(spec, rng_, *sink_);
+  episode_ = episode;
+  running_ = true;
+  begun_ = true;
+}
+
+Observation EgoEnv::observation() const {
+  Observation o;
+  loop_->with_ego_view(
+      [&](const DriverView& v) { o = driver_observation(v, /*av=*/true, observation_count_); });
+  return o;
+}
+
+ActionMask EgoEnv::action_mask() const {
+  ActionMask m = ActionMask::all();
+  loop_->with_ego_view([&](const DriverView& v) { m = v.mask; });
+  return m;
+}
+
+EgoStepResult EgoEnv::step(Action a, double probability, PolicySource source) {
+  if (!running_) throw Error("step: no episode under way (reset first, or after it ended)");
+  ego_->set(a, probability, source);
+  const bool more = loop_->step();
+  running_ = more;
+  EgoStepResult r;
+  r.reward = sink_->reward();
+  r.carried_out = ego_->carried_out();
+  r.terminated = loop_->current().ego_collision_step.has_value();
+  r.truncated = !more && !r.terminated;
+  return r;
+}
+
+EpisodeResult EgoEnv::finish() {
+  if (!begun_) throw Error("finish: no episode begun");
+  running_ = begun_ = false;
+  return loop_->finish();
+}
+
+}  // namespace ecosim

@@ -1,0 +1,71 @@
+#pragma once
+// The ego as an agent acting from outside the loop (the Python API's environment, issue 22): one
+// episode at a time, one decision per step, on the one episode loop (EpisodeLoop::begin / step /
+// finish), so an episode stepped here is the episode `ecosim run` runs for the same plan, seed and
+// actions. Everything else (traffic, level-k drivers, powertrain, reward, collisions) is the
+// loop's.
+#include <cstdint>
+#include <limits>
+#include <memory>
+
+#include "episode/episode_loop.hpp"
+#include "plan/plan.hpp"
+#include "traffic/traffic.hpp"
+
+namespace ecosim {
+
+struct EgoStepResult {
+  RewardComponents reward;  // what the action earned (reward.total is the paper's R)
+  Action carried_out;       // the action given, or maintain if it was not allowed (spec section 2)
+  bool terminated = false;  // the ego collided: the episode ends
+  bool truncated = false;   // the episode's last step
+};
+
+class EgoEnv {
+ public:
+  // `traffic` and `plan` must outlive the environment. The ego's observation has
+  // `observation_count` values (13, the AV's; 11, the level-k cars').
+  EgoEnv(Traffic& traffic, const Plan& plan, int observation_count = kAvObservations);
+  ~EgoEnv();
+  EgoEnv(const EgoEnv&) = delete;
+  EgoEnv& operator=(const EgoEnv&) = delete;
+
+  // Starts episode k of the plan's seed, drawn as `ecosim run` draws it (Rng::for_stream(seed,
+  // k), draw_episode). An episode under way is dropped.
+  void reset(int episode);
+  // What the ego sees before its next decision, and the actions allowed then.
+  Observation observation() const;
+  ActionMask action_mask() const;
+  // The episode's stream. A policy acting for the ego draws its action from it before step, as the
+  // ego's driver draws in `ecosim run` (first in each step), so the episode is the same.
+  Rng& rng() { return rng_; }
+  // Carries out `a` (maintain if it is not allowed) with every other vehicle's decision, and steps
+  // the traffic. `probability` and `source` are recorded with the step (a policy's choice).
+  // Throws Error if no episode is under way.
+  EgoStepResult step(Action a, double probability = std::numeric_limits<double>::quiet_NaN(),
+                     PolicySource source = PolicySource::None);
+  bool running() const { return running_; }
+  int episode_index() const { return episode_; }
+  // The episode so far: steps, reward sums, energy, distance, collisions, and the step rows when
+  // the plan records every step.
+  const EpisodeResult& episode() const { return loop_->current(); }
+  // Ends the episode (or the one that ended): its result, as `ecosim run` stores it.
+  EpisodeResult finish();
+
+ private:
+  class ExternalEgo;
+  class StepSink;
+
+  Traffic& traffic_;
+  const Plan& plan_;
+  int observation_count_;
+  std::unique_ptr<ExternalEgo> ego_;
+  std::unique_ptr<StepSink> sink_;
+  std::unique_ptr<EpisodeLoop> loop_;
+  Rng rng_{0};
+  int episode_ = -1;
+  bool running_ = false;  // begun and not over
+  bool begun_ = false;    // begun and not finished
+};
+
+}  // namespace ecosim
