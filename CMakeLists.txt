@@ -6,10 +6,14 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The static libraries also go into the Python module, a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(ECOSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ECOSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(ECOSIM_WITH_MPI "mpirun -np N ecosim eval|run over Open MPI, if CMake finds MPI" ON)
+# Off in the sanitizer presets: an instrumented module cannot load into an uninstrumented Python.
+option(ECOSIM_BUILD_PYTHON "The Python module `ecosim` (src/python), if CMake finds pybind11" ON)
 option(ECOSIM_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; the fuzz preset)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

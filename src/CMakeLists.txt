@@ -20,6 +20,7 @@
 #   eval        campaigns of cells (policy x traffic x n_c) as runs, policy gates
 #   replay      stored episodes in sumo-gui through libtraci
 #   cli         option parsing and printing, one file per command
+#   python      the Python package's C++ core (pybind11; optional): the ego's environment
 add_subdirectory(util)
 add_subdirectory(powertrain)
 add_subdirectory(config)
@@ -40,3 +41,6 @@ if(MPI_CXX_FOUND)
 endif()
 add_subdirectory(replay)
 add_subdirectory(cli)
+if(ECOSIM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -155,3 +155,13 @@ add_test(NAME tools_against_the_binary
                  --ecosim $<TARGET_FILE:ecosim>)
 set_tests_properties(tools_against_the_binary PROPERTIES ENVIRONMENT "${ecosim_test_env}"
                      TIMEOUT 120)
+
+# The Python API against the binary (issue 22): the shipped AV w/ e policy driving ecosim.Env gives
+# `ecosim run`'s rows bit for bit; resets, errors, one Env per process. Where the module is built.
+if(TARGET ecosim_python)
+  add_test(NAME python_api
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_api PROPERTIES
+    ENVIRONMENT "${ecosim_test_env};ECOSIM=$<TARGET_FILE:ecosim>;PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+    TIMEOUT 300)
+endif()

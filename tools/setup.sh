@@ -19,6 +19,8 @@ packages=(
   slurm-wlm munge                              # tools/slurm (a one-node Slurm in the tests)
   openmpi-bin libopenmpi-dev                   # mpirun -np N ecosim eval|run
   xvfb xauth libpng-dev                        # sumo-gui replay test under a virtual display
+  pybind11-dev python3-dev python3-numpy       # the Python module `ecosim` (src/python)
+  python3-pytest                               # its tests (tests/python)
 )
 
 missing=()

@@ -64,12 +64,12 @@ EgoEnv::EgoEnv(Traffic& traffic, const Plan& plan, int observation_count)
 
 EgoEnv::~EgoEnv() = default;
 
-void EgoEnv::reset(int episode) {
+void EgoEnv::reset(int episode, std::optional<std::uint64_t> seed) {
   if (episode < 0) {
     throw InputError("episode: expected a whole number >= 0, found " + std::to_string(episode));
   }
   const ExperimentConfig& c = plan_.config;
-  rng_ = Rng::for_stream(c.seed, static_cast<std::uint64_t>(episode));
+  rng_ = Rng::for_stream(seed.value_or(c.seed), static_cast<std::uint64_t>(episode));
   const EpisodeSpec spec =
       draw_episode(c, traffic_.road(), traffic_.vehicle_length_m(), episode, rng_);
   loop_->begin(spec, rng_, *sink_);
@@ -83,6 +83,22 @@ Observation EgoEnv::observation() const {
   loop_->with_ego_view(
       [&](const DriverView& v) { o = driver_observation(v, /*av=*/true, observation_count_); });
   return o;
+}
+
+std::array<float, EgoEnv::kContinuousValues> EgoEnv::continuous_observation() const {
+  std::array<float, kContinuousValues> out{};
+  const double horizon = plan_.config.observation.horizon_m;
+  loop_->with_ego_view([&](const DriverView& v) {
+    for (int k = 0; k < kNeighbourCount; ++k) {
+      const NeighbourInfo& n = v.scan.n[static_cast<std::size_t>(k)];
+      out[static_cast<std::size_t>(2 * k)] = static_cast<float>(n.present ? n.gap_m : horizon);
+      out[static_cast<std::size_t>(2 * k + 1)] = static_cast<float>(n.present ? n.rate_mps : 0.0);
+    }
+    out[10] = static_cast<float>(v.self.lane);
+    out[11] = static_cast<float>(v.self.speed);
+    out[12] = static_cast<float>(v.soc_pct);
+  });
+  return out;
 }
 
 ActionMask EgoEnv::action_mask() const {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "episode/episode_loop.hpp"
 #include "plan/plan.hpp"
@@ -30,11 +31,16 @@ class EgoEnv {
   EgoEnv(const EgoEnv&) = delete;
   EgoEnv& operator=(const EgoEnv&) = delete;
 
-  // Starts episode k of the plan's seed, drawn as `ecosim run` draws it (Rng::for_stream(seed,
-  // k), draw_episode). An episode under way is dropped.
-  void reset(int episode);
+  // Starts episode k of the plan's seed (or of `seed`), drawn as `ecosim run` with that seed draws
+  // it (Rng::for_stream(seed, k), draw_episode). An episode under way is dropped.
+  void reset(int episode, std::optional<std::uint64_t> seed = std::nullopt);
   // What the ego sees before its next decision, and the actions allowed then.
   Observation observation() const;
+  // The same as numbers: for each neighbour (front, front-left, front-right, rear-left,
+  // rear-right) its bumper gap in m and range rate in m/s (the horizon and 0 when none is within
+  // it), then the lane (0 = right), the speed in m/s and the SOC in %.
+  static constexpr int kContinuousValues = 13;
+  std::array<float, kContinuousValues> continuous_observation() const;
   ActionMask action_mask() const;
   // The episode's stream. A policy acting for the ego draws its action from it before step, as the
   // ego's driver draws in `ecosim run` (first in each step), so the episode is the same.
@@ -49,6 +55,8 @@ class EgoEnv {
   // The episode so far: steps, reward sums, energy, distance, collisions, and the step rows when
   // the plan records every step.
   const EpisodeResult& episode() const { return loop_->current(); }
+  // The ego's battery now (SOC, E_batt and distance so far), recorded steps or not.
+  const BevState& battery() const { return loop_->battery(); }
   // Ends the episode (or the one that ended): its result, as `ecosim run` stores it.
   EpisodeResult finish();
 

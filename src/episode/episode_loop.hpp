@@ -37,6 +37,8 @@ class EpisodeLoop {
   EpisodeResult finish();
   // The episode so far (steps, reward sums, collisions; the step rows if the sink wants them).
   const EpisodeResult& current() const { return out_; }
+  // The ego's battery now: SOC, E_batt and distance since the episode began.
+  const BevState& battery() const { return battery_; }
   // What the ego's driver will be shown at the next step: `fn(view)` is called with the view
   // command_all builds for vehicle 0 (its neighbours, mask, SOC, the scene).
   void with_ego_view(const std::function<void(const DriverView&)>& fn) const;

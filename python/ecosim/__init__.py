@@ -1,0 +1,161 @@
+"""ecosim from Python: the ego of the co-simulation as an agent (issue 22).
+
+    import ecosim
+    env = ecosim.Env("sumo_scenarios/highway3/scenario.sumocfg", cars=25, seed=7)
+    policy = ecosim.Policy("policies/av_with_e.policy")
+    obs, info = env.reset()
+    while True:
+        action, probability, source = policy.choose(env)
+        obs, reward, terminated, truncated, info = env.step(action, probability, source)
+        if terminated or truncated:
+            break
+
+The world, traffic, powertrain and reward are `ecosim run`'s, read from the same experiment file
+(the one beside the scenario, or `config`) with keyword settings as `ecosim run --set` takes them
+(`cars=25` is `traffic.cars`; any key as `traffic__cars=25` or `settings={"traffic.cars": 25}`).
+Episode k after `reset(seed=S)` is episode k of `ecosim run --seed S`; a policy that draws its
+action with `Policy.choose(env)` draws from the episode's own stream, as the ego of `ecosim run`
+does, so the episodes are the same step for step. Gymnasium's conventions are followed without
+requiring the package. libsumo holds one simulation per process: one Env at a time.
+"""
+import json
+import math
+
+import numpy as np
+
+from ._ecosim import ACTIONS, InputError, _Env, _Policy
+
+__all__ = ["ACTIONS", "Env", "Policy", "InputError", "Discrete", "Box"]
+
+# The named options of `ecosim run` and the keys they set.
+_SHORT = {"cars": "traffic.cars", "ego_policy": "ego.policy", "addon": "ego.addon"}
+
+
+class Discrete:
+    """The actions 0 .. n-1 (gymnasium.spaces.Discrete's attributes)."""
+
+    def __init__(self, n):
+        self.n, self.shape, self.dtype = n, (), np.int64
+
+    def sample(self, mask=None, rng=None):
+        rng = rng or np.random.default_rng()
+        allowed = [a for a in range(self.n) if mask is None or mask[a]]
+        return int(rng.choice(allowed))
+
+    def contains(self, x):
+        return isinstance(x, (int, np.integer)) and 0 <= int(x) < self.n
+
+
+class Box:
+    """Values in [low, high] of a shape and dtype (gymnasium.spaces.Box's attributes)."""
+
+    def __init__(self, low, high, shape, dtype):
+        self.low = np.full(shape, low, dtype=dtype)
+        self.high = np.full(shape, high, dtype=dtype)
+        self.shape, self.dtype = shape, dtype
+
+    def contains(self, x):
+        x = np.asarray(x)
+        return x.shape == self.shape and bool(np.all(x >= self.low) and np.all(x <= self.high))
+
+
+def _setting(key, value):
+    """KEY=VALUE as `--set` takes it: strings as written, everything else as JSON (YAML reads it)."""
+    if isinstance(value, str):
+        text = value
+    elif isinstance(value, bool):
+        text = "true" if value else "false"
+    elif isinstance(value, (list, tuple)) and key == "traffic.cars":
+        text = json.dumps(list(value))
+    else:
+        text = json.dumps(value)
+    return f"{key}={text}"
+
+
+class Env:
+    """The ego's environment: `ecosim run`'s episodes, one decision per step.
+
+    observation="paper": the paper's discrete observation (13 values in 0..2 for the AV, or 11
+    with observations=11), its index in info["observation_index"]; "continuous": float32 gaps (m)
+    and range rates (m/s) of the five neighbours, lane, speed (m/s), SOC (%).
+    """
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, scenario, config=None, observation="paper", observations=13,
+                 settings=None, **overrides):
+        if observation not in ("paper", "continuous"):
+            raise ValueError(f"observation: expected 'paper' or 'continuous', found {observation!r}")
+        sets = []
+        for key, value in (settings or {}).items():
+            sets.append(_setting(key, value))
+        for key, value in overrides.items():
+            sets.append(_setting(_SHORT.get(key, key.replace("__", ".")), value))
+        self._core = _Env(str(scenario), "" if config is None else str(config), sets, observations)
+        self._mode = observation
+        self._seed = self._core.seed()
+        self._episode = -1
+        self.action_space = Discrete(len(ACTIONS))
+        if observation == "paper":
+            self.observation_space = Box(0, 2, (observations,), np.int64)
+        else:
+            self.observation_space = Box(-np.inf, np.inf, (13,), np.float32)
+
+    def _obs(self):
+        if self._mode == "paper":
+            return np.asarray(self._core.observation(), dtype=np.int64)
+        return self._core.continuous()
+
+    def _info(self, reward=None, carried_out=None):
+        info = self._core.progress()
+        info["action_mask"] = np.asarray(self._core.action_mask(), dtype=bool)
+        info["observation_index"] = self._core.observation_index()
+        if reward is not None:
+            info["reward_components"] = reward
+            info["carried_out"] = carried_out
+        return info
+
+    def reset(self, seed=None, options=None):
+        """Starts the next episode (episode 0 of `seed` if given; options={"episode": k} picks k)."""
+        if seed is not None:
+            self._seed, self._episode = int(seed), -1
+        episode = (options or {}).get("episode", self._episode + 1)
+        self._core.reset(int(episode), self._seed)
+        self._episode = int(episode)
+        return self._obs(), self._info()
+
+    def step(self, action, probability=math.nan, source=0):
+        """Carries out `action` (maintain if it is not allowed now; info["carried_out"] says)."""
+        if isinstance(action, (bool, float)) or not isinstance(action, (int, np.integer)):
+            raise InputError(f"action: expected a whole number 0..{len(ACTIONS) - 1}, found {action!r}")
+        reward, carried_out, terminated, truncated = self._core.step(int(action), probability, source)
+        return self._obs(), reward["r"], terminated, truncated, self._info(reward, carried_out)
+
+    def ego_steps(self):
+        """The episode's steps as `ecosim run` stores them in ego_steps: (step, action, speed_mps,
+        soc_pct, energy_j, distance_m, reward_r), then the observation index and probability."""
+        return self._core.ego_steps()
+
+    def close(self):
+        self._core.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+class Policy:
+    """A policy by name (level0, random, constant:<action>) or file, acting for an Env's ego."""
+
+    def __init__(self, spec):
+        self._core = _Policy(str(spec))
+
+    @property
+    def observation_count(self):
+        return self._core.observation_count()
+
+    def choose(self, env):
+        """(action, probability, source) for env's ego now, drawn from the episode's stream."""
+        return self._core.choose(env._core)

@@ -1,0 +1,218 @@
+// The C++ core of the Python package `ecosim` (python/ecosim/__init__.py wraps it): the ego's
+// environment on SUMO (EgoEnv over the one episode loop) and policies by name or file. The
+// configuration is read as `ecosim run` reads it: the experiment file beside the scenario (or
+// `config`), with "dotted.key=value" settings as `--set` gives them, so errors are the command
+// line's.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "episode/ego_env.hpp"
+#include "experiment/episode_setup.hpp"
+#include "experiment/policy_factory.hpp"
+#include "plan/command_inputs.hpp"
+#include "plan/plan.hpp"
+#include "powertrain/bev_powertrain.hpp"
+#include "sumo/sumo_traffic.hpp"
+#include "util/errors.hpp"
+
+namespace py = pybind11;
+
+namespace ecosim {
+namespace {
+
+// libsumo runs one simulation per process: a second environment would share (and break) it.
+bool g_env_open = false;
+
+Action action_of(int a) {
+  if (a < 0 || a >= kActionCount) {
+    std::string names;
+    for (int k = 0; k < kActionCount; ++k) {
+      names += (k ? ", " : "") + std::to_string(k) + " " +
+               std::string(action_name(static_cast<Action>(k)));
+    }
+    throw InputError("action: expected one of " + names + ", found " + std::to_string(a));
+  }
+  return static_cast<Action>(a);
+}
+
+py::dict reward_dict(const RewardComponents& r) {
+  py::dict d;
+  // The spec's names (section 6): c, v, h, u, e, R1, R2 = w5 e, and R.
+  const auto values = r.values();
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    d[py::str(std::string(RewardComponents::kNames[i]))] = values[i];
+  }
+  return d;
+}
+
+class PyEnv {
+ public:
+  PyEnv(const std::string& scenario, const std::string& config,
+        const std::vector<std::string>& sets, int observation_count) {
+    if (g_env_open) {
+      throw Error(
+          "ecosim.Env: this process already has an open Env, and libsumo holds one simulation "
+          "per process; close it first (env.close()), or run each Env in a process of its own");
+    }
+    PlanRequest r;
+    r.kind = RunKind::Run;
+    r.config = load_run_config(scenario, config, sets);
+    r.config_role = "experiment";
+    r.command_line = "python: ecosim.Env";
+    r.sumo_version = SumoTraffic::version();
+    plan_ = std::make_unique<Plan>(make_plan(std::move(r)));
+    traffic_ = make_sumo_traffic(traffic_request(*plan_));
+    check_ring_capacity(plan_->config, traffic_->road(), traffic_->vehicle_length_m());
+    env_ = std::make_unique<EgoEnv>(*traffic_, *plan_, observation_count);
+    g_env_open = true;
+  }
+  ~PyEnv() { close(); }
+
+  void close() {
+    if (!env_) return;
+    env_.reset();
+    traffic_.reset();
+    g_env_open = false;
+  }
+  EgoEnv& env() {
+    if (!env_) throw Error("ecosim.Env: closed");
+    return *env_;
+  }
+  const Plan& plan() const { return *plan_; }
+
+  void reset(int episode, std::optional<std::uint64_t> seed) { env().reset(episode, seed); }
+  std::vector<int> observation() {
+    const Observation o = env().observation();
+    return {o.values.begin(), o.values.begin() + o.count};
+  }
+  std::int64_t observation_index() { return env().observation().index(); }
+  py::array_t<float> continuous() {
+    const auto v = env().continuous_observation();
+    return py::array_t<float>(static_cast<py::ssize_t>(v.size()), v.data());
+  }
+  std::vector<bool> action_mask() {
+    const ActionMask m = env().action_mask();
+    std::vector<bool> out;
+    for (int a = 0; a < kActionCount; ++a) out.push_back(m.allowed(static_cast<Action>(a)));
+    return out;
+  }
+  py::tuple step(int action, double probability, int source) {
+    if (source < 0 || source > 2) {
+      throw InputError("source: expected 0 (none), 1 (kept) or 2 (fallback), found " +
+                       std::to_string(source));
+    }
+    const EgoStepResult s =
+        env().step(action_of(action), probability, static_cast<PolicySource>(source));
+    return py::make_tuple(reward_dict(s.reward), static_cast<int>(s.carried_out), s.terminated,
+                          s.truncated);
+  }
+  py::dict progress() {
+    const EpisodeResult& e = env().episode();
+    py::dict d;
+    d["episode"] = env().episode_index();
+    d["step"] = e.steps;
+    const BevState& b = env().battery();
+    d["energy_j"] = b.energy_j;
+    d["distance_m"] = b.distance_m;
+    d["soc_pct"] = b.soc_pct;
+    d["reward_sum"] = reward_dict(e.reward_sum);
+    const std::optional<double> m = mpge(b.distance_m, b.energy_j);
+    d["mpge"] = m ? py::cast(*m) : py::none();
+    d["collision_kind"] = e.ego_collision_kind
+                              ? py::cast(std::string(collision_kind_name(*e.ego_collision_kind)))
+                              : py::none();
+    d["lane_changes"] = e.ego_lane_changes;
+    return d;
+  }
+  // Every step of the episode so far as `ecosim run` stores it in ego_steps: (step, action,
+  // speed_mps, soc_pct, energy_j, distance_m, reward_r), with the observation index and the
+  // action's probability after them.
+  std::vector<py::tuple> ego_steps() {
+    std::vector<py::tuple> out;
+    for (const EgoStepRow& s : env().episode().ego_steps) {
+      out.push_back(py::make_tuple(s.step, s.action, s.speed_mps, s.powertrain.soc_pct,
+                                   s.powertrain.energy_j, s.powertrain.distance_m, s.reward.total,
+                                   s.observation, s.probability));
+    }
+    return out;
+  }
+
+ private:
+  std::unique_ptr<Plan> plan_;
+  std::unique_ptr<Traffic> traffic_;
+  std::unique_ptr<EgoEnv> env_;
+};
+
+class PyPolicy {
+ public:
+  explicit PyPolicy(const std::string& spec) {
+    if (spec == "fsm") {
+      throw InputError(
+          "policy: the FSM is a controller over the neighbours' distances, not a policy over "
+          "observations; expected level0, random, constant:<action> or a policy file, found fsm");
+    }
+    policy_ = make_policy(spec, 0, "policy");
+  }
+  int observation_count() const { return policy_->observation_count(); }
+  std::string name() const { return policy_->name(); }
+  // The policy's choice for the environment's ego, drawn from the episode's stream as the ego's
+  // driver of `ecosim run` draws it: (action, probability, source) for Env.step.
+  py::tuple choose(PyEnv& e) {
+    EgoEnv& env = e.env();
+    Observation o = env.observation();
+    o.count = policy_->observation_count();
+    const PolicyChoice c = policy_->choose(o, env.action_mask(), env.rng());
+    return py::make_tuple(static_cast<int>(c.action), c.probability, static_cast<int>(c.source));
+  }
+
+ private:
+  std::shared_ptr<const Policy> policy_;
+};
+
+}  // namespace
+}  // namespace ecosim
+
+PYBIND11_MODULE(_ecosim, m) {
+  using namespace ecosim;
+  m.doc() = "ecosim's C++ core: the ego's environment on SUMO and policies (see ecosim.Env)";
+  // A bad input is a ValueError with the command line's message; a failure at run time a
+  // RuntimeError.
+  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(input_error.ptr(), e.what());
+    }
+  });
+  std::vector<std::string> actions;
+  for (int a = 0; a < kActionCount; ++a) actions.emplace_back(action_name(static_cast<Action>(a)));
+  m.attr("ACTIONS") = actions;
+  py::class_<PyEnv>(m, "_Env")
+      .def(py::init<const std::string&, const std::string&, const std::vector<std::string>&, int>())
+      .def("close", &PyEnv::close)
+      .def("reset", &PyEnv::reset, py::arg("episode"), py::arg("seed") = py::none())
+      .def("observation", &PyEnv::observation)
+      .def("observation_index", &PyEnv::observation_index)
+      .def("continuous", &PyEnv::continuous)
+      .def("action_mask", &PyEnv::action_mask)
+      .def("step", &PyEnv::step, py::arg("action"), py::arg("probability") = std::nan(""),
+           py::arg("source") = 0)
+      .def("progress", &PyEnv::progress)
+      .def("ego_steps", &PyEnv::ego_steps)
+      .def("running", [](PyEnv& e) { return e.env().running(); })
+      .def("seed", [](const PyEnv& e) { return e.plan().config.seed; })
+      .def("episode_steps", [](const PyEnv& e) { return e.plan().config.episode_steps; });
+  py::class_<PyPolicy>(m, "_Policy")
+      .def(py::init<const std::string&>())
+      .def("observation_count", &PyPolicy::observation_count)
+      .def("name", &PyPolicy::name)
+      .def("choose", &PyPolicy::choose);
+}

@@ -1,0 +1,108 @@
+"""The Python API (issue 22) against the binary: the same episodes as `ecosim run`, repeatable
+resets, the command line's error messages, one Env per process. Run by CTest (python_api) with
+ECOSIM set to the binary and PYTHONPATH to the build's python/ folder."""
+import os
+import sqlite3
+import subprocess
+
+import pytest
+
+import ecosim
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SCENARIO = os.path.join(ROOT, "sumo_scenarios", "highway3", "scenario.sumocfg")
+AV = os.path.join(ROOT, "policies", "av_with_e.policy")
+ECOSIM = os.environ.get("ECOSIM", os.path.join(ROOT, "build", "release", "ecosim"))
+
+
+def drive(env, policy, episodes, seed):
+    """Every step of `episodes` episodes from reset(seed=seed), driven by `policy`."""
+    out = []
+    for k in range(episodes):
+        env.reset(seed=seed) if k == 0 else env.reset()
+        terminated = truncated = False
+        while not (terminated or truncated):
+            action, probability, source = policy.choose(env)
+            _, _, terminated, truncated, info = env.step(action, probability, source)
+        out.append((env.ego_steps(), info))
+    return out
+
+
+def test_the_shipped_av_policy_drives_the_episodes_of_ecosim_run(tmp_path):
+    db = tmp_path / "run.db"
+    subprocess.run([ECOSIM, "run", SCENARIO, "--episodes", "20", "--episode-steps", "100",
+                    "--seed", "5", "--ego-policy", AV, "--record", "all", "--out", str(db),
+                    "--quiet"], check=True)
+    con = sqlite3.connect(db)
+    with ecosim.Env(SCENARIO, episode_steps=100, ego_policy=AV) as env:
+        got = drive(env, ecosim.Policy(AV), 20, seed=5)
+    steps = 0
+    for k, (rows, info) in enumerate(got):
+        stored = con.execute("SELECT step, action, speed_mps, soc_pct, energy_j, distance_m, "
+                             "reward_r FROM ego_steps WHERE episode = ? ORDER BY step",
+                             (k,)).fetchall()
+        # Bit for bit: the same doubles, not close ones.
+        assert [r[:7] for r in rows] == stored, f"episode {k}"
+        e = con.execute("SELECT steps, energy_j, distance_m, reward_r FROM episodes "
+                        "WHERE episode = ?", (k,)).fetchone()
+        assert (info["step"], info["energy_j"], info["distance_m"], info["reward_sum"]["r"]) == e
+        steps += len(rows)
+    assert steps > 1000
+
+
+def test_reset_with_a_seed_is_repeatable():
+    with ecosim.Env(SCENARIO, episode_steps=40) as env:
+        first = drive(env, ecosim.Policy("random"), 2, seed=11)
+        again = drive(env, ecosim.Policy("random"), 2, seed=11)
+        other = drive(env, ecosim.Policy("random"), 1, seed=12)
+    assert [r for r, _ in first] == [r for r, _ in again]
+    assert first[0][0] != other[0][0]
+
+
+def test_a_bad_key_gives_the_command_lines_message():
+    cli = subprocess.run([ECOSIM, "run", SCENARIO, "--set", "observation.close_m=abc"],
+                         capture_output=True, text=True)
+    assert cli.returncode == 2
+    with pytest.raises(ValueError) as e:
+        ecosim.Env(SCENARIO, observation__close_m="abc")
+    assert cli.stderr.strip() == "ecosim: error: " + str(e.value)
+    with pytest.raises(ValueError, match="unknown key 'nonsense'"):
+        ecosim.Env(SCENARIO, nonsense=1)
+
+
+def test_a_bad_action_is_refused_and_a_forbidden_one_is_carried_out_as_maintain():
+    with ecosim.Env(SCENARIO, episode_steps=20) as env:
+        _, info = env.reset(seed=1)
+        with pytest.raises(ValueError, match="action: expected one of 0 maintain"):
+            env.step(7)
+        with pytest.raises(ValueError, match="action: expected a whole number"):
+            env.step(1.5)
+        for k in range(50):
+            mask = info["action_mask"]
+            if not mask.all():
+                forbidden = int((~mask).nonzero()[0][0])
+                _, _, _, _, info = env.step(forbidden)
+                assert info["carried_out"] == 0
+                break
+            _, info = env.reset()
+        else:
+            pytest.fail("no state with a forbidden action: the test proves nothing")
+
+
+def test_a_second_env_in_one_process_is_refused_until_the_first_is_closed():
+    env = ecosim.Env(SCENARIO)
+    with pytest.raises(RuntimeError, match="one simulation per process"):
+        ecosim.Env(SCENARIO)
+    env.close()
+    ecosim.Env(SCENARIO).close()
+
+
+def test_the_continuous_observation_and_the_spaces():
+    with ecosim.Env(SCENARIO, observation="continuous", episode_steps=5) as env:
+        obs, info = env.reset(seed=3)
+        assert obs.dtype.name == "float32" and obs.shape == (13,)
+        assert env.observation_space.contains(obs)
+        assert 0 <= obs[10] <= 2 and obs[11] > 0 and 15 <= obs[12] <= 90
+        assert env.action_space.n == 7 and len(info["action_mask"]) == 7
+    with pytest.raises(ValueError, match="the FSM is a controller"):
+        ecosim.Policy("fsm")
