@@ -20,12 +20,13 @@ requiring the package. libsumo holds one simulation per process: one Env at a ti
 """
 import json
 import math
+import multiprocessing
 
 import numpy as np
 
 from ._ecosim import ACTIONS, InputError, _Env, _Policy
 
-__all__ = ["ACTIONS", "Env", "Policy", "InputError", "Discrete", "Box"]
+__all__ = ["ACTIONS", "Env", "VecEnv", "Policy", "InputError", "Discrete", "Box"]
 
 # The named options of `ecosim run` and the keys they set.
 _SHORT = {"cars": "traffic.cars", "ego_policy": "ego.policy", "addon": "ego.addon"}
@@ -159,3 +160,94 @@ class Policy:
     def choose(self, env):
         """(action, probability, source) for env's ego now, drawn from the episode's stream."""
         return self._core.choose(env._core)
+
+
+def _vec_worker(conn, index, n, args, kwargs):
+    """One Env in a process of its own: episodes index, index + n, index + 2n, ... of the seed."""
+    env = Env(*args, **kwargs)
+    episode = index - n
+    try:
+        while True:
+            cmd, arg = conn.recv()
+            if cmd == "reset":
+                if arg is not None:
+                    env._seed = int(arg)
+                    episode = index - n
+                episode += n
+                conn.send(env.reset(options={"episode": episode}))
+            elif cmd == "step":
+                obs, reward, terminated, truncated, info = env.step(arg)
+                if terminated or truncated:  # the next episode of this worker starts at once
+                    info["final_observation"] = obs
+                    episode += n
+                    obs, _ = env.reset(options={"episode": episode})
+                conn.send((obs, reward, terminated, truncated, info))
+            else:
+                break
+    except Exception as e:  # the parent re-raises it with the worker's message
+        conn.send(e)
+    finally:
+        env.close()
+        conn.close()
+
+
+class VecEnv:
+    """n Envs, each in a process of its own (libsumo holds one simulation per process).
+
+    Worker i plays episodes i, i + n, i + 2n, ... of the seed, so together the workers play the
+    episodes of `ecosim run --seed S`. A worker whose episode ends starts its next one at once
+    (info["final_observation"] holds the last observation), as Gymnasium's vector environments do.
+    """
+
+    def __init__(self, n, scenario, **kwargs):
+        if not isinstance(n, int) or n < 1:
+            raise InputError(f"n: expected a whole number >= 1, found {n!r}")
+        ctx = multiprocessing.get_context("spawn")
+        self._conns, self._procs = [], []
+        for i in range(n):
+            parent, child = ctx.Pipe()
+            p = ctx.Process(target=_vec_worker, args=(child, i, n, (scenario,), kwargs), daemon=True)
+            p.start()
+            self._conns.append(parent)
+            self._procs.append(p)
+        self.num_envs = n
+        self.action_space = Discrete(len(ACTIONS))
+
+    def _gather(self):
+        out = [c.recv() for c in self._conns]
+        for x in out:
+            if isinstance(x, Exception):
+                raise x
+        return out
+
+    def reset(self, seed=None):
+        for c in self._conns:
+            c.send(("reset", seed))
+        out = self._gather()
+        return np.stack([o for o, _ in out]), [i for _, i in out]
+
+    def step(self, actions):
+        if len(actions) != self.num_envs:
+            raise InputError(f"actions: expected {self.num_envs}, found {len(actions)}")
+        for c, a in zip(self._conns, actions):
+            c.send(("step", int(a)))
+        out = self._gather()
+        obs, rewards, terminated, truncated, infos = zip(*out)
+        return (np.stack(obs), np.asarray(rewards), np.asarray(terminated), np.asarray(truncated),
+                list(infos))
+
+    def close(self):
+        for c in self._conns:
+            try:
+                c.send(("close", None))
+            except (BrokenPipeError, OSError):
+                pass
+        for p in self._procs:
+            p.join(timeout=10)
+        self._conns, self._procs = [], []
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()

@@ -106,3 +106,34 @@ def test_the_continuous_observation_and_the_spaces():
         assert env.action_space.n == 7 and len(info["action_mask"]) == 7
     with pytest.raises(ValueError, match="the FSM is a controller"):
         ecosim.Policy("fsm")
+
+
+def test_a_vec_env_plays_the_episodes_of_one_env_in_its_workers():
+    """Worker i plays episodes i, i + 2, ...: with a constant action, the rewards of episodes 0-3
+    from two workers are those of one Env."""
+    def one_env():
+        with ecosim.Env(SCENARIO, episode_steps=15) as env:
+            totals = []
+            for k in range(4):
+                env.reset(seed=9) if k == 0 else env.reset()
+                done, total = False, 0.0
+                while not done:
+                    _, r, term, trunc, _ = env.step(1)
+                    total += r
+                    done = term or trunc
+                totals.append(total)
+            return totals
+
+    expected = one_env()
+    with ecosim.VecEnv(2, SCENARIO, episode_steps=15) as venv:
+        obs, _ = venv.reset(seed=9)
+        assert obs.shape == (2, 13)
+        totals, running = [[], []], [0.0, 0.0]
+        while min(len(t) for t in totals) < 2:
+            _, rewards, term, trunc, _ = venv.step([1, 1])
+            for i in range(2):
+                running[i] += rewards[i]
+                if term[i] or trunc[i]:
+                    totals[i].append(running[i])
+                    running[i] = 0.0
+    assert [totals[0][0], totals[1][0], totals[0][1], totals[1][1]] == expected
