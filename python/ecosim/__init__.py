@@ -76,6 +76,9 @@ def _setting(key, value):
 class Env:
     """The ego's environment: `ecosim run`'s episodes, one decision per step.
 
+    record="results.db": every episode that ends goes to that results database, as a run of kind
+    `python` named after `driver` (stored when the next episode starts, or at close), so that
+    `ecosim episodes` and `ecosim replay` read it; the seed is then the configuration's.
     observation="paper": the paper's discrete observation (13 values in 0..2 for the AV, or 11
     with observations=11), its index in info["observation_index"]; "continuous": float32 gaps (m)
     and range rates (m/s) of the five neighbours, lane, speed (m/s), SOC (%).
@@ -84,7 +87,7 @@ class Env:
     metadata = {"render_modes": []}
 
     def __init__(self, scenario, config=None, observation="paper", observations=13,
-                 settings=None, **overrides):
+                 settings=None, record=None, driver="python", **overrides):
         if observation not in ("paper", "continuous"):
             raise ValueError(f"observation: expected 'paper' or 'continuous', found {observation!r}")
         sets = []
@@ -92,7 +95,8 @@ class Env:
             sets.append(_setting(key, value))
         for key, value in overrides.items():
             sets.append(_setting(_SHORT.get(key, key.replace("__", ".")), value))
-        self._core = _Env(str(scenario), "" if config is None else str(config), sets, observations)
+        self._core = _Env(str(scenario), "" if config is None else str(config), sets, observations,
+                          "" if record is None else str(record), str(driver))
         self._mode = observation
         self._seed = self._core.seed()
         self._episode = -1

@@ -12,7 +12,8 @@ namespace {
 constexpr std::pair<RunKind, const char*> kRunKinds[] = {{RunKind::Cycle, "cycle"},
                                                          {RunKind::Run, "run"},
                                                          {RunKind::Train, "train"},
-                                                         {RunKind::Eval, "eval"}};
+                                                         {RunKind::Eval, "eval"},
+                                                         {RunKind::Python, "python"}};
 }  // namespace
 
 const char* run_kind_text(RunKind kind) {

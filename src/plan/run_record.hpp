@@ -15,8 +15,9 @@ namespace ecosim {
 // Which command made a run: stored as text in `runs.kind`, written only through run_kind_text;
 // where a kind read back decides something, parse_run_kind names it (merge compares the text of
 // two databases as it is).
-enum class RunKind { Cycle, Run, Train, Eval };
-const char* run_kind_text(RunKind kind);  // "cycle", "run", "train", "eval"
+enum class RunKind { Cycle, Run, Train, Eval, Python };
+// "cycle", "run", "train", "eval", "python" (an ecosim.Env run recorded from Python)
+const char* run_kind_text(RunKind kind);
 // The kind a `runs.kind` text names, or none for a text no ecosim writes.
 std::optional<RunKind> parse_run_kind(std::string_view text);
 

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,11 @@
 #include "plan/command_inputs.hpp"
 #include "plan/plan.hpp"
 #include "powertrain/bev_powertrain.hpp"
+#include "results/episode_results.hpp"
+#include "results/sqlite_db.hpp"
 #include "sumo/sumo_traffic.hpp"
 #include "util/errors.hpp"
+#include "util/utc_time.hpp"
 
 namespace py = pybind11;
 
@@ -54,29 +58,42 @@ py::dict reward_dict(const RewardComponents& r) {
 
 class PyEnv {
  public:
+  // `record`: a results database the finished episodes go to, as a run of kind python whose
+  // identity is the configuration's and `driver`, the name of what drives the ego.
   PyEnv(const std::string& scenario, const std::string& config,
-        const std::vector<std::string>& sets, int observation_count) {
+        const std::vector<std::string>& sets, int observation_count, const std::string& record,
+        const std::string& driver) {
     if (g_env_open) {
       throw Error(
           "ecosim.Env: this process already has an open Env, and libsumo holds one simulation "
           "per process; close it first (env.close()), or run each Env in a process of its own");
     }
     PlanRequest r;
-    r.kind = RunKind::Run;
+    r.kind = record.empty() ? RunKind::Run : RunKind::Python;
     r.config = load_run_config(scenario, config, sets);
     r.config_role = "experiment";
-    r.command_line = "python: ecosim.Env";
+    r.command_line = "python: ecosim.Env, driver " + driver;
     r.sumo_version = SumoTraffic::version();
+    if (!record.empty()) r.overrides.out = record;
     plan_ = std::make_unique<Plan>(make_plan(std::move(r)));
+    if (!record.empty()) open_record(driver);
     traffic_ = make_sumo_traffic(traffic_request(*plan_));
     check_ring_capacity(plan_->config, traffic_->road(), traffic_->vehicle_length_m());
     env_ = std::make_unique<EgoEnv>(*traffic_, *plan_, observation_count);
     g_env_open = true;
   }
-  ~PyEnv() { close(); }
+  ~PyEnv() {
+    try {
+      close();
+    } catch (const std::exception&) {  // a destructor must not throw; close() says it when called
+    }
+  }
 
   void close() {
     if (!env_) return;
+    store_ended();
+    if (db_) finish_run(*db_, run_id_, utc_now_iso8601());
+    db_.reset();
     env_.reset();
     traffic_.reset();
     g_env_open = false;
@@ -87,7 +104,24 @@ class PyEnv {
   }
   const Plan& plan() const { return *plan_; }
 
-  void reset(int episode, std::optional<std::uint64_t> seed) { env().reset(episode, seed); }
+  void reset(int episode, std::optional<std::uint64_t> seed) {
+    store_ended();
+    if (db_) {
+      if (seed && *seed != plan_->config.seed) {
+        throw InputError("reset: this Env records the episodes of seed " +
+                         std::to_string(plan_->config.seed) +
+                         " (set seed= when making it), found seed " + std::to_string(*seed));
+      }
+      if (stored_.count(episode)) {
+        throw InputError(plan_->config.out.string() + ": episode " + std::to_string(episode) +
+                         " of this run (driver " + driver_ +
+                         ") is stored already; give another driver name or database, or reset to "
+                         "another episode");
+      }
+    }
+    env().reset(episode, seed);
+    ended_ = false;
+  }
   std::vector<int> observation() {
     const Observation o = env().observation();
     return {o.values.begin(), o.values.begin() + o.count};
@@ -110,6 +144,7 @@ class PyEnv {
     }
     const EgoStepResult s =
         env().step(action_of(action), probability, static_cast<PolicySource>(source));
+    ended_ = s.terminated || s.truncated;
     return py::make_tuple(reward_dict(s.reward), static_cast<int>(s.carried_out), s.terminated,
                           s.truncated);
   }
@@ -145,9 +180,35 @@ class PyEnv {
   }
 
  private:
+  void open_record(const std::string& driver) {
+    driver_ = driver;
+    *plan_->run.run_key += "# driven from Python by " + driver + "\n";
+    db_ = std::make_unique<SqliteDb>(SqliteDb::open_for_writing(plan_->config.out));
+    const RunHandle h = open_run(*db_, plan_->run);
+    run_id_ = h.run_id;
+    stored_ = h.episodes_done;
+    if (h.resumed) mark_run_unfinished(*db_, run_id_);
+    recorded_ = plan_->config;
+    recorded_.ego_policy = "python:" + driver;  // what drove the ego, in episodes.policy
+  }
+  // An episode that ended (ego collision or its last step) into the database, once.
+  void store_ended() {
+    if (!db_ || !ended_ || !env_) return;
+    const EpisodeResult r = env_->finish();
+    write_episode(*db_, run_id_, recorded_, r, plan_->config.record_steps == RecordSteps::All);
+    stored_.insert(env_->episode_index());
+    ended_ = false;
+  }
+
   std::unique_ptr<Plan> plan_;
   std::unique_ptr<Traffic> traffic_;
   std::unique_ptr<EgoEnv> env_;
+  std::unique_ptr<SqliteDb> db_;
+  std::int64_t run_id_ = 0;
+  std::set<int> stored_;
+  ExperimentConfig recorded_;
+  std::string driver_;
+  bool ended_ = false;
 };
 
 class PyPolicy {
@@ -196,7 +257,8 @@ PYBIND11_MODULE(_ecosim, m) {
   for (int a = 0; a < kActionCount; ++a) actions.emplace_back(action_name(static_cast<Action>(a)));
   m.attr("ACTIONS") = actions;
   py::class_<PyEnv>(m, "_Env")
-      .def(py::init<const std::string&, const std::string&, const std::vector<std::string>&, int>())
+      .def(py::init<const std::string&, const std::string&, const std::vector<std::string>&, int,
+                    const std::string&, const std::string&>())
       .def("close", &PyEnv::close)
       .def("reset", &PyEnv::reset, py::arg("episode"), py::arg("seed") = py::none())
       .def("observation", &PyEnv::observation)

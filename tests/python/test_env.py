@@ -137,3 +137,31 @@ def test_a_vec_env_plays_the_episodes_of_one_env_in_its_workers():
                     totals[i].append(running[i])
                     running[i] = 0.0
     assert [totals[0][0], totals[1][0], totals[0][1], totals[1][1]] == expected
+
+
+def test_a_recorded_python_run_is_listed_and_replayed_by_the_binary(tmp_path):
+    db = tmp_path / "py.db"
+
+    def play(episodes):
+        with ecosim.Env(SCENARIO, episode_steps=20, record=db, driver="accelerate-always") as env:
+            for _ in range(episodes):
+                env.reset()
+                done = False
+                while not done:
+                    _, _, terminated, truncated, _ = env.step(1)
+                    done = terminated or truncated
+
+    play(3)
+    listing = subprocess.run([ECOSIM, "episodes", str(db)], capture_output=True, text=True,
+                             check=True).stdout
+    assert listing.count("python:accelerate-always") == 3
+    con = sqlite3.connect(db)
+    assert con.execute("SELECT kind, command_line FROM runs").fetchall() == [
+        ("python", "python: ecosim.Env, driver accelerate-always")]
+    replay = subprocess.run([ECOSIM, "replay", str(db), "--episode", "2", "--headless"],
+                            capture_output=True, text=True)
+    assert replay.returncode == 0, replay.stderr
+    # The same driver again: episode 0 is stored, and is not written twice.
+    with pytest.raises(ValueError, match="episode 0 of this run .* is stored already"):
+        play(1)
+    assert con.execute("SELECT count(*) FROM episodes").fetchone() == (3,)
