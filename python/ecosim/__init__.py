@@ -66,8 +66,6 @@ def _setting(key, value):
         text = value
     elif isinstance(value, bool):
         text = "true" if value else "false"
-    elif isinstance(value, (list, tuple)) and key == "traffic.cars":
-        text = json.dumps(list(value))
     else:
         text = json.dumps(value)
     return f"{key}={text}"

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 namespace ecosim {
-namespace {
 
 std::vector<std::string> split_path(std::string_view path) {
   std::vector<std::string> parts;
@@ -14,8 +13,6 @@ std::vector<std::string> split_path(std::string_view path) {
   }
   return parts;
 }
-
-}  // namespace
 
 KeyName split_key_name(std::string_view dotted) {
   const auto dot = dotted.rfind('.');

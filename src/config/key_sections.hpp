@@ -25,6 +25,8 @@ struct KeyName {
   std::string leaf;
 };
 KeyName split_key_name(std::string_view dotted);
+// "a.b.c" -> {"a", "b", "c"}.
+std::vector<std::string> split_path(std::string_view path);
 
 class KeySections {
  public:

@@ -152,6 +152,17 @@ class KeyTable {
     return k;
   }
 
+  // A key read and written by functions of its own (a structured value, or one read with a
+  // fallback); `read` is called only when the key is present.
+  ConfigKey<C>& custom(std::string name, std::string type, std::string doc,
+                       std::function<void(const YamlReader& s, std::string_view leaf, C& c)> read,
+                       std::function<void(YAML::Emitter& e, const C& c)> write) {
+    auto& k = add_key(std::move(name), std::move(type), std::move(doc));
+    k.read = std::move(read);
+    k.write = std::move(write);
+    return k;
+  }
+
   // Every key and check of `inner`, a table of the member `member(c)` of C, in its order.
   template <class Inner, class M>
   void include(const KeyTable<Inner>& inner, M member) {
@@ -188,11 +199,14 @@ class KeyTable {
     for (const Check& ch : checks_) ch(root, c);
   }
 
-  // Every key (but unset optional paths) with its value, as YAML, nested maps in table order.
-  std::string yaml(const C& c) const {
+  // Every key (but unset optional paths, and those named in `leave_out`) with its value, as
+  // YAML, nested maps in table order.
+  std::string yaml(const C& c, const std::vector<std::string>& leave_out = {}) const {
     YamlMapWriter w;
     for (const ConfigKey<C>& k : keys_) {
-      if (k.written(c)) k.write(w.key(k.name), c);
+      if (!k.written(c)) continue;
+      if (std::find(leave_out.begin(), leave_out.end(), k.name) != leave_out.end()) continue;
+      k.write(w.key(k.name), c);
     }
     return w.finish();
   }

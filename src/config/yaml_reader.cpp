@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "config/key_sections.hpp"
 #include "util/canonical_path.hpp"
 #include "util/errors.hpp"
 #include "util/number_text.hpp"
@@ -106,11 +107,7 @@ YamlReader YamlReader::load_file(const std::filesystem::path& path,
       throw InputError("--set " + set + ": expected a YAML value, found a syntax error: " + e.msg);
     }
     // Walks down the dotted key through handles (YAML::Node is one), making missing maps.
-    std::vector<std::string> parts;
-    for (std::size_t b = 0, e = 0; e != std::string::npos; b = e + 1) {
-      e = key.find('.', b);
-      parts.push_back(key.substr(b, e == std::string::npos ? e : e - b));
-    }
+    const std::vector<std::string> parts = split_path(key);
     YAML::Node at = r.node_;
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
       if (!at[parts[i]].IsMap()) at[parts[i]] = YAML::Node(YAML::NodeType::Map);

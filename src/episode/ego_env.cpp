@@ -19,13 +19,7 @@ class EgoEnv::ExternalEgo final : public Driver {
   DriverCommand decide(const DriverView& v, Rng&) override {
     const Observation obs = driver_observation(v, /*av=*/true, count_);
     carried_ = v.mask.allowed(action_) ? action_ : Action::Maintain;
-    return {commanded_speed(v.self.speed, carried_, v.kinematics),
-            commanded_lane(v.self.lane, carried_),
-            carried_,
-            -1,
-            static_cast<std::int64_t>(obs.index()),
-            probability_,
-            source_};
+    return action_command(v, carried_, obs, probability_, source_);
   }
 
  private:
@@ -73,38 +67,28 @@ void EgoEnv::reset(int episode, std::optional<std::uint64_t> seed) {
   const EpisodeSpec spec =
       draw_episode(c, traffic_.road(), traffic_.vehicle_length_m(), episode, rng_);
   loop_->begin(spec, rng_, *sink_);
+  look();
   episode_ = episode;
   running_ = true;
   begun_ = true;
 }
 
-Observation EgoEnv::observation() const {
-  Observation o;
-  loop_->with_ego_view(
-      [&](const DriverView& v) { o = driver_observation(v, /*av=*/true, observation_count_); });
-  return o;
-}
-
-std::array<float, EgoEnv::kContinuousValues> EgoEnv::continuous_observation() const {
-  std::array<float, kContinuousValues> out{};
+void EgoEnv::look() {
   const double horizon = plan_.config.observation.horizon_m;
   loop_->with_ego_view([&](const DriverView& v) {
+    observation_ = driver_observation(v, /*av=*/true, observation_count_);
+    mask_ = v.mask;
     for (int k = 0; k < kNeighbourCount; ++k) {
       const NeighbourInfo& n = v.scan.n[static_cast<std::size_t>(k)];
-      out[static_cast<std::size_t>(2 * k)] = static_cast<float>(n.present ? n.gap_m : horizon);
-      out[static_cast<std::size_t>(2 * k + 1)] = static_cast<float>(n.present ? n.rate_mps : 0.0);
+      continuous_[static_cast<std::size_t>(2 * k)] =
+          static_cast<float>(n.present ? n.gap_m : horizon);
+      continuous_[static_cast<std::size_t>(2 * k + 1)] =
+          static_cast<float>(n.present ? n.rate_mps : 0.0);
     }
-    out[10] = static_cast<float>(v.self.lane);
-    out[11] = static_cast<float>(v.self.speed);
-    out[12] = static_cast<float>(v.soc_pct);
+    continuous_[10] = static_cast<float>(v.self.lane);
+    continuous_[11] = static_cast<float>(v.self.speed);
+    continuous_[12] = static_cast<float>(v.soc_pct);
   });
-  return out;
-}
-
-ActionMask EgoEnv::action_mask() const {
-  ActionMask m = ActionMask::all();
-  loop_->with_ego_view([&](const DriverView& v) { m = v.mask; });
-  return m;
 }
 
 EgoStepResult EgoEnv::step(Action a, double probability, PolicySource source) {
@@ -112,6 +96,7 @@ EgoStepResult EgoEnv::step(Action a, double probability, PolicySource source) {
   ego_->set(a, probability, source);
   const bool more = loop_->step();
   running_ = more;
+  look();
   EgoStepResult r;
   r.reward = sink_->reward();
   r.carried_out = ego_->carried_out();

@@ -34,14 +34,15 @@ class EgoEnv {
   // Starts episode k of the plan's seed (or of `seed`), drawn as `ecosim run` with that seed draws
   // it (Rng::for_stream(seed, k), draw_episode). An episode under way is dropped.
   void reset(int episode, std::optional<std::uint64_t> seed = std::nullopt);
-  // What the ego sees before its next decision, and the actions allowed then.
-  Observation observation() const;
+  // What the ego sees before its next decision, and the actions allowed then (taken once after
+  // each reset and step, whoever asks how often).
+  const Observation& observation() const { return observation_; }
   // The same as numbers: for each neighbour (front, front-left, front-right, rear-left,
   // rear-right) its bumper gap in m and range rate in m/s (the horizon and 0 when none is within
   // it), then the lane (0 = right), the speed in m/s and the SOC in %.
   static constexpr int kContinuousValues = 13;
-  std::array<float, kContinuousValues> continuous_observation() const;
-  ActionMask action_mask() const;
+  const std::array<float, kContinuousValues>& continuous_observation() const { return continuous_; }
+  ActionMask action_mask() const { return mask_; }
   // The episode's stream. A policy acting for the ego draws its action from it before step, as the
   // ego's driver draws in `ecosim run` (first in each step), so the episode is the same.
   Rng& rng() { return rng_; }
@@ -63,6 +64,7 @@ class EgoEnv {
  private:
   class ExternalEgo;
   class StepSink;
+  void look();  // the ego's view of the state now into observation_, continuous_ and mask_
 
   Traffic& traffic_;
   const Plan& plan_;
@@ -71,6 +73,9 @@ class EgoEnv {
   std::unique_ptr<StepSink> sink_;
   std::unique_ptr<EpisodeLoop> loop_;
   Rng rng_{0};
+  Observation observation_;
+  std::array<float, kContinuousValues> continuous_{};
+  ActionMask mask_ = ActionMask::all();
   int episode_ = -1;
   bool running_ = false;  // begun and not over
   bool begun_ = false;    // begun and not finished

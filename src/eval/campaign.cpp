@@ -37,12 +37,7 @@ std::uint64_t cell_seed(std::uint64_t campaign_seed, int cars) {
 }
 
 std::string campaign_key(const Campaign& c) {
-  Campaign identity = c;
-  identity.name.clear();
-  identity.episodes_per_cell = 0;
-  identity.checks.clear();
-  identity.out.clear();
-  return campaign_keys().yaml(identity);
+  return campaign_keys().yaml(c, {"name", "episodes_per_cell", "checks", "record.out"});
 }
 
 }  // namespace ecosim

@@ -9,49 +9,35 @@ namespace {
 
 using Table = KeyTable<Campaign>;
 
-// A key with a structure of its own (campaign_sections.hpp).
-ConfigKey<Campaign>& structured(Table& t, std::string name, std::string type, std::string doc,
-                                void (*read)(const YamlReader&, std::string_view, Campaign&),
-                                void (*write)(YAML::Emitter&, const Campaign&)) {
-  ConfigKey<Campaign> k;
-  k.name = std::move(name);
-  k.type = std::move(type);
-  k.doc = std::move(doc);
-  k.read = read;
-  k.write = write;
-  return t.add(std::move(k));
-}
-
+// The structured keys are read and written by campaign_sections.hpp.
 Table make_campaign_keys() {
   Table t;
-  t.string("name", ECOSIM_FIELD(name), "the campaign's name in the database and the report")
-      .written = [](const Campaign& c) { return !c.name.empty(); };
+  t.string("name", ECOSIM_FIELD(name), "the campaign's name in the database and the report");
   t.path("scenario", ECOSIM_FIELD(scenario), "the .sumocfg").required = true;
   t.path("experiment", ECOSIM_FIELD(experiment),
          "the experiment file every cell starts from (default: experiment.yaml beside the "
          "scenario)");
   t.whole("seed", 0, kMaxSeed, ECOSIM_FIELD(seed), "the campaign seed; cell seeds derive from it");
   t.whole("episodes_per_cell", 1, kMaxCount, ECOSIM_FIELD(episodes_per_cell),
-          "episodes in every cell")
-      .written = [](const Campaign& c) { return c.episodes_per_cell > 0; };  // 0: identity
+          "episodes in every cell");
   t.whole("episode_steps", 1, kMaxEpisodeSteps, ECOSIM_FIELD(episode_steps),
           "1-s decisions per episode");
   t.range("soc_start_pct", 0, 100, ECOSIM_FIELD(soc_start_min_pct), ECOSIM_FIELD(soc_start_max_pct),
           "the ego's SOC at the start, uniform");
-  structured(t, "cars", "a list of whole numbers in [0, 200] or {from, to, step}",
-             "the densities n_c", read_campaign_cars, write_campaign_cars);
-  structured(t, "policies", "a map of name: policy or name: {policy, addon}",
-             "the policies under test", read_campaign_policies, write_campaign_policies)
+  t.custom("cars", "a list of whole numbers in [0, 200] or {from, to, step}", "the densities n_c",
+           read_campaign_cars, write_campaign_cars);
+  t.custom("policies", "a map of name: policy or name: {policy, addon}", "the policies under test",
+           read_campaign_policies, write_campaign_policies)
       .required = true;
-  structured(t, "environments", "a map of name: {mix, policies}", "the traffic environments",
-             read_campaign_environments, write_campaign_environments)
+  t.custom("environments", "a map of name: {mix, policies}", "the traffic environments",
+           read_campaign_environments, write_campaign_environments)
       .required = true;
-  structured(t, "cells", "a list of {policies: [...], environments: [...]}",
-             "the (policy, environment) pairs run at every density", read_campaign_cells,
-             write_campaign_cells)
+  t.custom("cells", "a list of {policies: [...], environments: [...]}",
+           "the (policy, environment) pairs run at every density", read_campaign_cells,
+           write_campaign_cells)
       .required = true;
-  structured(t, "checks", "a list of checks", "policy gates", read_campaign_checks,
-             write_campaign_checks)
+  t.custom("checks", "a list of checks", "policy gates", read_campaign_checks,
+           write_campaign_checks)
       .written = [](const Campaign& c) { return !c.checks.empty(); };
   t.choice<RecordSteps>("record.steps", {{"all", RecordSteps::All}, {"none", RecordSteps::None}},
                         ECOSIM_FIELD(record_steps), "per-step rows of every vehicle");

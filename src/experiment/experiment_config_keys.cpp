@@ -15,15 +15,12 @@ constexpr double kBig = 1e9;
 
 template <class F>
 void policy(Table& t, std::string name, F field, std::string type, std::string doc) {
-  ConfigKey<ExperimentConfig> k;
-  k.name = std::move(name);
-  k.type = std::move(type);
-  k.doc = std::move(doc);
-  k.read = [=](const YamlReader& s, std::string_view leaf, ExperimentConfig& c) {
-    field(c) = read_policy_spec(s, leaf, field(c));
-  };
-  k.write = [=](YAML::Emitter& e, const ExperimentConfig& c) { e << field(c); };
-  t.add(std::move(k));
+  t.custom(
+      std::move(name), std::move(type), std::move(doc),
+      [=](const YamlReader& s, std::string_view leaf, ExperimentConfig& c) {
+        field(c) = read_policy_spec(s, leaf, field(c));
+      },
+      [=](YAML::Emitter& e, const ExperimentConfig& c) { e << field(c); });
 }
 
 void add_run_keys(Table& t) {

@@ -24,11 +24,13 @@ class CountingSinks final : public GroupSinks {
 
 }  // namespace
 
-Job::Job(JobRequest request, WorkFactory make_work)
-    : request_(std::move(request)),
+Job::Job(const JobRequest& r, WorkFactory make_work)
+    : out_(r.out),
+      episodes_(r.episodes),
+      counted_from_(r.counted_from),
+      campaign_(r.campaign.has_value()),
       make_work_(std::move(make_work)),
-      db_(SqliteDb::open_for_writing(request_.out)) {
-  const JobRequest& r = request_;
+      db_(SqliteDb::open_for_writing(r.out)) {
   if (r.campaign) {
     ensure_results_schema(db_);
     campaign_id_ = open_campaign(db_, *r.campaign);
@@ -74,12 +76,12 @@ void Job::run_share(const std::vector<int>& share, const TrafficFactory& make_tr
   const EpisodeWork work = make_work_(make_traffic);
   const std::unique_ptr<Traffic> traffic = work.make_traffic();
   ProgressSink counter(progress);
-  if (request_.counted_from) {
+  if (counted_from_) {
     CountingSinks sinks(counter);
     run_episode_items(work, *traffic, items, sinks, stop);
     return;
   }
-  SqliteDb db = SqliteDb::open_for_writing(request_.out);
+  SqliteDb db = SqliteDb::open_for_writing(out_);
   DatabaseSinks sinks(db, &run_of_group_, &counter);
   run_episode_items(work, *traffic, items, sinks, stop);
 }
@@ -107,14 +109,14 @@ bool Job::execute(int workers, const TrafficFactory& make_traffic,
 void Job::execute_distributed(DistributedRanks& ranks, const TrafficFactory& make_traffic,
                               const std::function<void(int)>& progress,
                               const std::atomic<bool>* stop) {
-  if (request_.counted_from) {
+  if (counted_from_) {
     throw Error("internal: a job whose episodes are counted, not stored, runs in one process");
   }
   ranks.serve(items_, make_work_(make_traffic), db_, run_of_group_, progress, stop);
 }
 
 std::int64_t Job::done_in(std::size_t group) {
-  if (request_.counted_from) return *request_.counted_from + counted_;
+  if (counted_from_) return *counted_from_ + counted_;
   return stored_episodes(db_, run_of_group_[group]);
 }
 
@@ -127,13 +129,13 @@ std::int64_t Job::finish() {
     if (!seen.insert(run_of_group_[g]).second) continue;
     const std::int64_t have = done_in(g);
     done += have;
-    if (have >= request_.episodes) {
+    if (have >= episodes_) {
       finish_run(db_, run_of_group_[g], now);
     } else {
       all = false;
     }
   }
-  if (!request_.campaign) return done;
+  if (!campaign_) return done;
   if (all) set_campaign_finished(db_, campaign_id_, now);
   return campaign_episodes_stored(db_, campaign_id_);
 }

@@ -46,8 +46,10 @@ using WorkFactory = std::function<EpisodeWork(const TrafficFactory& make_traffic
 class Job final : public EpisodeJob {
  public:
   // Opens (or creates) the database, the campaign and the runs, takes the claims, and lists the
-  // episodes to do. Throws InputError if another process holds a claim.
-  Job(JobRequest request, WorkFactory make_work);
+  // episodes to do. Throws InputError if another process holds a claim. The request is not kept:
+  // its run records (with the contents of every input file, for each of a campaign's cells) are
+  // in the database once the constructor returns.
+  Job(const JobRequest& request, WorkFactory make_work);
 
   const std::vector<std::int64_t>& run_ids() const { return run_of_group_; }
   std::int64_t campaign_id() const { return campaign_id_; }
@@ -70,7 +72,10 @@ class Job final : public EpisodeJob {
                  const std::function<void(int)>& progress, const std::atomic<bool>* stop) const;
   std::int64_t done_in(std::size_t group);
 
-  JobRequest request_;
+  std::filesystem::path out_;
+  int episodes_;
+  std::optional<int> counted_from_;
+  bool campaign_;
   WorkFactory make_work_;
   SqliteDb db_;
   std::unique_ptr<RunClaim> claim_;  // the campaign's, or the single run's

@@ -30,7 +30,7 @@ Job make_run_job(const Plan& plan, std::pair<int, int> shard) {
   r.runs = {plan.run};
   r.episodes = plan.config.episodes;
   r.shard = shard;
-  return Job(std::move(r), [&plan](const TrafficFactory& make_traffic) {
+  return Job(r, [&plan](const TrafficFactory& make_traffic) {
     return run_episode_work(plan, make_traffic);
   });
 }

@@ -19,14 +19,18 @@ DriverCommand PolicyDriver::decide(const DriverView& v, Rng& rng) {
   const PolicyChoice c =
       ego_ ? policy_->choose(obs, v.mask, rng)
            : PolicyChoice{policy_->act(obs, v.mask, rng), std::numeric_limits<double>::quiet_NaN()};
-  const Action a = c.action;
+  return action_command(v, c.action, obs, c.probability, c.source);
+}
+
+DriverCommand action_command(const DriverView& v, Action a, const Observation& observed,
+                             double probability, PolicySource source) {
   return {commanded_speed(v.self.speed, a, v.kinematics),
           commanded_lane(v.self.lane, a),
           a,
           -1,
-          static_cast<std::int64_t>(obs.index()),
-          c.probability,
-          c.source};
+          static_cast<std::int64_t>(observed.index()),
+          probability,
+          source};
 }
 
 DriverCommand FsmDriver::decide(const DriverView& v, Rng&) {

@@ -77,6 +77,10 @@ class PolicyDriver final : public Driver {
 // The observation a driver on the AV (or level-k) observation space sees, with the policy's count.
 Observation driver_observation(const DriverView& v, bool av, int count);
 
+// The command that carries out action `a` (one of the seven) chosen on `observed`.
+DriverCommand action_command(const DriverView& v, Action a, const Observation& observed,
+                             double probability, PolicySource source);
+
 // The FSM benchmark controller (spec section 4): continuous acceleration, clamped to the speed
 // bounds; its nearest action is what is recorded and rewarded.
 class FsmDriver final : public Driver {

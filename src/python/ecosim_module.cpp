@@ -128,7 +128,7 @@ class PyEnv {
   }
   std::int64_t observation_index() { return env().observation().index(); }
   py::array_t<float> continuous() {
-    const auto v = env().continuous_observation();
+    const auto& v = env().continuous_observation();
     return py::array_t<float>(static_cast<py::ssize_t>(v.size()), v.data());
   }
   std::vector<bool> action_mask() {
@@ -227,7 +227,7 @@ class PyPolicy {
   // driver of `ecosim run` draws it: (action, probability, source) for Env.step.
   py::tuple choose(PyEnv& e) {
     EgoEnv& env = e.env();
-    Observation o = env.observation();
+    Observation o = env.observation();  // a copy: the policy may read fewer values
     o.count = policy_->observation_count();
     const PolicyChoice c = policy_->choose(o, env.action_mask(), env.rng());
     return py::make_tuple(static_cast<int>(c.action), c.probability, static_cast<int>(c.source));

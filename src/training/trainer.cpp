@@ -231,7 +231,7 @@ TrainingSummary train(const Plan& plan, const TrainingConfig& c, const TrainingO
   request.episodes = episodes;
   request.counted_from = static_cast<int>(done);
   std::unique_ptr<TrainingMonitor> monitor;  // made once the job knows the run
-  Job job(std::move(request), [&](const TrafficFactory&) {
+  Job job(request, [&](const TrafficFactory&) {
     EpisodeWork w;
     w.make_traffic = [&traffic] { return std::move(traffic); };
     // Stops where the monitor says (at a block end after an interrupt), not between any episodes.
