@@ -24,9 +24,9 @@ import multiprocessing
 
 import numpy as np
 
-from ._ecosim import ACTIONS, InputError, _Env, _Policy
+from ._ecosim import ACTIONS, InputError, _Env, _Policy, cell_seed
 
-__all__ = ["ACTIONS", "Env", "VecEnv", "Policy", "InputError", "Discrete", "Box"]
+__all__ = ["ACTIONS", "Env", "VecEnv", "Policy", "InputError", "Discrete", "Box", "cell_seed"]
 
 # The named options of `ecosim run` and the keys they set.
 _SHORT = {"cars": "traffic.cars", "ego_policy": "ego.policy", "addon": "ego.addon"}
@@ -97,6 +97,9 @@ class Env:
                           "" if record is None else str(record), str(driver))
         self._mode = observation
         self._seed = self._core.seed()
+        # The observation horizon (observation.horizon_m): a continuous gap of no neighbour.
+        self.horizon_m = self._core.horizon_m()
+        self.episode_steps = self._core.episode_steps()
         self._episode = -1
         self.action_space = Discrete(len(ACTIONS))
         if observation == "paper":

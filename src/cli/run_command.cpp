@@ -6,7 +6,6 @@
 
 #include "cli/command_options.hpp"
 #include "cli/job_progress.hpp"
-#include "config/yaml_reader.hpp"
 #include "jobs/distributed.hpp"
 #include "jobs/run_job.hpp"
 #include "plan/command_inputs.hpp"
@@ -54,18 +53,6 @@ ConfigOverrides overrides_of(const RunOptions& o) {
   return v;
 }
 
-// --config may name a training file: an experiment file plus a `training` section. run reads it
-// as the experiment it is; the section is checked with the training key table and not used, so
-// that the file's world (traffic, n_c, reward) can be run with a frozen policy
-// (tools/policy-reward.sh) without a copy of the file.
-ExperimentConfig config_of(const RunOptions& o) {
-  if (!o.config.empty() && file_exists(o.config) &&
-      YamlReader::load_file(o.config).has("training")) {
-    return run_config_of(o.sumocfg, load_training_config(o.config, o.sets).experiment);
-  }
-  return load_run_config(o.sumocfg, o.config, o.sets);
-}
-
 void print_summary(const RunSummary& s, const std::filesystem::path& out, std::int64_t run_id) {
   std::printf("%10s %16s %19s %8s %12s %18s\n", "episodes", "collision rate", "lane changes / ep",
               "MPGe", "mean speed", "MPGe w/o collision");
@@ -83,7 +70,7 @@ void print_summary(const RunSummary& s, const std::filesystem::path& out, std::i
 int execute(const RunOptions& o, const std::string& command_line) {
   PlanRequest request;
   request.kind = RunKind::Run;
-  request.config = config_of(o);
+  request.config = load_run_or_training_config(o.sumocfg, o.config, o.sets);
   request.config_role = "experiment";
   request.overrides = overrides_of(o);
   request.command_line = command_line;

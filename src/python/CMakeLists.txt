@@ -13,7 +13,8 @@ pybind11_add_module(ecosim_python MODULE ecosim_module.cpp)
 set(ecosim_python_dir ${CMAKE_BINARY_DIR}/python/ecosim)
 set_target_properties(ecosim_python PROPERTIES OUTPUT_NAME _ecosim
                                                LIBRARY_OUTPUT_DIRECTORY ${ecosim_python_dir})
-target_link_libraries(ecosim_python PRIVATE ecosim_sumo ecosim_plan ecosim_episode ecosim_results)
+target_link_libraries(ecosim_python PRIVATE ecosim_sumo ecosim_plan ecosim_episode ecosim_results
+                                            ecosim_training ecosim_eval)
 ecosim_warnings(ecosim_python)
 # The package's Python part, copied beside the module at every build.
 add_custom_command(TARGET ecosim_python POST_BUILD

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "episode/ego_env.hpp"
+#include "eval/campaign.hpp"
 #include "experiment/episode_setup.hpp"
 #include "experiment/policy_factory.hpp"
 #include "plan/command_inputs.hpp"
@@ -23,6 +24,7 @@
 #include "results/episode_results.hpp"
 #include "results/sqlite_db.hpp"
 #include "sumo/sumo_traffic.hpp"
+#include "training/training_config.hpp"
 #include "util/errors.hpp"
 #include "util/utc_time.hpp"
 
@@ -70,7 +72,7 @@ class PyEnv {
     }
     PlanRequest r;
     r.kind = record.empty() ? RunKind::Run : RunKind::Python;
-    r.config = load_run_config(scenario, config, sets);
+    r.config = load_run_or_training_config(scenario, config, sets);  // as `ecosim run --config`
     r.config_role = "experiment";
     r.command_line = "python: ecosim.Env, driver " + driver;
     r.sumo_version = SumoTraffic::version();
@@ -256,6 +258,9 @@ PYBIND11_MODULE(_ecosim, m) {
   std::vector<std::string> actions;
   for (int a = 0; a < kActionCount; ++a) actions.emplace_back(action_name(static_cast<Action>(a)));
   m.attr("ACTIONS") = actions;
+  m.def(
+      "cell_seed", &cell_seed, py::arg("campaign_seed"), py::arg("cars"),
+      "The seed of a campaign's cells at density n_c (common random numbers, docs/evaluation.md)");
   py::class_<PyEnv>(m, "_Env")
       .def(py::init<const std::string&, const std::string&, const std::vector<std::string>&, int,
                     const std::string&, const std::string&>())
@@ -271,7 +276,8 @@ PYBIND11_MODULE(_ecosim, m) {
       .def("ego_steps", &PyEnv::ego_steps)
       .def("running", [](PyEnv& e) { return e.env().running(); })
       .def("seed", [](const PyEnv& e) { return e.plan().config.seed; })
-      .def("episode_steps", [](const PyEnv& e) { return e.plan().config.episode_steps; });
+      .def("episode_steps", [](const PyEnv& e) { return e.plan().config.episode_steps; })
+      .def("horizon_m", [](const PyEnv& e) { return e.plan().config.observation.horizon_m; });
   py::class_<PyPolicy>(m, "_Policy")
       .def(py::init<const std::string&>())
       .def("observation_count", &PyPolicy::observation_count)

@@ -26,6 +26,14 @@ struct TrainingConfig {
 // file's (YamlReader::load_file).
 TrainingConfig load_training_config(const std::filesystem::path& path,
                                     const std::vector<std::string>& sets = {});
+// The experiment of `ecosim run SCENARIO --config FILE` (and of ecosim.Env): FILE may be a
+// training file, an experiment file plus a `training` section, read as the experiment it holds
+// (the section is checked with the training key table and not used), so that a training's world
+// (traffic, n_c, reward) can be run with a frozen policy without a copy of the file; otherwise as
+// load_run_config reads an experiment file (FILE empty: experiment.yaml beside SCENARIO).
+ExperimentConfig load_run_or_training_config(const std::filesystem::path& sumocfg,
+                                             const std::filesystem::path& file,
+                                             const std::vector<std::string>& sets = {});
 // The resolved configuration: the experiment's keys and the training section.
 std::string resolved_training_yaml(const TrainingConfig& c);
 
