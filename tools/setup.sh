@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
 # Installs every Debian package ecosim needs (idempotent: only missing packages are installed, with
 # no prompts), then configures and builds one CMake preset (default: release).
-#   tools/setup.sh [release|debug|asan|fuzz]
+#   tools/setup.sh [--with-torch] [release|debug|asan|fuzz]
+# --with-torch also installs PyTorch for the deep-RL example (examples/dqn/README.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+with_torch=0
+if [ "${1:-}" = "--with-torch" ]; then
+  with_torch=1
+  shift
+fi
 
 packages=(
   build-essential cmake git pkg-config        # tool chain
@@ -22,6 +29,11 @@ packages=(
   pybind11-dev python3-dev python3-numpy       # the Python module `ecosim` (src/python)
   python3-pytest                               # its tests (tests/python)
 )
+if ((with_torch)); then
+  # PyTorch for examples/dqn, with OpenBLAS: Debian's torch uses the libblas.so.3 alternative,
+  # which without it is the reference BLAS (a DQN update 2-3 times slower, docs/performance.md).
+  packages+=(python3-torch python3-yaml libopenblas0-pthread)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

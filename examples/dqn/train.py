@@ -49,12 +49,22 @@ def main(argv=None):
                     help="experiment or training file of the world (default AV w/ e's training)")
     ap.add_argument("--log-every", type=int, default=50_000)
     ap.add_argument("--save-every", type=int, default=500_000)
+    ap.add_argument("--hp", action="append", default=[], metavar="KEY=VALUE",
+                    help="replace a hyperparameter of dqn.py (stored in the model file)")
     a = ap.parse_args(argv)
     if a.steps < 1:
         ap.error(f"--steps: expected a whole number >= 1, found {a.steps}")
+    hp = dict(dqn.HYPERPARAMETERS)
+    for item in a.hp:
+        key, sep, value = item.partition("=")
+        if not sep or key not in hp:
+            ap.error(f"--hp {item}: expected KEY=VALUE with KEY one of {', '.join(hp)}")
+        try:
+            hp[key] = type(hp[key])(value) if not isinstance(hp[key], list) else [int(v) for v in value.split(",")]
+        except ValueError:
+            ap.error(f"--hp {item}: expected a {type(hp[key]).__name__} for {key}, found {value!r}")
 
     torch.set_num_threads(1)
-    hp = dict(dqn.HYPERPARAMETERS)
     agent = dqn.Agent(hp, a.seed)
     env = ecosim.Env(a.scenario, config=a.config, observation="continuous")
     horizon = env.horizon_m

@@ -16,17 +16,31 @@ The world, traffic, powertrain and reward are `ecosim run`'s, read from the same
 Episode k after `reset(seed=S)` is episode k of `ecosim run --seed S`; a policy that draws its
 action with `Policy.choose(env)` draws from the episode's own stream, as the ego of `ecosim run`
 does, so the episodes are the same step for step. Gymnasium's conventions are followed without
-requiring the package. libsumo holds one simulation per process: one Env at a time.
+requiring the package; when `gymnasium` is importable, Env is a gymnasium.Env with gymnasium's
+spaces, registered as "ecosim/Highway3-v0" (the shipped scenario and its experiment file).
+libsumo holds one simulation per process: one Env at a time.
 """
 import json
 import math
 import multiprocessing
+import os
 
 import numpy as np
 
+from ._build import SOURCE_DIR
 from ._ecosim import ACTIONS, InputError, _Env, _Policy, cell_seed
 
-__all__ = ["ACTIONS", "Env", "VecEnv", "Policy", "InputError", "Discrete", "Box", "cell_seed"]
+try:  # optional (not a Debian 12 package): with it, Env is a gymnasium.Env with its spaces
+    import gymnasium as _gym
+except ImportError:
+    _gym = None
+
+__all__ = ["ACTIONS", "Env", "VecEnv", "Policy", "InputError", "Discrete", "Box", "cell_seed",
+           "SCENARIO", "GYM_ID"]
+
+# The shipped three-lane ring of the source tree this package was built from.
+SCENARIO = os.path.join(SOURCE_DIR, "sumo_scenarios", "highway3", "scenario.sumocfg")
+GYM_ID = "ecosim/Highway3-v0"
 
 # The named options of `ecosim run` and the keys they set.
 _SHORT = {"cars": "traffic.cars", "ego_policy": "ego.policy", "addon": "ego.addon"}
@@ -60,6 +74,14 @@ class Box:
         return x.shape == self.shape and bool(np.all(x >= self.low) and np.all(x <= self.high))
 
 
+def _discrete(n):
+    return _gym.spaces.Discrete(n) if _gym else Discrete(n)
+
+
+def _box(low, high, shape, dtype):
+    return _gym.spaces.Box(low, high, shape, dtype) if _gym else Box(low, high, shape, dtype)
+
+
 def _setting(key, value):
     """KEY=VALUE as `--set` takes it: strings as written, everything else as JSON (YAML reads it)."""
     if isinstance(value, str):
@@ -71,7 +93,7 @@ def _setting(key, value):
     return f"{key}={text}"
 
 
-class Env:
+class Env(_gym.Env if _gym else object):
     """The ego's environment: `ecosim run`'s episodes, one decision per step.
 
     record="results.db": every episode that ends goes to that results database, as a run of kind
@@ -80,12 +102,17 @@ class Env:
     observation="paper": the paper's discrete observation (13 values in 0..2 for the AV, or 11
     with observations=11), its index in info["observation_index"]; "continuous": float32 gaps (m)
     and range rates (m/s) of the five neighbours, lane, speed (m/s), SOC (%).
+    vehicle_streams=True: every vehicle draws its decisions from a stream of its own, as the cells
+    of `ecosim eval` do; with seed=ecosim.cell_seed(campaign_seed, n_c) and the campaign's
+    settings, episode k is episode k of the campaign's cells at n_c (common random numbers).
+    The default gives `ecosim run`'s episodes.
     """
 
     metadata = {"render_modes": []}
+    render_mode = None
 
     def __init__(self, scenario, config=None, observation="paper", observations=13,
-                 settings=None, record=None, driver="python", **overrides):
+                 settings=None, record=None, driver="python", vehicle_streams=False, **overrides):
         if observation not in ("paper", "continuous"):
             raise ValueError(f"observation: expected 'paper' or 'continuous', found {observation!r}")
         sets = []
@@ -94,18 +121,19 @@ class Env:
         for key, value in overrides.items():
             sets.append(_setting(_SHORT.get(key, key.replace("__", ".")), value))
         self._core = _Env(str(scenario), "" if config is None else str(config), sets, observations,
-                          "" if record is None else str(record), str(driver))
+                          "" if record is None else str(record), str(driver),
+                          bool(vehicle_streams))
         self._mode = observation
         self._seed = self._core.seed()
         # The observation horizon (observation.horizon_m): a continuous gap of no neighbour.
         self.horizon_m = self._core.horizon_m()
         self.episode_steps = self._core.episode_steps()
         self._episode = -1
-        self.action_space = Discrete(len(ACTIONS))
+        self.action_space = _discrete(len(ACTIONS))
         if observation == "paper":
-            self.observation_space = Box(0, 2, (observations,), np.int64)
+            self.observation_space = _box(0, 2, (observations,), np.int64)
         else:
-            self.observation_space = Box(-np.inf, np.inf, (13,), np.float32)
+            self.observation_space = _box(-np.inf, np.inf, (13,), np.float32)
 
     def _obs(self):
         if self._mode == "paper":
@@ -123,6 +151,8 @@ class Env:
 
     def reset(self, seed=None, options=None):
         """Starts the next episode (episode 0 of `seed` if given; options={"episode": k} picks k)."""
+        if _gym:  # seeds gymnasium's np_random, which wrappers may use; the episode is ecosim's
+            super().reset(seed=seed)
         if seed is not None:
             self._seed, self._episode = int(seed), -1
         episode = (options or {}).get("episode", self._episode + 1)
@@ -216,7 +246,7 @@ class VecEnv:
             self._conns.append(parent)
             self._procs.append(p)
         self.num_envs = n
-        self.action_space = Discrete(len(ACTIONS))
+        self.action_space = _discrete(len(ACTIONS))
 
     def _gather(self):
         out = [c.recv() for c in self._conns]
@@ -256,3 +286,7 @@ class VecEnv:
 
     def __exit__(self, *exc):
         self.close()
+
+
+if _gym:
+    _gym.register(id=GYM_ID, entry_point="ecosim:Env", kwargs={"scenario": SCENARIO})

@@ -73,6 +73,11 @@ void EgoEnv::reset(int episode, std::optional<std::uint64_t> seed) {
   begun_ = true;
 }
 
+Rng& EgoEnv::rng() {
+  if (episode_ < 0) throw Error("rng: no episode begun (reset first)");
+  return loop_->ego_decision_rng();
+}
+
 void EgoEnv::look() {
   const double horizon = plan_.config.observation.horizon_m;
   loop_->with_ego_view([&](const DriverView& v) {

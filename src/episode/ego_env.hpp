@@ -43,9 +43,11 @@ class EgoEnv {
   static constexpr int kContinuousValues = 13;
   const std::array<float, kContinuousValues>& continuous_observation() const { return continuous_; }
   ActionMask action_mask() const { return mask_; }
-  // The episode's stream. A policy acting for the ego draws its action from it before step, as the
-  // ego's driver draws in `ecosim run` (first in each step), so the episode is the same.
-  Rng& rng() { return rng_; }
+  // The stream the ego's driver decides with: the episode's (or, when the plan gives every vehicle
+  // a stream of its own as `ecosim eval` does, the ego's). A policy acting for the ego draws its
+  // action from it before step, as the ego's driver draws in `ecosim run` or `eval` (first in each
+  // step), so the episode is the same. Throws Error before the first reset.
+  Rng& rng();
   // Carries out `a` (maintain if it is not allowed) with every other vehicle's decision, and steps
   // the traffic. `probability` and `source` are recorded with the step (a policy's choice).
   // Throws Error if no episode is under way.

@@ -42,6 +42,9 @@ class EpisodeLoop {
   // What the ego's driver will be shown at the next step: `fn(view)` is called with the view
   // command_all builds for vehicle 0 (its neighbours, mask, SOC, the scene).
   void with_ego_view(const std::function<void(const DriverView&)>& fn) const;
+  // The stream the ego's driver decides with this episode: the episode's, or with
+  // Plan::vehicle_streams the ego's own (as `ecosim eval`'s cells draw).
+  Rng& ego_decision_rng() { return plan_.vehicle_streams ? vehicle_rng_.at(0) : *rng_; }
 
  private:
   void start(const EpisodeSpec& spec, EpisodeResult& out, bool record);

@@ -20,3 +20,6 @@ ecosim_warnings(ecosim_python)
 add_custom_command(TARGET ecosim_python POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${PROJECT_SOURCE_DIR}/python/ecosim/__init__.py
           ${ecosim_python_dir}/__init__.py)
+# Where the source tree is (ecosim.SCENARIO, the shipped ring; gymnasium's registration).
+file(GENERATE OUTPUT ${ecosim_python_dir}/_build.py
+     CONTENT "# Written by src/python/CMakeLists.txt.\nSOURCE_DIR = r\"${PROJECT_SOURCE_DIR}\"\n")

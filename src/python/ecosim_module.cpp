@@ -64,7 +64,7 @@ class PyEnv {
   // identity is the configuration's and `driver`, the name of what drives the ego.
   PyEnv(const std::string& scenario, const std::string& config,
         const std::vector<std::string>& sets, int observation_count, const std::string& record,
-        const std::string& driver) {
+        const std::string& driver, bool vehicle_streams) {
     if (g_env_open) {
       throw Error(
           "ecosim.Env: this process already has an open Env, and libsumo holds one simulation "
@@ -76,6 +76,7 @@ class PyEnv {
     r.config_role = "experiment";
     r.command_line = "python: ecosim.Env, driver " + driver;
     r.sumo_version = SumoTraffic::version();
+    r.vehicle_streams = vehicle_streams;  // true: every vehicle its own stream, as eval's cells
     if (!record.empty()) r.overrides.out = record;
     plan_ = std::make_unique<Plan>(make_plan(std::move(r)));
     if (!record.empty()) open_record(driver);
@@ -263,7 +264,7 @@ PYBIND11_MODULE(_ecosim, m) {
       "The seed of a campaign's cells at density n_c (common random numbers, docs/evaluation.md)");
   py::class_<PyEnv>(m, "_Env")
       .def(py::init<const std::string&, const std::string&, const std::vector<std::string>&, int,
-                    const std::string&, const std::string&>())
+                    const std::string&, const std::string&, bool>())
       .def("close", &PyEnv::close)
       .def("reset", &PyEnv::reset, py::arg("episode"), py::arg("seed") = py::none())
       .def("observation", &PyEnv::observation)

@@ -65,8 +65,9 @@ void expect_same_episode(const EpisodeResult& a, const EpisodeResult& b, int k) 
   }
 }
 
-TEST(EgoEnv, APolicyDrawingFromTheEnvironmentsStreamDrivesTheEpisodesOfRun) {
-  const Plan plan = av_plan();
+// The ego's policy drawing from env.rng() drives, step for step, the episodes run_episodes gives
+// with the plan's ego driver.
+void expect_env_drives_the_episodes_of_run(const Plan& plan) {
   FakeTraffic run_traffic{test::ring3(), test::kCar}, env_traffic{test::ring3(), test::kCar};
   Collect run;
   const auto driver = make_ego_driver(plan);
@@ -94,7 +95,19 @@ TEST(EgoEnv, APolicyDrawingFromTheEnvironmentsStreamDrivesTheEpisodesOfRun) {
   }
   // The comparison covers lane changes of the ego (and, if any, its collisions).
   EXPECT_GT(changes, 0);
-  RecordProperty("ego_collisions", collided);
+  ::testing::Test::RecordProperty("ego_collisions", collided);
+}
+
+TEST(EgoEnv, APolicyDrawingFromTheEnvironmentsStreamDrivesTheEpisodesOfRun) {
+  expect_env_drives_the_episodes_of_run(av_plan());
+}
+
+// With a stream per vehicle (eval's cells), env.rng() is the ego's own stream: drawing from the
+// episode's instead would give other episodes.
+TEST(EgoEnv, WithAStreamPerVehicleThePolicyDrawsFromTheEgosStream) {
+  Plan plan = av_plan();
+  plan.vehicle_streams = true;
+  expect_env_drives_the_episodes_of_run(plan);
 }
 
 TEST(EgoEnv, AnActionThatIsNotAllowedIsCarriedOutAsMaintain) {

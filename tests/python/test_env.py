@@ -165,3 +165,69 @@ def test_a_recorded_python_run_is_listed_and_replayed_by_the_binary(tmp_path):
     with pytest.raises(ValueError, match="episode 0 of this run .* is stored already"):
         play(1)
     assert con.execute("SELECT count(*) FROM episodes").fetchone() == (3,)
+
+
+GYM_CHECK = """
+import gymnasium, ecosim
+assert gymnasium.registry[ecosim.GYM_ID].kwargs == {"scenario": ecosim.SCENARIO}
+env = gymnasium.make(ecosim.GYM_ID, observation="continuous", cars=5, episode_steps=4)
+assert isinstance(env, gymnasium.Env) and isinstance(env, ecosim.Env)
+assert isinstance(env.action_space, gymnasium.spaces.Discrete) and env.action_space.n == 7
+assert isinstance(env.observation_space, gymnasium.spaces.Box)
+obs, info = env.reset(seed=3)
+assert env.np_random is not None and env.observation_space.contains(obs)
+first = obs
+for _ in range(4):
+    obs, reward, terminated, truncated, info = env.step(0)
+assert truncated and not terminated
+again, _ = env.reset(seed=3)
+assert (again == first).all()
+env.close()
+print("ok")
+"""
+
+
+def test_with_gymnasium_importable_env_is_a_gymnasium_env_registered_under_its_id():
+    """Against tests/python/stand_in/gymnasium (Debian 12 has no gymnasium): Env subclasses
+    gymnasium.Env, takes gymnasium's spaces and is made by gymnasium.make(ecosim.GYM_ID)."""
+    stand_in = os.path.join(os.path.dirname(os.path.abspath(__file__)), "stand_in")
+    env = dict(os.environ, PYTHONPATH=stand_in + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    r = subprocess.run(["/usr/bin/python3", "-c", GYM_CHECK], env=env, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "ok"
+    # Without it, the package's own spaces.
+    assert isinstance(ecosim.Env.__mro__[1], type) and ecosim.Env.__mro__[1] is object
+
+
+SMALL_CAMPAIGN = os.path.join(os.path.dirname(os.path.abspath(__file__)), "small-campaign.yaml")
+
+
+def test_with_vehicle_streams_and_the_cell_seed_env_gives_the_campaigns_episodes(tmp_path):
+    """ecosim eval gives every vehicle a stream of its own; Env(vehicle_streams=True) with
+    seed=cell_seed(campaign seed, n_c) then plays its cells' episodes, bit for bit, and without
+    vehicle_streams `ecosim run`'s, which differ."""
+    db = str(tmp_path / "campaign.db")
+    subprocess.run([ECOSIM, "eval", SMALL_CAMPAIGN, "--out", db, "--quiet"], check=True)
+    stored = sqlite3.connect(db).execute(
+        "SELECT c.cars, e.episode, e.steps, e.reward_r, e.energy_j FROM campaign_cells c JOIN "
+        "episodes e ON e.run_id = c.run_id WHERE c.policy = 'av_with_e' ORDER BY c.cars, e.episode").fetchall()
+    assert len(stored) == 4
+    policy = ecosim.Policy(AV)
+    differs = 0
+    for streams in (True, False):
+        for cars in (0, 20):
+            with ecosim.Env(SCENARIO, cars=cars, seed=ecosim.cell_seed(7000, cars), episode_steps=40,
+                            vehicle_streams=streams) as env:
+                for k in range(2):
+                    env.reset(options={"episode": k})
+                    done = False
+                    while not done:
+                        a, p, s = policy.choose(env)
+                        _, _, terminated, truncated, info = env.step(a, p, s)
+                        done = terminated or truncated
+                    got = (cars, k, info["step"], info["reward_sum"]["r"], info["energy_j"])
+                    if streams:
+                        assert got == stored[(cars > 0) * 2 + k]
+                    else:
+                        differs += got != stored[(cars > 0) * 2 + k]
+    assert differs > 0  # the run's shared stream gives other episodes in traffic
