@@ -54,7 +54,7 @@ ecosim_layer_tests(plan LINKS ecosim_plan SOURCES
 ecosim_layer_tests(episode LINKS ecosim_episode SOURCES
   support/two_car_episode.cpp
   episode/episode_loop_test.cpp episode/problem_scenarios_episode_test.cpp
-  episode/return_to_lane_episode_test.cpp episode/ego_env_test.cpp)
+  episode/return_to_lane_episode_test.cpp episode/ego_env_test.cpp episode/fleet_energy_test.cpp)
 
 # The tables of a results database as text (results and every layer above).
 add_library(ecosim_test_db STATIC support/db_dump.cpp)
@@ -63,7 +63,8 @@ ecosim_warnings(ecosim_test_db)
 
 # sqlite_db_test opens a file with SQLite's C API, as another program would.
 ecosim_layer_tests(results LINKS ecosim_results ecosim_test_db SQLite::SQLite3 SOURCES
-  results/cycle_results_test.cpp results/sqlite_db_test.cpp results/campaign_records_test.cpp)
+  results/cycle_results_test.cpp results/sqlite_db_test.cpp results/campaign_records_test.cpp
+  results/fleet_results_test.cpp)
 ecosim_layer_tests(training LINKS ecosim_training ecosim_test_db SOURCES
   support/level1_training.cpp
   training/training_config_test.cpp training/trainer_test.cpp training/learning_ego_test.cpp

@@ -16,8 +16,15 @@ EpisodeLoop::EpisodeLoop(Traffic& traffic, const Plan& plan, Driver& ego)
                 std::to_string(lane_change_steps(plan.config.kinematics)));
   }
   for (std::size_t k = 0; k < 3; ++k) {
-    level_[k] = std::make_unique<PolicyDriver>(plan.level_policy[k], /*ego=*/false);
+    own_level_[k] = std::make_unique<PolicyDriver>(plan.level_policy[k], /*ego=*/false);
+    level_[k] = own_level_[k].get();
   }
+}
+
+EpisodeLoop::EpisodeLoop(Traffic& traffic, const Plan& plan, Driver& ego,
+                         const std::array<Driver*, 3>& level_drivers)
+    : EpisodeLoop(traffic, plan, ego) {
+  level_ = level_drivers;
 }
 
 void EpisodeLoop::record_vehicles(EpisodeResult& out, int step) {
@@ -39,12 +46,17 @@ void EpisodeLoop::start(const EpisodeSpec& spec, EpisodeResult& out, bool record
   command_.assign(n, {0.0, 0, Action::Maintain});
   driver_.assign(n, nullptr);
   for (std::size_t i = 0; i < n; ++i) {
-    driver_[i] = i == 0 ? &ego_ : level_[static_cast<std::size_t>(spec.levels[i])].get();
+    driver_[i] = i == 0 ? &ego_ : level_[static_cast<std::size_t>(spec.levels[i])];
     now_[i] = traffic_.state(static_cast<int>(i));
   }
   if (record) record_vehicles(out, 0);
   battery_ = {};
   battery_.soc_pct = spec.soc_start_pct;
+  if (plan_.level_vehicle) {
+    car_battery_.assign(n, BevState{});
+    for (BevState& b : car_battery_) b.soc_pct = plan_.config.fleet_soc_pct;
+    removed_step_.assign(n, -1);
+  }
   sumo_only_.clear();
   out.fsm = ego_.reports_modes();
   ego_.begin_episode();
@@ -158,13 +170,26 @@ const RewardComponents& EpisodeLoop::ego_energy_and_reward(int t, bool ego_hit, 
   return reward_;
 }
 
+// Every car still in the episode on its level's powertrain, from the speed it had to the one it
+// was commanded (as the ego's), so a car that collides this step counts this step too.
+void EpisodeLoop::count_fleet_energy() {
+  const double dt = plan_.config.kinematics.dt_s;
+  const std::vector<int>& levels = out_.spec.levels;
+  for (std::size_t i = 1; i < now_.size(); ++i) {
+    if (!active_[i]) continue;
+    bev_step((*plan_.level_vehicle)[static_cast<std::size_t>(levels[i])], car_battery_[i],
+             before_[i].speed, command_[i].speed_mps, dt, fleet_diagnostics_);
+  }
+}
+
 // Other colliding cars leave the simulation.
-void EpisodeLoop::remove_collided() {
+void EpisodeLoop::remove_collided(int t) {
   for (const Collision& c : found_) {
     for (int v : {c.a, c.b}) {
       if (active_[static_cast<std::size_t>(v)]) {
         traffic_.remove(v);
         active_[static_cast<std::size_t>(v)] = 0;
+        if (!removed_step_.empty()) removed_step_[static_cast<std::size_t>(v)] = t;
       }
     }
   }
@@ -205,12 +230,18 @@ bool EpisodeLoop::step() {
   traffic_.read_states(active_, now_);
   const bool ego_hit = settle_collisions(t, out);
   const RewardComponents& r = ego_energy_and_reward(t, ego_hit, out, record_);
+  if (plan_.level_vehicle) count_fleet_energy();
   sink_->on_ego_decision({command_[0].observed, command_[0].action, r});
-  if (ego_hit) {  // an ego collision ends the episode
+  if (ego_hit) {  // an ego collision ends the episode (the cars it involves leave with it)
+    for (const Collision& c : found_) {
+      for (int v : {c.a, c.b}) {
+        if (v > 0 && !removed_step_.empty()) removed_step_[static_cast<std::size_t>(v)] = t;
+      }
+    }
     over_ = true;
     return false;
   }
-  remove_collided();
+  remove_collided(t);
   over_ = t >= plan_.config.episode_steps;
   return !over_;
 }
@@ -229,6 +260,16 @@ EpisodeResult EpisodeLoop::finish() {
   const double v0 = spec.placements.empty() ? 0.0 : spec.placements[0].speed;
   const double v1 = out.steps > 0 ? command_[0].speed_mps : v0;  // the powertrain's last speed
   out.kinetic_energy_change_j = 0.5 * plan_.vehicle.mass_kg * (v1 * v1 - v0 * v0);
+  if (plan_.level_vehicle) {
+    out.fleet_counted = true;
+    for (std::size_t i = 1; i < car_battery_.size(); ++i) {
+      CarEnergy& e = out.car_energy.emplace_back();
+      e.level = spec.levels[i];
+      e.distance_m = car_battery_[i].distance_m;
+      e.energy_j = car_battery_[i].energy_j;
+      if (removed_step_[i] >= 0) e.removed_step = removed_step_[i];
+    }
+  }
   sink_->on_episode(out);
   return out;
 }

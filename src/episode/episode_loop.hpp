@@ -20,6 +20,10 @@ class EpisodeLoop {
  public:
   // `plan` and `ego` must outlive the loop. Level-k cars drive with the plan's level policies.
   EpisodeLoop(Traffic& traffic, const Plan& plan, Driver& ego);
+  // The same with the level-k cars driven by `level_drivers` (by level; they must outlive the
+  // loop) instead of the plan's policies: for tests whose cars follow a given speed trace.
+  EpisodeLoop(Traffic& traffic, const Plan& plan, Driver& ego,
+              const std::array<Driver*, 3>& level_drivers);
 
   // Runs one episode; `rng` continues the stream that drew `spec` (and, with the plan's
   // vehicle_streams, seeds each vehicle's own stream). The result also goes to `sink`.
@@ -52,13 +56,15 @@ class EpisodeLoop {
   bool settle_collisions(int t, EpisodeResult& out);  // true if the ego collided
   const RewardComponents& ego_energy_and_reward(int t, bool ego_hit, EpisodeResult& out,
                                                 bool record);
-  void remove_collided();
+  void count_fleet_energy();
+  void remove_collided(int t);
   void record_vehicles(EpisodeResult& out, int step);
 
   Traffic& traffic_;
   const Plan& plan_;
   Driver& ego_;
-  std::array<std::unique_ptr<Driver>, 3> level_;
+  std::array<std::unique_ptr<Driver>, 3> own_level_;  // the plan's policies' drivers
+  std::array<Driver*, 3> level_{};                    // who drives each level
   // Per-vehicle working state, reused across steps and episodes.
   std::vector<VehicleState> now_, before_;
   std::vector<char> active_;
@@ -69,6 +75,9 @@ class EpisodeLoop {
   std::vector<Collision> found_;
   std::vector<std::pair<int, int>> sumo_only_;  // pairs only SUMO reported, this episode
   BevState battery_;
+  std::vector<BevState> car_battery_;  // vehicle i's, with the plan's fleet_energy (0: unused)
+  std::vector<int> removed_step_;      // vehicle i's removal step, or -1
+  PowertrainDiagnostics fleet_diagnostics_;
   RewardComponents reward_;
   // The episode under way (begin .. finish).
   EpisodeResult out_;

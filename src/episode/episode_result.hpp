@@ -48,6 +48,14 @@ struct CollisionRow {
   std::optional<ProblemScenario> scenario;
 };
 
+// A car's battery energy over its episode (issue 23): from its commanded speed on its level's
+// powertrain, as the ego's; a car removed after a collision counts until its removal step.
+struct CarEnergy {
+  int level = 0;  // 0, 1 or 2
+  double distance_m = 0, energy_j = 0;
+  std::optional<int> removed_step;  // the step of its collision, if it left the episode
+};
+
 struct EpisodeResult {
   EpisodeSpec spec;
   int steps = 0;  // decisions taken (fewer than configured after an ego collision)
@@ -71,6 +79,9 @@ struct EpisodeResult {
   std::vector<VehicleStepRow> vehicle_steps;  // when recorded
   std::vector<EgoStepRow> ego_steps;          // when recorded
   std::vector<CollisionRow> collision_rows;   // always
+  // Car i (vehicle i + 1), when the plan counts the fleet's energy (fleet_counted).
+  bool fleet_counted = false;
+  std::vector<CarEnergy> car_energy;
 };
 
 }  // namespace ecosim

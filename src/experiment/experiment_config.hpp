@@ -18,6 +18,10 @@ enum class RecordSteps { All, None };
 // policy/return_to_lane_driver.hpp).
 enum class EgoAddon { None, ReturnToLane };
 
+// [chosen] The cars' SOC at the start: the middle of the ego's [paper] range [15, 90] %. The cars
+// have no SOC draw of their own, so that counting their energy draws no random number.
+inline constexpr double kFleetSocPct = 52.5;
+
 struct ExperimentConfig {
   std::filesystem::path file;     // the YAML it came from
   std::filesystem::path sumocfg;  // the scenario
@@ -44,6 +48,13 @@ struct ExperimentConfig {
   Kinematics kinematics;
   ObservationParams observation;
   RewardParams reward;
+
+  // Every car's battery energy on a powertrain of its level's vehicle, from its commanded speed
+  // (issue 23; the tables fleet_energy and fleet_cars, docs/results-schema.md). It changes no
+  // episode: the cars move as before, their energy is only counted.
+  bool fleet_energy = true;
+  std::array<std::filesystem::path, 3> fleet_vehicle;  // per level; empty: the ego's vehicle
+  double fleet_soc_pct = kFleetSocPct;                 // every car's SOC at the start
 
   RecordSteps record_steps = RecordSteps::All;
   std::filesystem::path out;

@@ -131,6 +131,25 @@ void add_record_keys(Table& t) {
   t.path("record.out", ECOSIM_FIELD(out), "the SQLite results database");
 }
 
+// Written into the resolved configuration only where they differ from the defaults, so that runs
+// made before the fleet's energy was counted keep their identity.
+void add_fleet_keys(Table& t) {
+  t.choice<bool>("fleet.energy", {{"on", true}, {"off", false}}, ECOSIM_FIELD(fleet_energy),
+                 "on: every car's battery energy is counted on a powertrain of its level's "
+                 "vehicle (tables fleet_energy, fleet_cars); off: the ego's only")
+      .written = [](const ExperimentConfig& c) { return !c.fleet_energy; };
+  const std::string doc = " cars' powertrain (default: ego.vehicle)";
+  t.path("fleet.vehicles.level0", ECOSIM_FIELD(fleet_vehicle[0]),
+         "vehicle file of the level-0" + doc);
+  t.path("fleet.vehicles.level1", ECOSIM_FIELD(fleet_vehicle[1]),
+         "vehicle file of the level-1" + doc);
+  t.path("fleet.vehicles.level2", ECOSIM_FIELD(fleet_vehicle[2]),
+         "vehicle file of the level-2" + doc);
+  t.number("fleet.soc_start_pct", 0, 100, ECOSIM_FIELD(fleet_soc_pct),
+           "every car's SOC at the start")
+      .written = [](const ExperimentConfig& c) { return c.fleet_soc_pct != kFleetSocPct; };
+}
+
 void add_checks(Table& t) {
   t.check([](const YamlReader& root, ExperimentConfig& c) {
     const auto& m = c.kinematics;
@@ -167,6 +186,7 @@ Table make_experiment_keys() {
   add_kinematics_keys(t);
   add_observation_keys(t);
   add_reward_keys(t);
+  add_fleet_keys(t);
   add_record_keys(t);
   add_checks(t);
   return t;

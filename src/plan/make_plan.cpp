@@ -47,6 +47,14 @@ std::vector<InputFile> plan_inputs(const PlanRequest& r, const ExperimentConfig&
       files.push_back(cache.policy_input("policy:level" + std::to_string(k), spec));
     }
   }
+  // A level's own vehicle (the ego's is an input already); none while the fleet is not counted.
+  for (int k = 0; k < 3; ++k) {
+    const std::filesystem::path& v = c.fleet_vehicle[static_cast<std::size_t>(k)];
+    if (!c.fleet_energy || v.empty()) continue;
+    for (const InputFile& f : cache.vehicle(v).files) {
+      files.push_back({"fleet.level" + std::to_string(k) + ":" + f.role, f.path, f.content});
+    }
+  }
   return files;
 }
 
@@ -77,6 +85,13 @@ Plan make_plan(PlanRequest r) {
 
   const VehicleFile& vehicle = cache.vehicle(c.vehicle);
   p.vehicle = vehicle.params;
+  if (c.fleet_energy) {
+    auto& level = p.level_vehicle.emplace();
+    for (std::size_t k = 0; k < 3; ++k) {
+      level[k] =
+          c.fleet_vehicle[k].empty() ? vehicle.params : cache.vehicle(c.fleet_vehicle[k]).params;
+    }
+  }
   const std::string where = c.file.string() + ": ";
   if (r.ego_learns && c.ego_addon != EgoAddon::None) {
     // The add-on is evaluated around trained policies; a learner told what it did not choose

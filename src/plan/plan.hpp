@@ -31,6 +31,9 @@ enum class EgoKind {
 struct Plan {
   ExperimentConfig config;  // resolved: overrides applied, checked
   BevParams vehicle;        // the ego's powertrain
+  // The cars' powertrains by level (config.fleet_vehicle, or the ego's) when the fleet's energy is
+  // counted (config.fleet_energy); none: the ego's only (also in plans made by hand in tests).
+  std::optional<std::array<BevParams, 3>> level_vehicle;
   EgoKind ego = EgoKind::Policy;
   std::shared_ptr<const Policy> ego_policy;                   // for EgoKind::Policy
   std::array<std::shared_ptr<const Policy>, 3> level_policy;  // by driver level

@@ -1,6 +1,7 @@
 #include "results/batch_transfer.hpp"
 
 #include <string_view>
+#include <vector>
 
 #include "results/results_schema.hpp"
 #include "results/row_copy.hpp"
@@ -42,7 +43,9 @@ std::int64_t ingest_batch(SqliteDb& out, const std::string& bytes,
   std::int64_t n = 0;
   {
     SqliteTransaction tx(out);
-    for (const char* t : {"episodes", "vehicle_steps", "ego_steps", "collisions"}) {
+    std::vector<const char*> tables{"episodes"};
+    tables.insert(tables.end(), std::begin(kEpisodeRowTables), std::end(kEpisodeRowTables));
+    for (const char* t : tables) {
       SqliteStatement copy(out, insert_select_sql(out, t, "batch"));
       for (std::int64_t g : groups) {
         copy.bind(1, g).bind(2, run_of_group[static_cast<std::size_t>(g)]);

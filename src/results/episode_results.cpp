@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "results/fleet_results.hpp"
 #include "results/insert_statement.hpp"
 #include "results/results_schema.hpp"
 #include "results/run_record.hpp"
@@ -213,6 +214,7 @@ void write_episode(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c,
     insert_ego_steps(db, run_id, e);
   }
   insert_collisions(db, run_id, c, e);
+  insert_fleet_energy(db, run_id, e, steps_recorded);
   tx.commit();
 }
 

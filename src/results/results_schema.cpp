@@ -209,6 +209,32 @@ constexpr const char* kSchemaV6 = R"sql(
 ALTER TABLE episodes ADD COLUMN ego_addon_aborts INTEGER;
 )sql";
 
+// Version 7 (issue 23): the fleet's energy. Per episode and group (all: the ego and every car;
+// ego; level0, level1, level2: the cars of a level, where there are any) the vehicles at the
+// start, how many of them left after a collision (counted until then), their total distance and
+// battery energy, and the MPGe of those totals (NULL when the energy is <= 0). Per car
+// (vehicle i = car i - 1, as in vehicle_steps) only when every step is recorded. Episodes stored
+// before version 7, or with fleet.energy off, have no rows.
+constexpr const char* kSchemaV7 = R"sql(
+CREATE TABLE fleet_energy (
+  run_id INTEGER NOT NULL, episode INTEGER NOT NULL,
+  fleet TEXT NOT NULL,          -- 'all', 'ego', 'level0', 'level1', 'level2'
+  vehicles INTEGER NOT NULL, removed INTEGER NOT NULL,
+  distance_m REAL NOT NULL, energy_j REAL NOT NULL,
+  mpge REAL,                    -- of the totals; NULL when energy_j <= 0
+  PRIMARY KEY (run_id, episode, fleet),
+  FOREIGN KEY (run_id, episode) REFERENCES episodes(run_id, episode) ON DELETE CASCADE
+) WITHOUT ROWID;
+CREATE TABLE fleet_cars (
+  run_id INTEGER NOT NULL, episode INTEGER NOT NULL,
+  vehicle INTEGER NOT NULL, level INTEGER NOT NULL,
+  distance_m REAL NOT NULL, energy_j REAL NOT NULL,
+  removed_step INTEGER,         -- the step of its collision; NULL if it stayed to the end
+  PRIMARY KEY (run_id, episode, vehicle),
+  FOREIGN KEY (run_id, episode) REFERENCES episodes(run_id, episode) ON DELETE CASCADE
+) WITHOUT ROWID;
+)sql";
+
 // The views over the campaigns, made anew after every upgrade (they hold no data, so the current
 // definition replaces whatever an older version made): per cell, the paper's four metrics with
 // their 95 % intervals (Wilson for the collision rates, normal for the means), and (version 5,
@@ -311,6 +337,31 @@ FROM r JOIN episodes e ON e.run_id = r.run_id, z
 GROUP BY r.run_id;
 )sql";
 
+// The fleet's energy per campaign cell and group (version 7, issue 23): the episodes with fleet
+// rows, their total distance and energy, the MPGe of the totals and its delta-method 95 %
+// half-width over episodes, z gamma sqrt(sum((d_i - r e_i)^2) / (n - 1) / n) / mean(e), r the
+// ratio of the totals (as run_rewards' reward per step).
+constexpr const char* kFleetViews = R"sql(
+DROP VIEW IF EXISTS cell_fleet;
+CREATE VIEW cell_fleet AS
+WITH z AS (SELECT 1.959963984540054 AS z, 33.705 * 3.6e6 / 1609.344 AS g),
+f AS (SELECT c.campaign_id, c.position, c.policy, c.environment, c.cars, f.fleet,
+             f.distance_m AS d, f.energy_j AS e
+      FROM campaign_cells c JOIN fleet_energy f ON f.run_id = c.run_id AND f.episode < c.episodes),
+s AS (SELECT campaign_id, min(position) AS position, policy, environment, cars, fleet,
+             count(*) AS n, sum(d) AS dist, sum(e) AS energy
+      FROM f GROUP BY campaign_id, policy, environment, cars, fleet)
+SELECT s.campaign_id, s.position, s.policy, s.environment, s.cars, s.fleet, s.n AS episodes,
+       s.dist AS distance_m, s.energy AS energy_j,
+       CASE WHEN s.energy > 0 THEN z.g * s.dist / s.energy END AS mpge,
+       CASE WHEN s.energy > 0 AND s.n > 1 THEN z.z * z.g * sqrt(
+         sum((f.d - s.dist / s.energy * f.e) * (f.d - s.dist / s.energy * f.e)) / (s.n - 1) / s.n)
+         / (s.energy / s.n) END AS mpge_half
+FROM s JOIN f ON f.campaign_id = s.campaign_id AND f.policy = s.policy
+             AND f.environment = s.environment AND f.cars = s.cars AND f.fleet = s.fleet, z
+GROUP BY s.campaign_id, s.policy, s.environment, s.cars, s.fleet;
+)sql";
+
 int user_version(SqliteDb& db) {
   SqliteStatement s(db, "PRAGMA user_version");
   return s.step() ? static_cast<int>(s.column_int(0)) : 0;
@@ -331,7 +382,8 @@ Columns table_columns(SqliteDb& db) {
 const Columns& expected_columns() {
   static const Columns c = [] {
     SqliteDb m = SqliteDb::open_memory("expected-results-schema");
-    for (const char* script : {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4, kSchemaV5, kSchemaV6}) {
+    for (const char* script :
+         {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4, kSchemaV5, kSchemaV6, kSchemaV7}) {
       m.exec(script);
     }
     return table_columns(m);
@@ -360,8 +412,8 @@ void check_columns(SqliteDb& db) {
 bool views_complete(SqliteDb& db) {
   SqliteStatement q(db,
                     "SELECT count(*) FROM sqlite_master WHERE type = 'view' AND name IN "
-                    "('cell_episodes', 'cell_sums', 'cell_metrics', 'run_rewards')");
-  return q.step() && q.column_int(0) == 4;
+                    "('cell_episodes', 'cell_sums', 'cell_metrics', 'run_rewards', 'cell_fleet')");
+  return q.step() && q.column_int(0) == 5;
 }
 
 }  // namespace
@@ -380,12 +432,14 @@ void ensure_results_schema(SqliteDb& db) {
   if (v < 4) db.exec(kSchemaV4);
   if (v < 5) db.exec(kSchemaV5);
   if (v < 6) db.exec(kSchemaV6);
+  if (v < 7) db.exec(kSchemaV7);
   // A new database has just been made by the scripts; one that existed may have been altered.
   if (v > 0) check_columns(db);
   // The views hold no data: made anew after an upgrade, or when one was dropped.
   if (v < kResultsSchemaVersion || !views_complete(db)) {
     db.exec(kViews);
     db.exec(kRunViews);
+    db.exec(kFleetViews);
   }
   db.exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
   tx.commit();

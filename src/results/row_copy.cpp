@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "results/results_schema.hpp"
+
 namespace ecosim {
 namespace {
 
@@ -60,7 +62,7 @@ std::string insert_select_sql(SqliteDb& db, const std::string& table, const std:
 std::int64_t copy_episode_rows(SqliteDb& out, SqliteDb& in, std::int64_t from_run,
                                std::int64_t to_run) {
   const std::int64_t n = copy_rows(out, in, "episodes", "run_id", from_run, to_run);
-  for (const char* t : {"vehicle_steps", "ego_steps", "collisions"}) {
+  for (const char* t : kEpisodeRowTables) {
     copy_rows(out, in, t, "run_id", from_run, to_run);
   }
   return n;

@@ -112,9 +112,14 @@ TEST(CycleResults, NewerSchemaIsRefusedBeforeItIsTouched) {
 
 // What version 4 added (the campaigns of `ecosim eval`), removed again; its views read
 // collisions.problem_scenario (version 3), so they go first.
-// What versions 4 to 6 added (5: the kinetic energy column and the views' energy columns; 6: the
-// add-on's column).
+// What version 7 added (issue 23): the fleet's tables and view.
+constexpr const char* kDropVersion7 =
+    "DROP VIEW cell_fleet; DROP TABLE fleet_cars; DROP TABLE fleet_energy; ";
+
+// What versions 4 to 7 added (5: the kinetic energy column and the views' energy columns; 6: the
+// add-on's column; 7: the fleet's).
 constexpr const char* kDropVersion4 =
+    "DROP VIEW cell_fleet; DROP TABLE fleet_cars; DROP TABLE fleet_energy; "
     "DROP VIEW cell_metrics; DROP VIEW cell_sums; DROP VIEW cell_episodes; "
     "DROP TABLE campaign_cells; DROP TABLE campaigns; "
     "ALTER TABLE episodes DROP COLUMN kinetic_energy_change_j; "
@@ -125,12 +130,28 @@ TEST(CycleResults, VersionFiveIsUpgradedToTheAddOnsColumn) {
   test::TempDir dir;
   auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
   ensure_results_schema(db);
-  db.exec(
-      "DROP VIEW cell_metrics; DROP VIEW cell_sums; DROP VIEW cell_episodes; "
-      "ALTER TABLE episodes DROP COLUMN ego_addon_aborts; PRAGMA user_version = 5");
+  db.exec(std::string(kDropVersion7) +
+          "DROP VIEW cell_metrics; DROP VIEW cell_sums; DROP VIEW cell_episodes; "
+          "ALTER TABLE episodes DROP COLUMN ego_addon_aborts; PRAGMA user_version = 5");
   ensure_results_schema(db);
   db.exec("SELECT ego_addon_aborts FROM episodes");
   db.exec("SELECT addon_aborts FROM cell_metrics");
+  SqliteStatement v(db, "PRAGMA user_version");
+  ASSERT_TRUE(v.step());
+  EXPECT_EQ(v.column_int(0), kResultsSchemaVersion);
+}
+
+// A version-6 database gains the fleet's tables and view (issue 23); its episodes have no rows.
+TEST(CycleResults, VersionSixIsUpgradedToTheFleetsTables) {
+  test::TempDir dir;
+  auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
+  ensure_results_schema(db);
+  db.exec(std::string(kDropVersion7) + "PRAGMA user_version = 6");
+  EXPECT_THROW(db.exec("SELECT * FROM fleet_energy"), Error);
+  ensure_results_schema(db);
+  db.exec("SELECT fleet, vehicles, removed, distance_m, energy_j, mpge FROM fleet_energy");
+  db.exec("SELECT vehicle, level, removed_step FROM fleet_cars");
+  db.exec("SELECT mpge, mpge_half FROM cell_fleet");
   SqliteStatement v(db, "PRAGMA user_version");
   ASSERT_TRUE(v.step());
   EXPECT_EQ(v.column_int(0), kResultsSchemaVersion);
