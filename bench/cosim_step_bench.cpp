@@ -6,13 +6,16 @@
 //       libsumo::Simulation::step() for the episode's steps;
 //   (b) bare libsumo, commanded: the same with setSpeed on every vehicle before every step;
 //   (c) ecosim: EpisodeLoop::run (record_steps = none);
-//   (d) ecosim: EpisodeLoop::run (record_steps = all, rows kept in memory, nothing written).
+//   (d) ecosim: EpisodeLoop::run (record_steps = all, rows kept in memory, nothing written);
+//   (f) ecosim as (c) with fleet.energy off: the ego's powertrain only (issue 23: (c)/(f) is what
+//       counting every car's energy costs, target <= 1.02).
 // and (e), apart: the ways of reading every vehicle's state after a step (state_reads.hpp).
 // Every arm's time includes the episode reset (SumoTraffic::reset: remove + add 31 vehicles + one
 // insertion step) once per episode; cost per step = arm time / decision steps actually run. Arms
 // alternate, each is repeated, and the median repetition is reported.
 // Run (from the repository top): build/release/bench/cosim_step_bench
-//   options: --episodes N (default 50), --reps N (default 3), --arms abcde (subset, for profiling),
+//   options: --episodes N (default 50), --reps N (default 3), --arms abcdef (subset, for
+//   profiling),
 //            --scenario FILE.sumocfg (default sumo_scenarios/highway3/scenario.sumocfg)
 #include <libsumo/libsumo.h>
 
@@ -46,7 +49,7 @@ struct Options {
   std::filesystem::path scenario = "sumo_scenarios/highway3/scenario.sumocfg";
   int episodes = 50;
   int reps = 3;
-  std::string arms = "abcde";
+  std::string arms = "abcdef";
 };
 
 struct Episode {
@@ -149,6 +152,9 @@ int run(const Options& o) {
       ecosim::SumoOptions{{c.sumocfg, c.seed}});  // libsumo: one per process, shared by all arms
   const std::unique_ptr<ecosim::Driver> ego = ecosim::make_ego_driver(plan);
   ecosim::EpisodeLoop loop(traffic, plan, *ego);
+  ecosim::Plan ego_only = plan;  // fleet.energy off
+  ego_only.level_vehicle.reset();
+  ecosim::EpisodeLoop loop_ego_only(traffic, ego_only, *ego);
 
   std::vector<Episode> episodes;
   for (int k = 0; k < o.episodes; ++k) {
@@ -164,9 +170,9 @@ int run(const Options& o) {
   }
   const int steps = c.episode_steps;
   const double bare_speed = 0.5 * (c.initial_speed_min_mps + c.initial_speed_max_mps);
-  const bool arm[4] = {o.arms.find('a') != std::string::npos, o.arms.find('b') != std::string::npos,
-                       o.arms.find('c') != std::string::npos,
-                       o.arms.find('d') != std::string::npos};
+  const bool arm[5] = {o.arms.find('a') != std::string::npos, o.arms.find('b') != std::string::npos,
+                       o.arms.find('c') != std::string::npos, o.arms.find('d') != std::string::npos,
+                       o.arms.find('f') != std::string::npos};
 
   std::printf("cosim_step_bench: %s (%s), %s via libsumo\n", o.scenario.c_str(), c.file.c_str(),
               libsumo::Simulation::getVersion().second.c_str());
@@ -187,24 +193,27 @@ int run(const Options& o) {
     if (arm[1]) run_bare(traffic, one, steps, bare_speed, true);
     if (arm[2]) run_ecosim(loop, one, false, unused);
     if (arm[3]) run_ecosim(loop, one, true, unused);
+    if (arm[4]) run_ecosim(loop_ego_only, one, false, unused);
   }
 
-  std::vector<Timing> times[4];
+  std::vector<Timing> times[5];
   EcosimTally tally_c, tally_d;
   for (int r = 0; r < o.reps; ++r) {
     if (arm[0]) times[0].push_back(run_bare(traffic, episodes, steps, bare_speed, false));
     if (arm[1]) times[1].push_back(run_bare(traffic, episodes, steps, bare_speed, true));
     if (arm[2]) times[2].push_back(run_ecosim(loop, episodes, false, tally_c));
     if (arm[3]) times[3].push_back(run_ecosim(loop, episodes, true, tally_d));
+    EcosimTally tally_f;
+    if (arm[4]) times[4].push_back(run_ecosim(loop_ego_only, episodes, false, tally_f));
   }
 
-  const char* names[4] = {"(a) bare libsumo, speeds set once",
+  const char* names[5] = {"(a) bare libsumo, speeds set once",
                           "(b) bare libsumo, setSpeed x31/step", "(c) ecosim, record_steps none",
-                          "(d) ecosim, record_steps all"};
+                          "(d) ecosim, record_steps all", "(f) ecosim, none, fleet.energy off"};
   std::printf("%-37s %9s %10s %10s %15s  %s\n", "arm", "us/step", "steps/s", "steps", "veh upd/s",
               "us/step of each rep");
-  double med[4] = {0, 0, 0, 0};
-  for (std::size_t a = 0; a < 4; ++a) {
+  double med[5] = {0, 0, 0, 0, 0};
+  for (std::size_t a = 0; a < 5; ++a) {
     if (!arm[a]) continue;
     std::vector<Timing> v = times[a];
     std::string reps;
@@ -258,6 +267,18 @@ int run(const Options& o) {
     std::printf("(b)/(a) commanded / bare             = %.3f\n", med[1] / med[0]);
   if (arm[2] && arm[3])
     std::printf("(d)/(c) record all / record none     = %.3f\n", med[3] / med[2]);
+  if (arm[2] && arm[4]) {
+    std::vector<double> paired;  // within each repetition, as above
+    for (std::size_t r = 0; r < times[2].size(); ++r) {
+      paired.push_back(times[2][r].us_per_step() / times[4][r].us_per_step());
+    }
+    std::sort(paired.begin(), paired.end());
+    const double p = paired[paired.size() / 2];
+    std::printf(
+        "(c)/(f) fleet energy on / off        = %.3f   median of per-repetition ratios "
+        "%.3f   target <= 1.02: %s\n",
+        med[2] / med[4], p, p <= 1.02 ? "PASS" : "FAIL");
+  }
   if (o.arms.find('e') != std::string::npos) {
     std::vector<std::vector<ecosim::Placement>> placements;
     for (const Episode& e : episodes) placements.push_back(e.spec.placements);
@@ -275,7 +296,7 @@ int main(int argc, char** argv) {
   ecosim::bench::add_repetition_options(app, o.episodes, o.reps);
   app.add_option("--arms", o.arms, "Arms to run, among a, b, c, d, e (default abcde)")
       ->check([](const std::string& v) {
-        return v.empty() || v.find_first_not_of("abcde") != std::string::npos
+        return v.empty() || v.find_first_not_of("abcdef") != std::string::npos
                    ? std::string("expected letters among a, b, c, d, e")
                    : std::string();
       });

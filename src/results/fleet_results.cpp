@@ -24,7 +24,7 @@ struct Group {
 
 void insert_fleet_energy(SqliteDb& db, std::int64_t run_id, const EpisodeResult& e, bool per_car) {
   if (!e.fleet_counted) return;
-  Group all, ego;
+  Group all, ego, cars;
   std::array<Group, 3> level;
   ego.add(e.distance_m, e.energy_j, false);
   all.add(e.distance_m, e.energy_j, false);
@@ -32,6 +32,7 @@ void insert_fleet_energy(SqliteDb& db, std::int64_t run_id, const EpisodeResult&
     level[static_cast<std::size_t>(c.level)].add(c.distance_m, c.energy_j,
                                                  c.removed_step.has_value());
     all.add(c.distance_m, c.energy_j, c.removed_step.has_value());
+    cars.add(c.distance_m, c.energy_j, c.removed_step.has_value());
   }
   InsertStatement f(
       db, "fleet_energy",
@@ -45,24 +46,25 @@ void insert_fleet_energy(SqliteDb& db, std::int64_t run_id, const EpisodeResult&
   };
   put("all", all);
   put("ego", ego);
+  if (cars.vehicles > 0) put("cars", cars);
   for (std::size_t k = 0; k < 3; ++k) {
     if (level[k].vehicles > 0) put(k == 0 ? "level0" : k == 1 ? "level1" : "level2", level[k]);
   }
   if (!per_car) return;
-  InsertStatement cars(
+  InsertStatement per(
       db, "fleet_cars",
       {"run_id", "episode", "vehicle", "level", "distance_m", "energy_j", "removed_step"});
   for (std::size_t i = 0; i < e.car_energy.size(); ++i) {
     const CarEnergy& c = e.car_energy[i];
-    cars.set("run_id", run_id).set("episode", e.spec.index);
-    cars.set("vehicle", static_cast<std::int64_t>(i + 1)).set("level", c.level);
-    cars.set("distance_m", c.distance_m).set("energy_j", c.energy_j);
+    per.set("run_id", run_id).set("episode", e.spec.index);
+    per.set("vehicle", static_cast<std::int64_t>(i + 1)).set("level", c.level);
+    per.set("distance_m", c.distance_m).set("energy_j", c.energy_j);
     if (c.removed_step) {
-      cars.set("removed_step", *c.removed_step);
+      per.set("removed_step", *c.removed_step);
     } else {
-      cars.set_null("removed_step");
+      per.set_null("removed_step");
     }
-    cars.insert();
+    per.insert();
   }
 }
 

@@ -210,7 +210,8 @@ ALTER TABLE episodes ADD COLUMN ego_addon_aborts INTEGER;
 )sql";
 
 // Version 7 (issue 23): the fleet's energy. Per episode and group (all: the ego and every car;
-// ego; level0, level1, level2: the cars of a level, where there are any) the vehicles at the
+// ego; cars: every car but the ego; level0, level1, level2: the cars of a level; the groups of
+// cars only where there are any) the vehicles at the
 // start, how many of them left after a collision (counted until then), their total distance and
 // battery energy, and the MPGe of those totals (NULL when the energy is <= 0). Per car
 // (vehicle i = car i - 1, as in vehicle_steps) only when every step is recorded. Episodes stored
@@ -218,7 +219,7 @@ ALTER TABLE episodes ADD COLUMN ego_addon_aborts INTEGER;
 constexpr const char* kSchemaV7 = R"sql(
 CREATE TABLE fleet_energy (
   run_id INTEGER NOT NULL, episode INTEGER NOT NULL,
-  fleet TEXT NOT NULL,          -- 'all', 'ego', 'level0', 'level1', 'level2'
+  fleet TEXT NOT NULL,          -- 'all', 'ego', 'cars', 'level0', 'level1', 'level2'
   vehicles INTEGER NOT NULL, removed INTEGER NOT NULL,
   distance_m REAL NOT NULL, energy_j REAL NOT NULL,
   mpge REAL,                    -- of the totals; NULL when energy_j <= 0

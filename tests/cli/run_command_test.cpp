@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "config/vehicle_file.hpp"
 #include "results/sqlite_db.hpp"
 #include "support/cli_runner.hpp"
 #include "support/db_dump.hpp"
@@ -39,11 +40,17 @@ std::vector<std::string> run_args(const std::filesystem::path& db, int episodes,
           "--quiet"};
 }
 
-std::string all_tables(const std::filesystem::path& db) {
+// The tables every run writes, as before the fleet's energy (issue 23).
+std::string episode_tables(const std::filesystem::path& db) {
   return dump_table(db, "episodes", "episode") +
          dump_table(db, "vehicle_steps", "episode, step, vehicle") +
          dump_table(db, "ego_steps", "episode, step") +
          dump_table(db, "collisions", "episode, step, vehicle_a, vehicle_b");
+}
+
+std::string all_tables(const std::filesystem::path& db) {
+  return episode_tables(db) + dump_table(db, "fleet_energy", "episode, fleet") +
+         dump_table(db, "fleet_cars", "episode, vehicle");
 }
 
 TEST(RunCommand, EndToEndOnTheShippedScenario) {
@@ -177,6 +184,39 @@ TEST(RunCommand, SameSeedGivesIdenticalTablesAndAnotherSeedDiffers) {
   EXPECT_EQ(a, all_tables(dir.path() / "b.db"));
   EXPECT_NE(dump_table(dir.path() / "a.db", "vehicle_steps", "episode, step, vehicle"),
             dump_table(dir.path() / "c.db", "vehicle_steps", "episode, step, vehicle"));
+}
+
+// Counting the fleet's energy changes no episode: with fleet.energy off every other table is the
+// same and the fleet's are empty; a level's own vehicle file is one of the run's inputs.
+TEST(RunCommand, TheFleetsEnergyChangesNoEpisode) {
+  test::TempDir dir;
+  ASSERT_EQ(test::run_ecosim(run_args(dir.path() / "on.db", 3, 5)).code, 0);
+  auto off = run_args(dir.path() / "off.db", 3, 5);
+  off.insert(off.end(), {"--set", "fleet.energy=off"});
+  ASSERT_EQ(test::run_ecosim(off).code, 0);
+  EXPECT_EQ(episode_tables(dir.path() / "on.db"), episode_tables(dir.path() / "off.db"));
+  EXPECT_EQ(test::count_rows(dir.path() / "on.db",
+                             "SELECT count(*) FROM fleet_energy WHERE fleet = 'all'"),
+            3);
+  EXPECT_EQ(test::count_rows(dir.path() / "on.db", "SELECT count(*) FROM fleet_cars"),
+            test::count_rows(dir.path() / "on.db", "SELECT sum(cars) FROM episodes"));
+  EXPECT_EQ(test::count_rows(dir.path() / "off.db", "SELECT count(*) FROM fleet_energy"), 0);
+  EXPECT_EQ(test::count_rows(dir.path() / "off.db", "SELECT count(*) FROM fleet_cars"), 0);
+  // The default is left out of the resolved configuration (older runs keep their identity).
+  EXPECT_EQ(test::count_rows(dir.path() / "on.db",
+                             "SELECT count(*) FROM runs WHERE config_text LIKE '%fleet%'"),
+            0);
+  EXPECT_EQ(
+      test::count_rows(dir.path() / "off.db",
+                       "SELECT count(*) FROM runs WHERE config_text LIKE '%fleet:%energy: off%'"),
+      1);
+
+  auto own = run_args(dir.path() / "own.db", 1, 5);
+  own.insert(own.end(), {"--set", "fleet.vehicles.level1=" + default_vehicle_path().string()});
+  ASSERT_EQ(test::run_ecosim(own).code, 0);
+  EXPECT_EQ(test::count_rows(dir.path() / "own.db",
+                             "SELECT count(*) FROM run_files WHERE role = 'fleet.level1:vehicle'"),
+            1);
 }
 
 TEST(RunCommand, WorkersAndShardsGiveTheSameTables) {

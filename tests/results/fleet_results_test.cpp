@@ -54,7 +54,7 @@ TEST(FleetResults, TheGroupsAreTheSumsOfTheirVehicles) {
   ExperimentConfig c;
   write_episode(db, run, c, episode(0, 1), /*steps_recorded=*/false);
   const std::string at = " FROM fleet_energy WHERE episode = 0 AND fleet = ";
-  EXPECT_EQ(column(db, "SELECT count(*) FROM fleet_energy"), 4);  // all, ego, level0, level1
+  EXPECT_EQ(column(db, "SELECT count(*) FROM fleet_energy"), 5);  // all, ego, cars, level0, 1
   EXPECT_EQ(column(db, "SELECT vehicles" + at + "'all'"), 4);
   EXPECT_EQ(column(db, "SELECT removed" + at + "'all'"), 1);
   EXPECT_EQ(column(db, "SELECT distance_m" + at + "'all'"), 4000 + 3000 + 1000 + 5000);
@@ -64,6 +64,8 @@ TEST(FleetResults, TheGroupsAreTheSumsOfTheirVehicles) {
   EXPECT_EQ(column(db, "SELECT removed" + at + "'level1'"), 1);
   EXPECT_EQ(column(db, "SELECT energy_j" + at + "'level1'"), 4e6);
   EXPECT_EQ(column(db, "SELECT energy_j" + at + "'ego'"), 2e6);
+  EXPECT_EQ(column(db, "SELECT vehicles" + at + "'cars'"), 3);
+  EXPECT_EQ(column(db, "SELECT energy_j" + at + "'cars'"), 1e6 + 1e6 + 3e6);
   EXPECT_EQ(column(db, "SELECT count(*) FROM fleet_energy WHERE fleet = 'level2'"), 0);
   EXPECT_EQ(column(db, "SELECT count(*) FROM fleet_cars"), 0);  // steps not recorded
 

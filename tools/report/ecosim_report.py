@@ -22,6 +22,7 @@ except ImportError as e:
 import report_addon as addon  # noqa: E402
 import report_data as data  # noqa: E402
 import report_findings as findings  # noqa: E402
+import report_fleet as fleet  # noqa: E402
 from report_document import Document  # noqa: E402
 
 
@@ -244,6 +245,9 @@ def main(argv):
         figure_table(doc, metrics, lk0, metric)
         doc.h(3, f"Fig. 1.6 {name}, vs Mix")
         figure_table(doc, metrics, lkm, metric)
+
+    fig["fleet"] = os.path.join(a.out, "fig-fleet-mpge.png")
+    outputs["fleet"] = fleet.section(doc, con, camp["id"], fig["fleet"])
 
     others = sorted({e for (_, e, _) in metrics} - {"mix", "level0"})
     for env in others:
