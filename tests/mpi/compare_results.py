@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Compares two results databases table for table, minus run ids, timestamps, command lines, the database's
-own path (in the runs' configuration text; the identities compared leave it out): the episodes, their per-step rows and collisions (keyed by campaign cell, or
+own path (in the runs' configuration text; the identities compared leave it out): the episodes, their per-step rows, collisions and fleet energy (keyed by campaign cell, or
 by run seed for `run`), the campaigns' cells and the cell_metrics view. Exit 1 on a difference.
 
     compare_results.py A.db B.db
@@ -9,7 +9,8 @@ import sqlite3
 import sys
 
 TABLES = {"episodes": "episode", "vehicle_steps": "episode, step, vehicle",
-          "ego_steps": "episode, step", "collisions": "episode, step, vehicle_a, vehicle_b"}
+          "ego_steps": "episode, step", "collisions": "episode, step, vehicle_a, vehicle_b",
+          "fleet_energy": "episode, fleet", "fleet_cars": "episode, vehicle"}
 
 
 def run_keys(con):
@@ -31,6 +32,7 @@ def dump(db):
         out[t] = sorted((keys[r[0]],) + tuple(r[1:]) for r in rows)
     for t, q in [("runs", "SELECT kind, run_key, seed, finished_at IS NULL FROM runs"),
                  ("cell_metrics", "SELECT * FROM cell_metrics"),
+                 ("cell_fleet", "SELECT * FROM cell_fleet"),
                  ("campaign_cells", "SELECT position, policy, environment, cars, episodes "
                                     "FROM campaign_cells")]:
         try:
