@@ -88,8 +88,16 @@ Plan make_plan(PlanRequest r) {
   if (c.fleet_energy) {
     auto& level = p.level_vehicle.emplace();
     for (std::size_t k = 0; k < 3; ++k) {
-      level[k] =
-          c.fleet_vehicle[k].empty() ? vehicle.params : cache.vehicle(c.fleet_vehicle[k]).params;
+      if (c.fleet_vehicle[k].empty()) {
+        level[k] = vehicle.params;
+        continue;
+      }
+      try {
+        level[k] = cache.vehicle(c.fleet_vehicle[k]).params;
+      } catch (const InputError& e) {  // which key named the file
+        throw InputError(c.file.string() + ": fleet.vehicles.level" + std::to_string(k) + ": " +
+                         e.what());
+      }
     }
   }
   const std::string where = c.file.string() + ": ";

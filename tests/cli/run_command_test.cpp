@@ -217,6 +217,14 @@ TEST(RunCommand, TheFleetsEnergyChangesNoEpisode) {
   EXPECT_EQ(test::count_rows(dir.path() / "own.db",
                              "SELECT count(*) FROM run_files WHERE role = 'fleet.level1:vehicle'"),
             1);
+
+  auto missing = run_args(dir.path() / "missing.db", 1, 5);
+  missing.insert(missing.end(),
+                 {"--set", "fleet.vehicles.level2=" + (dir.path() / "no.yaml").string()});
+  const auto r = test::run_ecosim(missing);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err,
+              ::testing::HasSubstr("fleet.vehicles.level2: " + (dir.path() / "no.yaml").string()));
 }
 
 TEST(RunCommand, WorkersAndShardsGiveTheSameTables) {

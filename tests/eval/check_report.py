@@ -56,8 +56,15 @@ def main():
     if md.count("**Rule**") != 5:
         fail("every finding states its rule")
     html = open(os.path.join(a.dir, "report.html")).read()
-    if html.count("data:image/png;base64,") != 4:
-        fail("the HTML embeds the four figures")
+    if html.count("data:image/png;base64,") != 5:
+        fail("the HTML embeds the five figures (1.3-1.6 and the fleet's)")
+    fleet = md.split("## The fleet's energy")
+    if len(fleet) != 2 or "fig-fleet-mpge.png" not in fleet[1].split("\n## ")[0]:
+        fail("the fleet's section with its figure")
+    if "### What the ego's policy costs or saves the cars, against AV w/ e" not in fleet[1]:
+        fail("the fleet's paired comparison against AV w/ e")
+    if not os.path.exists(os.path.join(a.dir, "fig-fleet-mpge.png")):
+        fail("fig-fleet-mpge.png")
     addon = md.split("## The safety add-on beside the filter")
     if len(addon) != 2 or addon[1].split("\n## ")[0].count("### ") != 2:
         fail("no add-on section with its two tables (AV w/ e and level-1 vs mix)")

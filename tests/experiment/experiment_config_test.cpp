@@ -78,7 +78,7 @@ TEST(ExperimentConfig, UnknownKeysListTheAllowedOnes) {
       HasSubstr(
           "a.yaml:1:1: training: expected one of the keys scenario, seed, episodes, "
           "episode_steps, traffic, ego, addon, initial_state, kinematics, observation, reward, "
-          "record, found unknown key 'training'"));
+          "fleet, record, found unknown key 'training'"));
   EXPECT_THROW_MSG(load_experiment_config(dir.write("b.yaml", "reward: {w6: 1}\n")), InputError,
                    HasSubstr("reward.w6: expected one of the keys w1, w2, w3, w4, w5, "
                              "nominal_speed_mps, nominal_accel_mps2, energy_floor_j, "
