@@ -58,7 +58,7 @@ def campaign_cells(path):
         "experiment": os.path.join(base, c["experiment"]),
         "seed": int(c["seed"]), "episodes": int(c["episodes_per_cell"]), "cars": [int(n) for n in cars],
         "episode_steps": c.get("episode_steps"), "soc_start_pct": c.get("soc_start_pct"),
-        "out": os.path.join(base, c["record"]["out"]),
+        "out": os.path.normpath(os.path.join(base, c["record"]["out"])),
         "first_policy": os.path.join(base, next(iter(c["policies"].values())))
         if isinstance(next(iter(c["policies"].values())), str) else None,
         "first_policy_name": next(iter(c["policies"])),

@@ -73,6 +73,13 @@ def ratio_terms(rows):
     return MPGE_PER_M_PER_J * r, [MPGE_PER_M_PER_J * (x["distance"] - r * x["energy"]) / e_mean for x in rows]
 
 
+def wh_per_km(rows):
+    """Battery energy per distance of the totals, Wh/km: defined (and negative) also where the
+    totals regenerate more than they use, where MPGe is not."""
+    dist = sum(x["distance"] for x in rows)
+    return math.nan if dist <= 0 else sum(x["energy"] for x in rows) / 3600 / (dist / 1000)
+
+
 def total_mpge(rows):
     m, terms = ratio_terms(rows)
     if not terms or len(terms) < 2:
@@ -135,8 +142,9 @@ def main(argv=None):
     print(f"{len(keys)} paired episodes (n_c, episode); every pair started alike "
           f"(SOC, the cars' levels, the traffic).\n")
     print("| policy | n_c | episodes | collision rate % [95 %] | MPGe, mean of episodes (undefined) "
-          "| MPGe of the totals | speed m/s | lane changes / episode | motor-saturated steps % |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "| MPGe of the totals | Wh/km of the totals | speed m/s | lane changes / episode "
+          "| motor-saturated steps % |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for band, lo, hi in BANDS:
         for p in order:
             rows = [series[p][k] for k in keys if lo <= k[0] <= hi]
@@ -146,6 +154,7 @@ def main(argv=None):
             lc = mean_half([x["lane_changes"] for x in rows])
             print(f"| {names.get(p, p)} | {band} | {len(rows)} | {r:.1f} [{rlo:.1f}, {rhi:.1f}] | "
                   f"{fmt(*mpge[:2])} ({len(rows) - mpge[2]}) | {fmt(*total_mpge(rows))} | "
+                  f"{fmt(wh_per_km(rows), math.nan)} | "
                   f"{fmt(*speed[:2], 2)} | {fmt(*lc[:2], 2)} | "
                   f"{100 * sum(x['saturated'] for x in rows) / max(1, sum(x['steps'] for x in rows)):.1f} |")
     print("\nPaired differences, DQN minus each policy, on the same episodes (mean +- 95 % half-width;"

@@ -1,7 +1,7 @@
 """The DQN example (examples/dqn) end to end in a few hundred steps, where PyTorch is installed
 (tools/setup.sh --with-torch); skipped otherwise. Trains with learning from step 100, runs the
-smoke campaign with the binary, evaluates the model into its database (with the pairing check)
-and prints the table."""
+smoke campaign with the binary, evaluates the model into its database (with the pairing check),
+prints the table and measures the training objective (reward.py)."""
 import os
 import subprocess
 
@@ -39,6 +39,9 @@ def test_the_dqn_example_trains_evaluates_and_tabulates(tmp_path):
     table = run(os.path.join(DQN, "table.py"), db)
     assert table.startswith("4 paired episodes")
     assert "| av_without_e | 0-30 |" in table
+    reward = run(os.path.join(DQN, "reward.py"), model, "--episodes", "1", "--out",
+                 str(tmp_path / "reward.db"))
+    assert "1 episodes, reward per step" in reward
     # Evaluated again, the model's stored episodes are not run twice.
     again = run(os.path.join(DQN, "evaluate.py"), model, "--campaign", CAMPAIGN, "--out", db)
     assert "0 episodes stored" in again
