@@ -167,6 +167,16 @@ class Env(_gym.Env if _gym else object):
         reward, carried_out, terminated, truncated = self._core.step(int(action), probability, source)
         return self._obs(), reward["r"], terminated, truncated, self._info(reward, carried_out)
 
+    def step_with(self, policy):
+        """One step driven by `policy` (an ecosim.Policy) inside the loop, as it drives the ego of
+        `ecosim run --ego-policy`: the same episodes; for the FSM, which commands speeds of its
+        own rather than one of the seven actions, the only way to drive. Returns what step does
+        (info["carried_out"]: the action taken, for the FSM the nearest of the seven)."""
+        if not isinstance(policy, Policy):
+            raise InputError(f"step_with: expected an ecosim.Policy, found {type(policy).__name__}")
+        reward, carried_out, terminated, truncated = self._core.step_with(policy._core)
+        return self._obs(), reward["r"], terminated, truncated, self._info(reward, carried_out)
+
     def ego_steps(self):
         """The episode's steps as `ecosim run` stores them in ego_steps: (step, action, speed_mps,
         soc_pct, energy_j, distance_m, reward_r), then the observation index and probability."""
@@ -183,7 +193,8 @@ class Env(_gym.Env if _gym else object):
 
 
 class Policy:
-    """A policy by name (level0, random, constant:<action>) or file, acting for an Env's ego."""
+    """A policy by name (level0, random, constant:<action>) or file, or the FSM (fsm), acting for
+    an Env's ego: `choose(env)` for env.step (not the FSM), or env.step_with(policy)."""
 
     def __init__(self, spec):
         self._core = _Policy(str(spec))
@@ -193,7 +204,8 @@ class Policy:
         return self._core.observation_count()
 
     def choose(self, env):
-        """(action, probability, source) for env's ego now, drawn from the episode's stream."""
+        """(action, probability, source) for env's ego now, drawn from the episode's stream; the
+        FSM refuses (it commands speeds, not actions: env.step_with(policy))."""
         return self._core.choose(env._core)
 
 

@@ -6,7 +6,8 @@
 namespace ecosim {
 
 // The ego's driver: carries out the action given to step (the rule of spec section 2: one that
-// is not allowed is carried out as maintain), and keeps what the ego sees for the caller.
+// is not allowed is carried out as maintain), or lets the driver given to step_with decide, as
+// that driver decides for the ego of `ecosim run` (from the same view, with the same stream).
 class EgoEnv::ExternalEgo final : public Driver {
  public:
   explicit ExternalEgo(int count) : count_(count) {}
@@ -14,9 +15,22 @@ class EgoEnv::ExternalEgo final : public Driver {
     action_ = a;
     probability_ = probability;
     source_ = source;
+    delegate_ = nullptr;
   }
+  void set(Driver& d) { delegate_ = &d; }
   Action carried_out() const { return carried_; }
-  DriverCommand decide(const DriverView& v, Rng&) override {
+  void begin_episode() override { begun_ = nullptr; }
+  DriverCommand decide(const DriverView& v, Rng& rng) override {
+    if (delegate_ != nullptr) {
+      if (begun_ != delegate_) {  // its episode starts at its first step (the FSM's state)
+        delegate_->begin_episode();
+        begun_ = delegate_;
+      }
+      const DriverCommand c = delegate_->decide(v, rng);
+      carried_ = c.action;
+      return c;
+    }
+    begun_ = nullptr;
     const Observation obs = driver_observation(v, /*av=*/true, count_);
     carried_ = v.mask.allowed(action_) ? action_ : Action::Maintain;
     return action_command(v, carried_, obs, probability_, source_);
@@ -24,6 +38,8 @@ class EgoEnv::ExternalEgo final : public Driver {
 
  private:
   int count_;
+  Driver* delegate_ = nullptr;
+  const Driver* begun_ = nullptr;  // the delegate whose episode has begun
   Action action_ = Action::Maintain, carried_ = Action::Maintain;
   double probability_ = 0;
   PolicySource source_ = PolicySource::None;
@@ -99,6 +115,16 @@ void EgoEnv::look() {
 EgoStepResult EgoEnv::step(Action a, double probability, PolicySource source) {
   if (!running_) throw Error("step: no episode under way (reset first, or after it ended)");
   ego_->set(a, probability, source);
+  return advance();
+}
+
+EgoStepResult EgoEnv::step_with(Driver& driver) {
+  if (!running_) throw Error("step: no episode under way (reset first, or after it ended)");
+  ego_->set(driver);
+  return advance();
+}
+
+EgoStepResult EgoEnv::advance() {
   const bool more = loop_->step();
   running_ = more;
   look();

@@ -53,6 +53,11 @@ class EgoEnv {
   // Throws Error if no episode is under way.
   EgoStepResult step(Action a, double probability = std::numeric_limits<double>::quiet_NaN(),
                      PolicySource source = PolicySource::None);
+  // One step in which `driver` decides for the ego, inside the loop, from the view and stream the
+  // ego's driver of `ecosim run` decides from: a driver that is not a policy over the seven
+  // actions (the FSM commands speeds of its own) gives run's episodes too. Its episode begins at
+  // its first step; `carried_out` is its action (the FSM's nearest of the seven).
+  EgoStepResult step_with(Driver& driver);
   bool running() const { return running_; }
   int episode_index() const { return episode_; }
   // The episode so far: steps, reward sums, energy, distance, collisions, and the step rows when
@@ -67,6 +72,7 @@ class EgoEnv {
   class ExternalEgo;
   class StepSink;
   void look();  // the ego's view of the state now into observation_, continuous_ and mask_
+  EgoStepResult advance();  // the loop's step with the ego's driver set
 
   Traffic& traffic_;
   const Plan& plan_;

@@ -83,7 +83,10 @@ void EpisodeLoop::command_all(EpisodeResult& out, Rng& rng) {
                           mask, kin, op,         i == 0 ? &ego_scene : nullptr};
     Rng& r = plan_.vehicle_streams ? vehicle_rng_[i] : rng;
     const DriverCommand& c = command_[i] = driver_[i]->decide(view, r);
-    if (i == 0 && c.mode >= 0) ++out.fsm_mode_steps[static_cast<std::size_t>(c.mode)];
+    if (i == 0 && c.mode >= 0) {  // an ego driver that reports modes (also one chosen mid-way)
+      out.fsm = true;
+      ++out.fsm_mode_steps[static_cast<std::size_t>(c.mode)];
+    }
     if (i == 0 && c.addon_abort) ++out.ego_addon_aborts;
     if (c.lane != me.lane && !changing) {  // a change starts; one taken back is not another
       ++out.lane_changes_total;

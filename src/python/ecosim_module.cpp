@@ -145,12 +145,10 @@ class PyEnv {
       throw InputError("source: expected 0 (none), 1 (kept) or 2 (fallback), found " +
                        std::to_string(source));
     }
-    const EgoStepResult s =
-        env().step(action_of(action), probability, static_cast<PolicySource>(source));
-    ended_ = s.terminated || s.truncated;
-    return py::make_tuple(reward_dict(s.reward), static_cast<int>(s.carried_out), s.terminated,
-                          s.truncated);
+    return result(env().step(action_of(action), probability, static_cast<PolicySource>(source)));
   }
+  // One step in which `driver` decides for the ego inside the loop (EgoEnv::step_with).
+  py::tuple step_with(Driver& driver) { return result(env().step_with(driver)); }
   py::dict progress() {
     const EpisodeResult& e = env().episode();
     py::dict d;
@@ -183,6 +181,11 @@ class PyEnv {
   }
 
  private:
+  py::tuple result(const EgoStepResult& s) {
+    ended_ = s.terminated || s.truncated;
+    return py::make_tuple(reward_dict(s.reward), static_cast<int>(s.carried_out), s.terminated,
+                          s.truncated);
+  }
   void open_record(const std::string& driver) {
     driver_ = driver;
     *plan_->run.run_key += "# driven from Python by " + driver + "\n";
@@ -214,21 +217,31 @@ class PyEnv {
   bool ended_ = false;
 };
 
+// A policy by name or file, or the FSM. A policy chooses one of the seven actions for
+// Env.step (choose) or drives a step itself (Env.step_with); the FSM, a controller that commands
+// speeds of its own from the neighbours' distances, only drives (step_with), as it drives the ego
+// of `ecosim run --ego-policy fsm`.
 class PyPolicy {
  public:
   explicit PyPolicy(const std::string& spec) {
     if (spec == "fsm") {
-      throw InputError(
-          "policy: the FSM is a controller over the neighbours' distances, not a policy over "
-          "observations; expected level0, random, constant:<action> or a policy file, found fsm");
+      driver_ = std::make_unique<FsmDriver>();
+      return;
     }
     policy_ = make_policy(spec, 0, "policy");
+    driver_ = std::make_unique<PolicyDriver>(policy_, /*ego=*/true);
   }
-  int observation_count() const { return policy_->observation_count(); }
-  std::string name() const { return policy_->name(); }
+  int observation_count() const { return policy_ ? policy_->observation_count() : 0; }
+  std::string name() const { return policy_ ? policy_->name() : "fsm"; }
+  Driver& driver() { return *driver_; }
   // The policy's choice for the environment's ego, drawn from the episode's stream as the ego's
   // driver of `ecosim run` draws it: (action, probability, source) for Env.step.
   py::tuple choose(PyEnv& e) {
+    if (!policy_) {
+      throw InputError(
+          "policy fsm: the FSM commands speeds of its own, not one of the seven actions; let it "
+          "drive the step instead: env.step_with(policy)");
+    }
     EgoEnv& env = e.env();
     Observation o = env.observation();  // a copy: the policy may read fewer values
     o.count = policy_->observation_count();
@@ -237,7 +250,8 @@ class PyPolicy {
   }
 
  private:
-  std::shared_ptr<const Policy> policy_;
+  std::shared_ptr<const Policy> policy_;  // none for the FSM
+  std::unique_ptr<Driver> driver_;
 };
 
 }  // namespace
@@ -273,6 +287,7 @@ PYBIND11_MODULE(_ecosim, m) {
       .def("action_mask", &PyEnv::action_mask)
       .def("step", &PyEnv::step, py::arg("action"), py::arg("probability") = std::nan(""),
            py::arg("source") = 0)
+      .def("step_with", [](PyEnv& e, PyPolicy& p) { return e.step_with(p.driver()); })
       .def("progress", &PyEnv::progress)
       .def("ego_steps", &PyEnv::ego_steps)
       .def("running", [](PyEnv& e) { return e.env().running(); })

@@ -50,6 +50,43 @@ def test_the_shipped_av_policy_drives_the_episodes_of_ecosim_run(tmp_path):
     assert steps > 1000
 
 
+def drive_with(env, policy, episodes, seed):
+    """As drive, with the policy driving each step inside the loop (Env.step_with)."""
+    out = []
+    for k in range(episodes):
+        env.reset(seed=seed) if k == 0 else env.reset()
+        terminated = truncated = False
+        while not (terminated or truncated):
+            _, _, terminated, truncated, info = env.step_with(policy)
+        out.append((env.ego_steps(), info))
+    return out
+
+
+@pytest.mark.parametrize("spec", ["fsm", AV])
+def test_a_policy_driving_the_steps_gives_the_episodes_of_ecosim_run(tmp_path, spec):
+    """Env.step_with(Policy(p)) for 10 episodes: ecosim run --ego-policy p's rows, bit for bit;
+    for the FSM, whose speeds are its own, the only way to drive the Env with it."""
+    db = tmp_path / "run.db"
+    subprocess.run([ECOSIM, "run", SCENARIO, "--episodes", "10", "--episode-steps", "100",
+                    "--seed", "5", "--ego-policy", spec, "--record", "all", "--out", str(db),
+                    "--quiet"], check=True)
+    con = sqlite3.connect(db)
+    with ecosim.Env(SCENARIO, episode_steps=100, ego_policy=spec) as env:
+        got = drive_with(env, ecosim.Policy(spec), 10, seed=5)
+    for k, (rows, info) in enumerate(got):
+        stored = con.execute("SELECT step, action, speed_mps, soc_pct, energy_j, distance_m, "
+                             "reward_r FROM ego_steps WHERE episode = ? ORDER BY step",
+                             (k,)).fetchall()
+        assert [r[:7] for r in rows] == stored, f"episode {k}"
+        e = con.execute("SELECT steps, energy_j, distance_m, reward_r, ego_lane_changes FROM episodes "
+                        "WHERE episode = ?", (k,)).fetchone()
+        assert (info["step"], info["energy_j"], info["distance_m"], info["reward_sum"]["r"],
+                info["lane_changes"]) == e
+    if spec == "fsm":  # its speeds are not the seven actions': the steps show it
+        speeds = {r[2] for rows, _ in got for r in rows}
+        assert len(speeds) > 50
+
+
 def test_reset_with_a_seed_is_repeatable():
     with ecosim.Env(SCENARIO, episode_steps=40) as env:
         first = drive(env, ecosim.Policy("random"), 2, seed=11)
@@ -104,8 +141,10 @@ def test_the_continuous_observation_and_the_spaces():
         assert env.observation_space.contains(obs)
         assert 0 <= obs[10] <= 2 and obs[11] > 0 and 15 <= obs[12] <= 90
         assert env.action_space.n == 7 and len(info["action_mask"]) == 7
-    with pytest.raises(ValueError, match="the FSM is a controller"):
-        ecosim.Policy("fsm")
+    with pytest.raises(ValueError, match="the FSM commands speeds of its own"):
+        with ecosim.Env(SCENARIO, episode_steps=5) as env:
+            env.reset(seed=3)
+            ecosim.Policy("fsm").choose(env)
 
 
 def test_a_vec_env_plays_the_episodes_of_one_env_in_its_workers():
