@@ -85,7 +85,8 @@ Plan make_plan(PlanRequest r) {
 
   const VehicleFile& vehicle = cache.vehicle(c.vehicle);
   p.vehicle = vehicle.params;
-  if (c.fleet_energy) {
+  // A training stores no episode, so nothing would keep the cars' energy: not counted there.
+  if (c.fleet_energy && !r.ego_learns) {
     auto& level = p.level_vehicle.emplace();
     for (std::size_t k = 0; k < 3; ++k) {
       if (c.fleet_vehicle[k].empty()) {
