@@ -7,10 +7,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 with_torch=0
-if [ "${1:-}" = "--with-torch" ]; then
-  with_torch=1
-  shift
-fi
+args=()
+for a in "$@"; do
+  if [ "$a" = "--with-torch" ]; then with_torch=1; else args+=("$a"); fi
+done
+set -- "${args[@]+"${args[@]}"}"
 
 packages=(
   build-essential cmake git pkg-config        # tool chain

@@ -47,18 +47,26 @@ def campaign_cells(path):
     except (OSError, yaml.YAMLError) as e:
         fail(f"{path}: {e}")
     base = os.path.dirname(os.path.abspath(path))
-    for key in ("scenario", "experiment", "seed", "episodes_per_cell", "cars", "record"):
+    for key in ("scenario", "seed", "episodes_per_cell", "policies"):
         if key not in c:
             fail(f"{path}: expected the key '{key}' (the campaign file of ecosim eval)")
-    cars = c["cars"]
+    # The densities as ecosim eval reads them (docs/evaluation.md): a list, or {from, to, step}
+    # (default 0..30).
+    cars = c.get("cars", {"from": 0, "to": 30})
     if isinstance(cars, dict):
-        cars = list(range(int(cars["from"]), int(cars["to"]) + 1))
+        cars = list(range(int(cars["from"]), int(cars["to"]) + 1, int(cars.get("step", 1))))
+    elif not isinstance(cars, list):
+        cars = [cars]
+    scenario = os.path.join(base, c["scenario"])
+    experiment = c.get("experiment")
+    out = (c.get("record") or {}).get("out")
     return {
-        "scenario": os.path.join(base, c["scenario"]),
-        "experiment": os.path.join(base, c["experiment"]),
+        "scenario": scenario,
+        "experiment": os.path.join(base, experiment) if experiment
+        else os.path.join(os.path.dirname(scenario), "experiment.yaml"),
         "seed": int(c["seed"]), "episodes": int(c["episodes_per_cell"]), "cars": [int(n) for n in cars],
         "episode_steps": c.get("episode_steps"), "soc_start_pct": c.get("soc_start_pct"),
-        "out": os.path.normpath(os.path.join(base, c["record"]["out"])),
+        "out": os.path.normpath(os.path.join(base, out)) if out else None,
         "first_policy": os.path.join(base, next(iter(c["policies"].values())))
         if isinstance(next(iter(c["policies"].values())), str) else None,
         "first_policy_name": next(iter(c["policies"])),
@@ -118,6 +126,8 @@ def main(argv=None):
     torch.set_num_threads(1)
     c = campaign_cells(a.campaign)
     out = a.out or c["out"]
+    if out is None:
+        fail(f"{a.campaign}: no record.out; pass --out")
     if a.check_pairing:
         check_pairing(c, a.check_pairing, out)
     try:
@@ -132,19 +142,13 @@ def main(argv=None):
           f"{len(c['cars'])} densities x {episodes} episodes into {out}", flush=True)
     t0, done = time.time(), 0
     for cars in c["cars"]:
-        stored = set()
-        if os.path.exists(out):
-            db = sqlite3.connect(f"file:{out}?mode=ro", uri=True)
-            stored = {e for (e,) in db.execute(
-                "SELECT episode FROM episodes WHERE policy = ? AND cars = ? AND run_seed = ?",
-                ("python:" + driver, cars, ecosim.cell_seed(c["seed"], cars)))}
-            db.close()
-        todo = [k for k in range(episodes) if k not in stored]
-        if not todo:
-            continue
+        # The run is the configuration's and the driver's: what it holds already is not run again.
         with env_for(c, cars, observation="continuous", record=out, driver=driver) as env:
             if env.horizon_m != horizon:
-                fail(f"{a.model}: trained with observation.horizon_m = {horizon}, the campaign's is {env.horizon_m}")
+                fail(f"{a.model}: trained with observation.horizon_m = {horizon}, the campaign's is "
+                     f"{env.horizon_m}")
+            stored = set(env.stored_episodes())
+            todo = [k for k in range(episodes) if k not in stored]
             for k in todo:
                 obs, info = env.reset(options={"episode": k})
                 while True:
@@ -153,6 +157,8 @@ def main(argv=None):
                     if terminated or truncated:
                         break
                 done += 1
+        if not todo:
+            continue
         rate = done / (time.time() - t0)
         print(f"  n_c = {cars:2d}: {len(todo)} episodes ({rate:.1f} episodes/s)", flush=True)
     print(f"evaluate: {done} episodes stored in {out}")

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The training objective of a DQN model (train.py), measured as tools/policy-reward.sh measures
-the shipped policies: the average reward per step over the episodes of `ecosim run --config
-TRAINING_FILE --seed 7`, from the run_rewards view, with its delta-method 95 % interval.
+the shipped policies: the average reward per step over episodes 0..N-1 of `ecosim run --config
+TRAINING_FILE --seed 7`, sum(R) / sum(T) with the delta-method 95 % interval of the run_rewards
+view, computed on this run's episodes (a rerun continues the run).
 
     /usr/bin/python3 examples/dqn/reward.py examples/dqn/dqn.pt --episodes 100 --out results/dqn-reward.db
     tools/policy-reward.sh policies/av_with_e.train.yaml 100 policies/av_with_e.policy   # the same for AV w/ e
@@ -24,6 +25,14 @@ import dqn  # noqa: E402
 import ecosim  # noqa: E402
 
 
+def wilson(k, n, z=1.959963984540054):
+    """Wilson's 95 % interval of k in n, in %, as the run_rewards view gives it."""
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * (p * (1 - p) / n + z * z / (4 * n * n)) ** 0.5 / (1 + z * z / n)
+    return 100 * max(0.0, centre - half), 100 * min(1.0, centre + half)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("model")
@@ -40,20 +49,32 @@ def main(argv=None):
         return 2
     with open(a.model, "rb") as f:
         driver = "dqn-" + hashlib.sha256(f.read()).hexdigest()[:12]
+    if a.episodes < 1:
+        ap.error(f"--episodes: expected a whole number >= 1, found {a.episodes}")
     with ecosim.Env(ecosim.SCENARIO, config=a.config, observation="continuous", seed=a.seed,
                     settings={"record.steps": "none"}, record=a.out, driver=driver) as env:
+        run_id = env.run_id()
+        stored = set(env.stored_episodes())  # a rerun continues the run
         for k in range(a.episodes):
-            obs, info = env.reset(options={"episode": k}) if k else env.reset(seed=a.seed)
+            if k in stored:
+                continue
+            obs, info = env.reset(options={"episode": k})
             while True:
                 action = dqn.greedy(net, dqn.scale(obs, meta["horizon_m"]), info["action_mask"])
                 obs, _, terminated, truncated, info = env.step(action)
                 if terminated or truncated:
                     break
     con = sqlite3.connect(f"file:{a.out}?mode=ro", uri=True)
-    row = con.execute("SELECT episodes, reward_per_step, reward_per_step_half, collision_rate_pct, "
-                      "collision_rate_lo_pct, collision_rate_hi_pct, lane_changes, mean_speed_mps "
-                      "FROM run_rewards WHERE policy = ?", ("python:" + driver,)).fetchone()
-    n, r, h, c, lo, hi, lc, v = row
+    # This run's episodes only (0..episodes-1), as run_rewards computes them.
+    row = con.execute(
+        "WITH e AS (SELECT * FROM episodes WHERE run_id = ?1 AND episode < ?2), "
+        "r AS (SELECT count(*) AS n, sum(steps) AS t, sum(reward_r) AS total, "
+        "sum(collision_step IS NOT NULL) AS k, avg(ego_lane_changes) AS lc, avg(mean_speed_mps) AS v FROM e) "
+        "SELECT r.n, r.total / r.t, CASE WHEN r.n > 1 THEN 1.959963984540054 * sqrt(sum((e.reward_r - "
+        "r.total / r.t * e.steps) * (e.reward_r - r.total / r.t * e.steps)) / (r.n - 1) / (1.0 * r.t * r.t / r.n)) END, "
+        "100.0 * r.k / r.n, r.k, r.lc, r.v FROM r, e", (run_id, a.episodes)).fetchone()
+    n, r, h, c, k, lc, v = row
+    lo, hi = wilson(k, n)
     interval = "" if h is None else f" [{r - h:.2f}, {r + h:.2f}]"  # none for one episode
     print(f"{driver}: {n} episodes, reward per step {r:.2f}{interval}, "
           f"collisions {c:.1f} % [{lo:.1f}, {hi:.1f}], {lc:.2f} lane changes, {v:.2f} m/s")

@@ -87,12 +87,23 @@ def total_mpge(rows):
     return m, mean_half(terms)[1]
 
 
-def load(path, driver):
+def load(path, driver, campaign, environment):
+    """The campaign's series in one environment and the driver's episodes, each keyed by
+    (n_c, the run's seed, episode): a Python episode pairs only with the cell of its seed."""
     try:
         db = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
-        cells = db.execute("SELECT DISTINCT policy FROM campaign_cells ORDER BY position").fetchall()
+        campaigns = db.execute("SELECT campaign_id, name FROM campaigns ORDER BY campaign_id").fetchall()
     except sqlite3.Error as e:
         fail(f"{path}: {e} (expected a results database with a campaign)")
+    chosen = [i for i, n in campaigns if campaign is None or n == campaign]
+    if len(chosen) != 1:
+        fail(f"{path}: expected one campaign{'' if campaign is None else ' named ' + campaign}, found "
+             f"{[n for _, n in campaigns] or 'none'}; pass --campaign NAME")
+    campaign_id = chosen[0]
+    cells = db.execute("SELECT DISTINCT policy FROM campaign_cells WHERE campaign_id = ? AND "
+                       "environment = ? ORDER BY position", (campaign_id, environment)).fetchall()
+    if not cells:
+        fail(f"{path}: the campaign has no cells in environment {environment!r}")
     drivers = [p for (p,) in db.execute(
         "SELECT DISTINCT policy FROM episodes WHERE policy LIKE 'python:%' ORDER BY policy")]
     if driver is None:
@@ -103,11 +114,14 @@ def load(path, driver):
         fail(f"{path}: no episodes of driver {driver!r} (found {drivers or 'none'})")
     series = {}
     for (policy,) in cells:
-        rows = db.execute(f"SELECT {SELECT} FROM campaign_cells c JOIN episodes e ON e.run_id = c.run_id "
-                          "AND e.episode < c.episodes WHERE c.policy = ?", (policy,)).fetchall()
-        series[policy] = {(r[0], r[1]): dict(zip(COLUMNS, r[2:])) for r in rows}
-    rows = db.execute(f"SELECT {SELECT} FROM episodes e WHERE e.policy = ?", ("python:" + driver,)).fetchall()
-    series["dqn"] = {(r[0], r[1]): dict(zip(COLUMNS, r[2:])) for r in rows}
+        rows = db.execute(f"SELECT e.run_seed, {SELECT} FROM campaign_cells c JOIN episodes e "
+                          "ON e.run_id = c.run_id AND e.episode < c.episodes WHERE c.campaign_id = ? "
+                          "AND c.environment = ? AND c.policy = ?",
+                          (campaign_id, environment, policy)).fetchall()
+        series[policy] = {(r[1], r[0], r[2]): dict(zip(COLUMNS, r[3:])) for r in rows}
+    rows = db.execute(f"SELECT e.run_seed, {SELECT} FROM episodes e WHERE e.policy = ?",
+                      ("python:" + driver,)).fetchall()
+    series["dqn"] = {(r[1], r[0], r[2]): dict(zip(COLUMNS, r[3:])) for r in rows}
     return driver, series
 
 
@@ -121,9 +135,11 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("db")
     ap.add_argument("--driver", help="the DQN's driver name (default: the one in the database)")
+    ap.add_argument("--campaign", help="the campaign's name (default: the database's only one)")
+    ap.add_argument("--environment", default="mix", help="the cells' environment (default mix)")
     ap.add_argument("--per-density", action="store_true", help="also a collision-rate row per n_c")
     a = ap.parse_args(argv)
-    driver, series = load(a.db, a.driver)
+    driver, series = load(a.db, a.driver, a.campaign, a.environment)
     dqn = series["dqn"]
     policies = [p for p in series if p != "dqn"]
     # Only the (n_c, episode) every series has: the comparison is on the same episodes.
@@ -135,7 +151,7 @@ def main(argv=None):
             x, y = series[p][key], dqn[key]
             for col in ("soc_start", "levels", "traffic"):
                 if x[col] != y[col]:
-                    fail(f"{a.db}: n_c = {key[0]}, episode {key[1]}: {p} started with {col} {x[col]!r}, "
+                    fail(f"{a.db}: n_c = {key[0]}, episode {key[2]}: {p} started with {col} {x[col]!r}, "
                          f"the DQN with {y[col]!r}; not the same episodes")
     order = ["dqn"] + policies
     names = {"dqn": f"DQN ({driver})"}

@@ -52,8 +52,9 @@ def main(argv=None):
     ap.add_argument("--hp", action="append", default=[], metavar="KEY=VALUE",
                     help="replace a hyperparameter of dqn.py (stored in the model file)")
     a = ap.parse_args(argv)
-    if a.steps < 1:
-        ap.error(f"--steps: expected a whole number >= 1, found {a.steps}")
+    for name in ("steps", "log_every", "save_every"):
+        if getattr(a, name) < 1:
+            ap.error(f"--{name.replace('_', '-')}: expected a whole number >= 1, found {getattr(a, name)}")
     hp = dict(dqn.HYPERPARAMETERS)
     for item in a.hp:
         key, sep, value = item.partition("=")

@@ -43,7 +43,7 @@ SCENARIO = os.path.join(SOURCE_DIR, "sumo_scenarios", "highway3", "scenario.sumo
 GYM_ID = "ecosim/Highway3-v0"
 
 # The named options of `ecosim run` and the keys they set.
-_SHORT = {"cars": "traffic.cars", "ego_policy": "ego.policy", "addon": "ego.addon"}
+_SHORT = {"cars": "traffic.cars", "ego_policy": "ego.policy"}
 
 
 class Discrete:
@@ -176,6 +176,15 @@ class Env(_gym.Env if _gym else object):
             raise InputError(f"step_with: expected an ecosim.Policy, found {type(policy).__name__}")
         reward, carried_out, terminated, truncated = self._core.step_with(policy._core)
         return self._obs(), reward["r"], terminated, truncated, self._info(reward, carried_out)
+
+    def stored_episodes(self):
+        """With record=: the episodes of this run (configuration and driver) stored already, in
+        the database or by this Env; reset to one of them is refused. Empty without record."""
+        return self._core.stored()
+
+    def run_id(self):
+        """With record=: the run's row in the database's runs table (0 without record)."""
+        return self._core.run_id()
 
     def ego_steps(self):
         """The episode's steps as `ecosim run` stores them in ego_steps: (step, action, speed_mps,

@@ -235,7 +235,8 @@ bool EpisodeLoop::step() {
   const RewardComponents& r = ego_energy_and_reward(t, ego_hit, out, record_);
   if (plan_.level_vehicle) count_fleet_energy();
   sink_->on_ego_decision({command_[0].observed, command_[0].action, r});
-  if (ego_hit) {  // an ego collision ends the episode (the cars it involves leave with it)
+  if (ego_hit) {  // an ego collision ends the episode (every car in a collision of this step
+                  // has its removal step set: the episode ends for all at this step)
     for (const Collision& c : found_) {
       for (int v : {c.a, c.b}) {
         if (v > 0 && !removed_step_.empty()) removed_step_[static_cast<std::size_t>(v)] = t;

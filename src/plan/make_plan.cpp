@@ -50,7 +50,7 @@ std::vector<InputFile> plan_inputs(const PlanRequest& r, const ExperimentConfig&
   // A level's own vehicle (the ego's is an input already); none while the fleet is not counted.
   for (int k = 0; k < 3; ++k) {
     const std::filesystem::path& v = c.fleet_vehicle[static_cast<std::size_t>(k)];
-    if (!c.fleet_energy || v.empty()) continue;
+    if (!c.fleet_energy || r.ego_learns || v.empty()) continue;
     for (const InputFile& f : cache.vehicle(v).files) {
       files.push_back({"fleet.level" + std::to_string(k) + ":" + f.role, f.path, f.content});
     }

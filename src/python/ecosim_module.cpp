@@ -73,6 +73,12 @@ class PyEnv {
     PlanRequest r;
     r.kind = record.empty() ? RunKind::Run : RunKind::Python;
     r.config = load_run_or_training_config(scenario, config, sets);  // as `ecosim run --config`
+    if (r.config.ego_addon != EgoAddon::None) {
+      // The add-on wraps the ego's driver of run and eval; the Env's ego is driven from Python.
+      throw InputError(r.config.file.string() +
+                       ": ego.addon: expected none in ecosim.Env (the safety add-on wraps the "
+                       "ego's driver of `ecosim run` and `eval`), found return_to_lane");
+    }
     r.config_role = "experiment";
     r.command_line = "python: ecosim.Env, driver " + driver;
     r.sumo_version = SumoTraffic::version();
@@ -106,6 +112,9 @@ class PyEnv {
     return *env_;
   }
   const Plan& plan() const { return *plan_; }
+  // The recording's run and the episodes it holds (none without a recording).
+  std::int64_t run_id() const { return run_id_; }
+  std::vector<int> stored() const { return {stored_.begin(), stored_.end()}; }
 
   void reset(int episode, std::optional<std::uint64_t> seed) {
     store_ended();
@@ -290,6 +299,8 @@ PYBIND11_MODULE(_ecosim, m) {
       .def("step_with", [](PyEnv& e, PyPolicy& p) { return e.step_with(p.driver()); })
       .def("progress", &PyEnv::progress)
       .def("ego_steps", &PyEnv::ego_steps)
+      .def("run_id", &PyEnv::run_id)
+      .def("stored", &PyEnv::stored)
       .def("running", [](PyEnv& e) { return e.env().running(); })
       .def("seed", [](const PyEnv& e) { return e.plan().config.seed; })
       .def("episode_steps", [](const PyEnv& e) { return e.plan().config.episode_steps; })

@@ -1,6 +1,7 @@
 """The Python API (issue 22) against the binary: the same episodes as `ecosim run`, repeatable
 resets, the command line's error messages, one Env per process. Run by CTest (python_api) with
 ECOSIM set to the binary and PYTHONPATH to the build's python/ folder."""
+import importlib.util
 import os
 import sqlite3
 import subprocess
@@ -204,6 +205,16 @@ def test_a_recorded_python_run_is_listed_and_replayed_by_the_binary(tmp_path):
     with pytest.raises(ValueError, match="episode 0 of this run .* is stored already"):
         play(1)
     assert con.execute("SELECT count(*) FROM episodes").fetchone() == (3,)
+    # What a script needs to continue where it stopped: the stored episodes and the run's row.
+    with ecosim.Env(SCENARIO, episode_steps=20, record=db, driver="accelerate-always") as env:
+        assert env.stored_episodes() == [0, 1, 2]
+        assert env.run_id() == con.execute("SELECT run_id FROM episodes LIMIT 1").fetchone()[0]
+
+
+def test_the_safety_add_on_is_refused_in_an_env():
+    """It wraps the ego's driver of run and eval; an Env's ego is driven from Python."""
+    with pytest.raises(ValueError, match="ego.addon: expected none in ecosim.Env"):
+        ecosim.Env(SCENARIO, settings={"ego.addon": "return_to_lane"})
 
 
 GYM_CHECK = """
@@ -234,8 +245,9 @@ def test_with_gymnasium_importable_env_is_a_gymnasium_env_registered_under_its_i
     r = subprocess.run(["/usr/bin/python3", "-c", GYM_CHECK], env=env, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "ok"
-    # Without it, the package's own spaces.
-    assert isinstance(ecosim.Env.__mro__[1], type) and ecosim.Env.__mro__[1] is object
+    # Without it (as on Debian 12), the package's own base and spaces.
+    if importlib.util.find_spec("gymnasium") is None:
+        assert ecosim.Env.__mro__[1] is object
 
 
 SMALL_CAMPAIGN = os.path.join(os.path.dirname(os.path.abspath(__file__)), "small-campaign.yaml")

@@ -15,7 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from report_figures import LABEL  # noqa: E402
 
 Z = 1.959963984540054
-GAMMA = 33.705 * 3.6e6 / 1609.344  # MPGe per (m / J), util/mpge.hpp
+GAMMA = 33.705 * 3.6e6 / 1609.344  # MPGe per (m / J), as mpge() in powertrain/bev_powertrain
 REFERENCE = ["av_with_e", "level0"]  # the first present is the paired comparisons' reference
 
 
@@ -144,7 +144,7 @@ def section(doc, con, campaign_id, path):
         fa, fb = fleet[(ref, e, c)], fleet[(p, e, c)]
         df = mean_half([(fb[k][1] - fa[k][1]) / 1e3 for k in common if k in fa and k in fb])
         out.append([LABEL.get(p, p), e, c, len(common), fmt(m_a, math.nan), fmt(m_b, math.nan),
-                    fmt(*dm), f"{100 * dm[0] / m_a:+.2f} %" if m_a == m_a and m_a else "-",
+                    fmt(*dm), f"{100 * dm[0] / m_a:+.2f} %" if not math.isnan(dm[0]) and m_a else "-",
                     fmt(*de, 0), fmt(*df, 0)])
     doc.table(["ego", "environment", "n_c", "pairs", f"cars' MPGe, {LABEL.get(ref, ref)}",
                "cars' MPGe, this ego", "difference [95 %]", "relative", "cars' energy / episode, "
