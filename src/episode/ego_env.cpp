@@ -113,18 +113,17 @@ void EgoEnv::look() {
 }
 
 EgoStepResult EgoEnv::step(Action a, double probability, PolicySource source) {
-  if (!running_) throw Error("step: no episode under way (reset first, or after it ended)");
   ego_->set(a, probability, source);
   return advance();
 }
 
 EgoStepResult EgoEnv::step_with(Driver& driver) {
-  if (!running_) throw Error("step: no episode under way (reset first, or after it ended)");
   ego_->set(driver);
   return advance();
 }
 
 EgoStepResult EgoEnv::advance() {
+  if (!running_) throw Error("step: no episode under way (reset first, or after it ended)");
   const bool more = loop_->step();
   running_ = more;
   look();

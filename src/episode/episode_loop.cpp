@@ -185,14 +185,23 @@ void EpisodeLoop::count_fleet_energy() {
   }
 }
 
+// The fleet's record of who leaves at step t: every car in a collision of the step (after an ego
+// collision the episode ends at t for all, so those cars are noted too).
+void EpisodeLoop::note_removals(int t) {
+  for (const Collision& c : found_) {
+    for (int v : {c.a, c.b}) {
+      if (v > 0) removed_step_[static_cast<std::size_t>(v)] = t;
+    }
+  }
+}
+
 // Other colliding cars leave the simulation.
-void EpisodeLoop::remove_collided(int t) {
+void EpisodeLoop::remove_collided() {
   for (const Collision& c : found_) {
     for (int v : {c.a, c.b}) {
       if (active_[static_cast<std::size_t>(v)]) {
         traffic_.remove(v);
         active_[static_cast<std::size_t>(v)] = 0;
-        if (!removed_step_.empty()) removed_step_[static_cast<std::size_t>(v)] = t;
       }
     }
   }
@@ -233,19 +242,16 @@ bool EpisodeLoop::step() {
   traffic_.read_states(active_, now_);
   const bool ego_hit = settle_collisions(t, out);
   const RewardComponents& r = ego_energy_and_reward(t, ego_hit, out, record_);
-  if (plan_.level_vehicle) count_fleet_energy();
+  if (plan_.level_vehicle) {
+    count_fleet_energy();
+    note_removals(t);
+  }
   sink_->on_ego_decision({command_[0].observed, command_[0].action, r});
-  if (ego_hit) {  // an ego collision ends the episode (every car in a collision of this step
-                  // has its removal step set: the episode ends for all at this step)
-    for (const Collision& c : found_) {
-      for (int v : {c.a, c.b}) {
-        if (v > 0 && !removed_step_.empty()) removed_step_[static_cast<std::size_t>(v)] = t;
-      }
-    }
+  if (ego_hit) {  // an ego collision ends the episode
     over_ = true;
     return false;
   }
-  remove_collided(t);
+  remove_collided();
   over_ = t >= plan_.config.episode_steps;
   return !over_;
 }

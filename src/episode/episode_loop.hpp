@@ -57,7 +57,8 @@ class EpisodeLoop {
   const RewardComponents& ego_energy_and_reward(int t, bool ego_hit, EpisodeResult& out,
                                                 bool record);
   void count_fleet_energy();
-  void remove_collided(int t);
+  void note_removals(int t);
+  void remove_collided();
   void record_vehicles(EpisodeResult& out, int step);
 
   Traffic& traffic_;
@@ -77,7 +78,7 @@ class EpisodeLoop {
   BevState battery_;
   std::vector<BevState> car_battery_;  // vehicle i's, with the plan's fleet_energy (0: unused)
   std::vector<int> removed_step_;      // vehicle i's removal step, or -1
-  PowertrainDiagnostics fleet_diagnostics_;
+  PowertrainDiagnostics fleet_diagnostics_;  // bev_step counts into it; not stored (yet)
   RewardComponents reward_;
   // The episode under way (begin .. finish).
   EpisodeResult out_;

@@ -7,16 +7,15 @@
 
 #include "config/vehicle_file.hpp"
 #include "experiment/policy_factory.hpp"
+#include "support/hand_episode.hpp"
 #include "support/ring_states.hpp"
 #include "util/errors.hpp"
 
 namespace ecosim {
 namespace {
 
-const BevParams& leaf() {
-  static const VehicleFile v = load_vehicle_file(default_vehicle_path());
-  return v.params;
-}
+using test::hand_spec;
+using test::leaf;
 
 // Keeps what the loop reports.
 struct Collect final : EpisodeSink {
@@ -59,15 +58,6 @@ struct Rig {
     return sink.episodes.at(0);
   }
 };
-
-EpisodeSpec hand_spec(std::vector<Placement> p, std::vector<int> levels) {
-  EpisodeSpec e;
-  e.cars = static_cast<int>(p.size()) - 1;
-  e.soc_start_pct = 60;
-  e.placements = std::move(p);
-  e.levels = std::move(levels);
-  return e;
-}
 
 TEST(EpisodeLoop, LevelZeroTrafficNeverChangesLaneOrSpeedsUp) {
   Rig rig;

@@ -6,16 +6,15 @@
 #include "episode/episode_loop.hpp"
 #include "powertrain/cycle_simulation.hpp"
 #include "powertrain/drive_cycle.hpp"
+#include "support/hand_episode.hpp"
 #include "support/ring_states.hpp"
 #include "util/data_dir.hpp"
 
 namespace ecosim {
 namespace {
 
-const BevParams& leaf() {
-  static const VehicleFile v = load_vehicle_file(default_vehicle_path());
-  return v.params;
-}
+using test::hand_spec;
+using test::leaf;
 
 // Commands speed[t] at decision t + 1 (the ego is asked first each step, and counts the steps
 // for every driver sharing `step`), staying in its lane.
@@ -56,15 +55,6 @@ Plan fleet_plan(int steps) {
   return p;
 }
 
-EpisodeSpec spec_of(std::vector<Placement> placements, std::vector<int> levels) {
-  EpisodeSpec s;
-  s.cars = static_cast<int>(placements.size()) - 1;
-  s.soc_start_pct = 60;
-  s.placements = std::move(placements);
-  s.levels = std::move(levels);
-  return s;
-}
-
 TEST(FleetEnergy, CarsFollowingADriveCycleUseWhatEcosimCycleComputes) {
   const DriveCycle udds = read_drive_cycle(data_dir() / "cycles" / "udds.csv");
   const int steps = static_cast<int>(udds.speed_mps.size()) - 1;
@@ -75,12 +65,12 @@ TEST(FleetEnergy, CarsFollowingADriveCycleUseWhatEcosimCycleComputes) {
   EpisodeLoop loop(traffic, plan, ego, {&cars, &cars, &cars});
   const double v0 = udds.speed_mps[0];
   // Everyone at the cycle's speed, apart: nobody closes in on anybody.
-  const EpisodeSpec spec = spec_of({{true, 0, 0, v0},
-                                    {false, 1, 100, v0},
-                                    {false, 2, 200, v0},
-                                    {false, 0, 250, v0},
-                                    {false, 1, 350, v0}},
-                                   {kEgoLevel, 0, 1, 2, 2});
+  const EpisodeSpec spec = hand_spec({{true, 0, 0, v0},
+                                      {false, 1, 100, v0},
+                                      {false, 2, 200, v0},
+                                      {false, 0, 250, v0},
+                                      {false, 1, 350, v0}},
+                                     {kEgoLevel, 0, 1, 2, 2});
   Collect sink;
   Rng rng(1);
   const EpisodeResult r = loop.run(spec, rng, sink);
@@ -117,8 +107,8 @@ TEST(FleetEnergy, ACarRemovedAfterACollisionCountsUntilItsRemoval) {
   TraceDriver fast(std::vector<double>(11, 30.0), &step, false);
   EpisodeLoop loop(traffic, plan, ego, {&slow, &fast, &slow});
   const EpisodeSpec spec =
-      spec_of({{true, 0, 0, 22}, {false, 2, 100 + test::kCar + 30, 20}, {false, 2, 100, 30}},
-              {kEgoLevel, 0, 1});
+      hand_spec({{true, 0, 0, 22}, {false, 2, 100 + test::kCar + 30, 20}, {false, 2, 100, 30}},
+                {kEgoLevel, 0, 1});
   Collect sink;
   Rng rng(1);
   const EpisodeResult r = loop.run(spec, rng, sink);
@@ -150,7 +140,7 @@ TEST(FleetEnergy, APlanWithoutTheFleetCountsTheEgoOnly) {
   Collect sink;
   Rng rng(1);
   const EpisodeResult r =
-      loop.run(spec_of({{true, 0, 0, 22}, {false, 1, 100, 22}}, {kEgoLevel, 1}), rng, sink);
+      loop.run(hand_spec({{true, 0, 0, 22}, {false, 1, 100, 22}}, {kEgoLevel, 1}), rng, sink);
   EXPECT_FALSE(r.fleet_counted);
   EXPECT_TRUE(r.car_energy.empty());
   EXPECT_GT(r.energy_j, 0);

@@ -16,76 +16,57 @@ AV = os.path.join(ROOT, "policies", "av_with_e.policy")
 ECOSIM = os.environ.get("ECOSIM", os.path.join(ROOT, "build", "release", "ecosim"))
 
 
-def drive(env, policy, episodes, seed):
-    """Every step of `episodes` episodes from reset(seed=seed), driven by `policy`."""
+def drive(env, policy, episodes, seed, within=False):
+    """Every step of `episodes` episodes from reset(seed=seed), driven by `policy`: by its choice
+    (env.step), or within=True from inside the loop (env.step_with)."""
     out = []
     for k in range(episodes):
         env.reset(seed=seed) if k == 0 else env.reset()
         terminated = truncated = False
         while not (terminated or truncated):
-            action, probability, source = policy.choose(env)
-            _, _, terminated, truncated, info = env.step(action, probability, source)
+            if within:
+                _, _, terminated, truncated, info = env.step_with(policy)
+            else:
+                _, _, terminated, truncated, info = env.step(*policy.choose(env))
         out.append((env.ego_steps(), info))
     return out
 
 
-def test_the_shipped_av_policy_drives_the_episodes_of_ecosim_run(tmp_path):
+def expect_the_rows_of_ecosim_run(tmp_path, spec, episodes, within):
+    """Env driven by Policy(spec) gives, bit for bit (the same doubles, not close ones), the
+    ego_steps rows and episode sums `ecosim run --ego-policy spec --seed 5` stores. Returns the
+    Env's episodes."""
     db = tmp_path / "run.db"
-    subprocess.run([ECOSIM, "run", SCENARIO, "--episodes", "20", "--episode-steps", "100",
-                    "--seed", "5", "--ego-policy", AV, "--record", "all", "--out", str(db),
-                    "--quiet"], check=True)
+    subprocess.run([ECOSIM, "run", SCENARIO, "--episodes", str(episodes), "--episode-steps",
+                    "100", "--seed", "5", "--ego-policy", spec, "--record", "all", "--out",
+                    str(db), "--quiet"], check=True)
     con = sqlite3.connect(db)
-    with ecosim.Env(SCENARIO, episode_steps=100, ego_policy=AV) as env:
-        got = drive(env, ecosim.Policy(AV), 20, seed=5)
-    steps = 0
+    with ecosim.Env(SCENARIO, episode_steps=100, ego_policy=spec) as env:
+        got = drive(env, ecosim.Policy(spec), episodes, seed=5, within=within)
     for k, (rows, info) in enumerate(got):
         stored = con.execute("SELECT step, action, speed_mps, soc_pct, energy_j, distance_m, "
                              "reward_r FROM ego_steps WHERE episode = ? ORDER BY step",
                              (k,)).fetchall()
-        # Bit for bit: the same doubles, not close ones.
         assert [r[:7] for r in rows] == stored, f"episode {k}"
-        e = con.execute("SELECT steps, energy_j, distance_m, reward_r FROM episodes "
-                        "WHERE episode = ?", (k,)).fetchone()
-        assert (info["step"], info["energy_j"], info["distance_m"], info["reward_sum"]["r"]) == e
-        steps += len(rows)
-    assert steps > 1000
+        e = con.execute("SELECT steps, energy_j, distance_m, reward_r, ego_lane_changes "
+                        "FROM episodes WHERE episode = ?", (k,)).fetchone()
+        assert (info["step"], info["energy_j"], info["distance_m"], info["reward_sum"]["r"],
+                info["lane_changes"]) == e, f"episode {k}"
+    return got
 
 
-def drive_with(env, policy, episodes, seed):
-    """As drive, with the policy driving each step inside the loop (Env.step_with)."""
-    out = []
-    for k in range(episodes):
-        env.reset(seed=seed) if k == 0 else env.reset()
-        terminated = truncated = False
-        while not (terminated or truncated):
-            _, _, terminated, truncated, info = env.step_with(policy)
-        out.append((env.ego_steps(), info))
-    return out
+def test_the_shipped_av_policy_drives_the_episodes_of_ecosim_run(tmp_path):
+    got = expect_the_rows_of_ecosim_run(tmp_path, AV, 20, within=False)
+    assert sum(len(rows) for rows, _ in got) > 1000
 
 
 @pytest.mark.parametrize("spec", ["fsm", AV])
 def test_a_policy_driving_the_steps_gives_the_episodes_of_ecosim_run(tmp_path, spec):
-    """Env.step_with(Policy(p)) for 10 episodes: ecosim run --ego-policy p's rows, bit for bit;
-    for the FSM, whose speeds are its own, the only way to drive the Env with it."""
-    db = tmp_path / "run.db"
-    subprocess.run([ECOSIM, "run", SCENARIO, "--episodes", "10", "--episode-steps", "100",
-                    "--seed", "5", "--ego-policy", spec, "--record", "all", "--out", str(db),
-                    "--quiet"], check=True)
-    con = sqlite3.connect(db)
-    with ecosim.Env(SCENARIO, episode_steps=100, ego_policy=spec) as env:
-        got = drive_with(env, ecosim.Policy(spec), 10, seed=5)
-    for k, (rows, info) in enumerate(got):
-        stored = con.execute("SELECT step, action, speed_mps, soc_pct, energy_j, distance_m, "
-                             "reward_r FROM ego_steps WHERE episode = ? ORDER BY step",
-                             (k,)).fetchall()
-        assert [r[:7] for r in rows] == stored, f"episode {k}"
-        e = con.execute("SELECT steps, energy_j, distance_m, reward_r, ego_lane_changes FROM episodes "
-                        "WHERE episode = ?", (k,)).fetchone()
-        assert (info["step"], info["energy_j"], info["distance_m"], info["reward_sum"]["r"],
-                info["lane_changes"]) == e
+    """Env.step_with(Policy(p)) for 10 episodes: ecosim run --ego-policy p's rows; for the FSM,
+    whose speeds are its own, the only way to drive the Env with it."""
+    got = expect_the_rows_of_ecosim_run(tmp_path, spec, 10, within=True)
     if spec == "fsm":  # its speeds are not the seven actions': the steps show it
-        speeds = {r[2] for rows, _ in got for r in rows}
-        assert len(speeds) > 50
+        assert len({r[2] for rows, _ in got for r in rows}) > 50
 
 
 def test_reset_with_a_seed_is_repeatable():

@@ -112,6 +112,11 @@ TEST(CycleResults, NewerSchemaIsRefusedBeforeItIsTouched) {
 
 // What version 4 added (the campaigns of `ecosim eval`), removed again; its views read
 // collisions.problem_scenario (version 3), so they go first.
+int user_version(SqliteDb& db) {
+  SqliteStatement v(db, "PRAGMA user_version");
+  return v.step() ? static_cast<int>(v.column_int(0)) : -1;
+}
+
 // What version 7 added (issue 23): the fleet's tables and view.
 constexpr const char* kDropVersion7 =
     "DROP VIEW cell_fleet; DROP TABLE fleet_cars; DROP TABLE fleet_energy; ";
@@ -136,9 +141,7 @@ TEST(CycleResults, VersionFiveIsUpgradedToTheAddOnsColumn) {
   ensure_results_schema(db);
   db.exec("SELECT ego_addon_aborts FROM episodes");
   db.exec("SELECT addon_aborts FROM cell_metrics");
-  SqliteStatement v(db, "PRAGMA user_version");
-  ASSERT_TRUE(v.step());
-  EXPECT_EQ(v.column_int(0), kResultsSchemaVersion);
+  EXPECT_EQ(user_version(db), kResultsSchemaVersion);
 }
 
 // A version-6 database gains the fleet's tables and view (issue 23); its episodes have no rows.
@@ -152,9 +155,7 @@ TEST(CycleResults, VersionSixIsUpgradedToTheFleetsTables) {
   db.exec("SELECT fleet, vehicles, removed, distance_m, energy_j, mpge FROM fleet_energy");
   db.exec("SELECT vehicle, level, removed_step FROM fleet_cars");
   db.exec("SELECT mpge, mpge_half FROM cell_fleet");
-  SqliteStatement v(db, "PRAGMA user_version");
-  ASSERT_TRUE(v.step());
-  EXPECT_EQ(v.column_int(0), kResultsSchemaVersion);
+  EXPECT_EQ(user_version(db), kResultsSchemaVersion);
 }
 
 // A version-2 database (no collisions.problem_scenario) is upgraded in place to the current one.
@@ -169,9 +170,7 @@ TEST(CycleResults, OlderSchemaIsUpgradedInPlace) {
   ensure_results_schema(db);
   db.exec("SELECT problem_scenario FROM collisions");
   db.exec("SELECT * FROM cell_metrics");
-  SqliteStatement v(db, "PRAGMA user_version");
-  ASSERT_TRUE(v.step());
-  EXPECT_EQ(v.column_int(0), kResultsSchemaVersion);
+  EXPECT_EQ(user_version(db), kResultsSchemaVersion);
 }
 
 // A version-3 database (no campaigns) gains the campaign tables and views.
@@ -185,9 +184,7 @@ TEST(CycleResults, VersionThreeIsUpgradedToCampaigns) {
   EXPECT_EQ(count(db, "campaigns"), 0);
   EXPECT_EQ(count(db, "campaign_cells"), 0);
   EXPECT_EQ(count(db, "cell_metrics"), 0);
-  SqliteStatement v(db, "PRAGMA user_version");
-  ASSERT_TRUE(v.step());
-  EXPECT_EQ(v.column_int(0), kResultsSchemaVersion);
+  EXPECT_EQ(user_version(db), kResultsSchemaVersion);
 }
 
 TEST(CycleResults, FailedWriteLeavesNothingHalfWritten) {

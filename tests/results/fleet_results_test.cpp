@@ -46,12 +46,23 @@ double column(SqliteDb& db, const std::string& sql) {
   return q.column_double(0);
 }
 
-TEST(FleetResults, TheGroupsAreTheSumsOfTheirVehicles) {
+// A fresh results database with one run, and the configuration its episodes are written with.
+class FleetResults : public ::testing::Test {
+ protected:
   test::TempDir dir;
-  auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
-  ensure_results_schema(db);
-  const std::int64_t run = insert_run(db);
+  SqliteDb db = open();
+  std::int64_t run = insert_run(db);
   ExperimentConfig c;
+
+ private:
+  SqliteDb open() {
+    SqliteDb d = SqliteDb::open_for_writing(dir.path() / "r.db");
+    ensure_results_schema(d);
+    return d;
+  }
+};
+
+TEST_F(FleetResults, TheGroupsAreTheSumsOfTheirVehicles) {
   write_episode(db, run, c, episode(0, 1), /*steps_recorded=*/false);
   const std::string at = " FROM fleet_energy WHERE episode = 0 AND fleet = ";
   EXPECT_EQ(column(db, "SELECT count(*) FROM fleet_energy"), 5);  // all, ego, cars, level0, 1
@@ -81,12 +92,7 @@ TEST(FleetResults, TheGroupsAreTheSumsOfTheirVehicles) {
   EXPECT_EQ(column(db, "SELECT count(*) FROM fleet_energy WHERE episode = 2"), 0);
 }
 
-TEST(FleetResults, TheCellsFleetMpgeIsTheRatioOfTotalsWithItsDeltaMethodInterval) {
-  test::TempDir dir;
-  auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
-  ensure_results_schema(db);
-  const std::int64_t run = insert_run(db);
-  ExperimentConfig c;
+TEST_F(FleetResults, TheCellsFleetMpgeIsTheRatioOfTotalsWithItsDeltaMethodInterval) {
   write_episode(db, run, c, episode(0, 1), false);
   write_episode(db, run, c, episode(1, 2), false);
   write_episode(db, run, c, episode(2, 3), false);  // beyond the cell's 2 episodes: not counted
