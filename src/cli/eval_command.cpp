@@ -60,6 +60,16 @@ void print_metrics(const std::vector<CellMetrics>& cells) {
                 pm(m.mpge, m.mpge_half, "%.1f +- %.1f").c_str(),
                 pm(m.mean_speed_mps, m.mean_speed_half, "%.2f +- %.2f").c_str());
   }
+  long long cut = 0, cars_cut = 0, violations = 0;
+  for (const CellMetrics& m : cells) {
+    cut += m.limit_cut_steps;
+    cars_cut += m.cars_limit_cut_steps;
+    violations += m.balance_violations;
+  }
+  std::printf(
+      "traction limit: %lld ego steps and %lld car steps cut; energy balance: %lld violating "
+      "vehicle-steps\n",
+      cut, cars_cut, violations);
 }
 
 // --check on a campaign without checks is bad input, found before any work.
@@ -72,7 +82,8 @@ void require_checks(const Campaign& campaign) {
 
 int run_checks(const Campaign& campaign, const std::vector<CellMetrics>& cells,
                const std::filesystem::path& junit) {
-  const std::vector<CheckResult> results = evaluate_checks(campaign.checks, cells);
+  std::vector<CheckResult> results = evaluate_checks(campaign.checks, cells);
+  results.push_back(energy_balance_check(cells));
   int failed = 0;
   for (const CheckResult& r : results) {
     std::printf("check: %s\n", r.message.c_str());

@@ -19,6 +19,11 @@ inline constexpr int kActionCount = 7;
 
 std::string_view action_name(Action a);  // "maintain", "accelerate", ...
 
+// Whose speed over a step is limited to what its powertrain can deliver (spec section 8, the
+// traction limit): every vehicle's [chosen], the ego's alone, or nobody's (the paper's backward
+// model, which lets a car follow a command its motor cannot give: the world before issue 30).
+enum class PowertrainLimit : std::uint8_t { All, Ego, None };
+
 struct Kinematics {
   double dt_s = 1.0;             // [paper]
   double speed_min_mps = 17.22;  // [FSM17]
@@ -26,6 +31,7 @@ struct Kinematics {
   double accel_mps2 = 2.5;       // [chosen] accelerate / decelerate
   double hard_accel_mps2 = 5.0;  // [chosen] hard accelerate / hard decelerate
   double lane_change_s = 2.0;    // [FSM17] at constant lateral speed; 1 s: within the step
+  PowertrainLimit powertrain_limit = PowertrainLimit::All;  // [chosen]
 };
 
 // Steps a lane change lasts: lane_change_s / dt_s, rounded (1 or 2; the configuration checks).

@@ -4,6 +4,7 @@
 
 #include "driving/neighbours.hpp"
 #include "policy/return_to_lane_driver.hpp"
+#include "powertrain/step_motion.hpp"
 #include "util/errors.hpp"
 
 namespace ecosim {
@@ -19,6 +20,28 @@ EpisodeLoop::EpisodeLoop(Traffic& traffic, const Plan& plan, Driver& ego)
     own_level_[k] = std::make_unique<PolicyDriver>(plan.level_policy[k], /*ego=*/false);
     level_[k] = own_level_[k].get();
   }
+  const PowertrainLimit who = plan.config.kinematics.powertrain_limit;
+  limit_ego_ = who != PowertrainLimit::None;
+  limit_cars_ = who == PowertrainLimit::All;
+  if (limit_ego_) limit_[0] = TractionLimit(plan.vehicle);
+  for (int k = 0; k < 3 && limit_cars_; ++k) {
+    limit_[static_cast<std::size_t>(k + 1)] = TractionLimit(car_vehicle(k));
+  }
+}
+
+const BevParams& EpisodeLoop::car_vehicle(int level) const {
+  return plan_.level_vehicle ? (*plan_.level_vehicle)[static_cast<std::size_t>(level)]
+                             : plan_.vehicle;
+}
+
+// The speed vehicle i reaches over the step when commanded v1 from v0: v1 limited to what its
+// powertrain can deliver (spec section 8), where kinematics.powertrain_limit applies it.
+double EpisodeLoop::reachable(std::size_t i, double v0, double v1, EpisodeResult& out) const {
+  const double dt = plan_.config.kinematics.dt_s;
+  if (i == 0) return limit_ego_ ? limit_[0].limit(v0, v1, dt, out.ego_limit) : v1;
+  if (!limit_cars_) return v1;
+  const auto level = static_cast<std::size_t>(out.spec.levels[i]);
+  return limit_[1 + level].limit(v0, v1, dt, out.cars_limit);
 }
 
 EpisodeLoop::EpisodeLoop(Traffic& traffic, const Plan& plan, Driver& ego,
@@ -52,7 +75,7 @@ void EpisodeLoop::start(const EpisodeSpec& spec, EpisodeResult& out, bool record
   if (record) record_vehicles(out, 0);
   battery_ = {};
   battery_.soc_pct = spec.soc_start_pct;
-  if (plan_.level_vehicle) {
+  if (plan_.fleet_energy) {
     car_battery_.assign(n, BevState{});
     for (BevState& b : car_battery_) b.soc_pct = plan_.config.fleet_soc_pct;
     removed_step_.assign(n, -1);
@@ -82,7 +105,11 @@ void EpisodeLoop::command_all(EpisodeResult& out, Rng& rng) {
     const DriverView view{scan, me,  road.lanes, battery_.soc_pct,
                           mask, kin, op,         i == 0 ? &ego_scene : nullptr};
     Rng& r = plan_.vehicle_streams ? vehicle_rng_[i] : rng;
-    const DriverCommand& c = command_[i] = driver_[i]->decide(view, r);
+    DriverCommand& c = command_[i] = driver_[i]->decide(view, r);
+    // The driver's command, then what the vehicle can do of it: SUMO, the observations, the
+    // powertrain and the reward all see the speed reached.
+    if (i == 0) ego_wanted_mps_ = c.speed_mps;
+    c.speed_mps = reachable(i, me.speed, c.speed_mps, out);
     if (i == 0 && c.mode >= 0) {  // an ego driver that reports modes (also one chosen mid-way)
       out.fsm = true;
       ++out.fsm_mode_steps[static_cast<std::size_t>(c.mode)];
@@ -146,14 +173,20 @@ bool EpisodeLoop::settle_collisions(int t, EpisodeResult& out) {
   return ego_hit;
 }
 
-// The ego's powertrain on its commanded speed, and its reward.
+// The ego's powertrain on the speed it reached (its command, limited), the step's energy balance,
+// and its reward.
 const RewardComponents& EpisodeLoop::ego_energy_and_reward(int t, bool ego_hit, EpisodeResult& out,
                                                            bool record) {
   const Kinematics& kin = plan_.config.kinematics;
   const ObservationParams& op = plan_.config.observation;
   const DriverCommand& c = command_[0];
+  const double v0 = before_[0].speed;
   const BevStepSignals pt =
-      bev_step(plan_.vehicle, battery_, before_[0].speed, c.speed_mps, kin.dt_s, out.diagnostics);
+      bev_step(plan_.vehicle, battery_, v0, c.speed_mps, kin.dt_s, out.diagnostics);
+  if (!energy_balance_holds(pt.battery_power_w * kin.dt_s,
+                            wheel_work_j(plan_.vehicle, v0, c.speed_mps, kin.dt_s))) {
+    ++out.ego_balance_violations;
+  }
   const NeighbourScan ego_scan =
       scan_neighbours(now_, active_, 0, traffic_.road(), traffic_.vehicle_length_m(), op.horizon_m);
   const RangeCat headway = ego_scan[Neighbour::Front].present
@@ -167,21 +200,26 @@ const RewardComponents& EpisodeLoop::ego_energy_and_reward(int t, bool ego_hit, 
   out.steps = t;
   if (record) {
     record_vehicles(out, t);
-    out.ego_steps.push_back({t, static_cast<int>(c.action), c.speed_mps, c.observed, c.source,
-                             c.probability, pt, reward_});
+    out.ego_steps.push_back({t, static_cast<int>(c.action), c.speed_mps, ego_wanted_mps_,
+                             c.observed, c.source, c.probability, pt, reward_});
   }
   return reward_;
 }
 
 // Every car still in the episode on its level's powertrain, from the speed it had to the one it
-// was commanded (as the ego's), so a car that collides this step counts this step too.
+// reached (as the ego's), so a car that collides this step counts this step too; and each step's
+// energy balance.
 void EpisodeLoop::count_fleet_energy() {
   const double dt = plan_.config.kinematics.dt_s;
   const std::vector<int>& levels = out_.spec.levels;
   for (std::size_t i = 1; i < now_.size(); ++i) {
     if (!active_[i]) continue;
-    bev_step((*plan_.level_vehicle)[static_cast<std::size_t>(levels[i])], car_battery_[i],
-             before_[i].speed, command_[i].speed_mps, dt, fleet_diagnostics_);
+    const BevParams& vehicle = car_vehicle(levels[i]);
+    const double v0 = before_[i].speed, v1 = command_[i].speed_mps;
+    const BevStepSignals pt = bev_step(vehicle, car_battery_[i], v0, v1, dt, fleet_diagnostics_);
+    if (!energy_balance_holds(pt.battery_power_w * dt, wheel_work_j(vehicle, v0, v1, dt))) {
+      ++out_.cars_balance_violations;
+    }
   }
 }
 
@@ -242,7 +280,7 @@ bool EpisodeLoop::step() {
   traffic_.read_states(active_, now_);
   const bool ego_hit = settle_collisions(t, out);
   const RewardComponents& r = ego_energy_and_reward(t, ego_hit, out, record_);
-  if (plan_.level_vehicle) {
+  if (plan_.fleet_energy) {
     count_fleet_energy();
     note_removals(t);
   }
@@ -268,9 +306,9 @@ EpisodeResult EpisodeLoop::finish() {
   out.mean_speed_mps =
       out.steps > 0 ? battery_.distance_m / (out.steps * plan_.config.kinematics.dt_s) : 0.0;
   const double v0 = spec.placements.empty() ? 0.0 : spec.placements[0].speed;
-  const double v1 = out.steps > 0 ? command_[0].speed_mps : v0;  // the powertrain's last speed
+  const double v1 = out.steps > 0 ? command_[0].speed_mps : v0;  // the last speed reached
   out.kinetic_energy_change_j = 0.5 * plan_.vehicle.mass_kg * (v1 * v1 - v0 * v0);
-  if (plan_.level_vehicle) {
+  if (plan_.fleet_energy) {
     out.fleet_counted = true;
     for (std::size_t i = 1; i < car_battery_.size(); ++i) {
       CarEnergy& e = out.car_energy.emplace_back();

@@ -1,7 +1,7 @@
 #pragma once
 // The one episode loop of ecosim. Every step it reads every vehicle, lets its driver command it
 // from the same snapshot, steps the traffic, detects collisions (and cross-checks the simulator's
-// report), runs the ego's powertrain on its commanded speed and computes the ego's reward; other
+// report), runs the ego's powertrain on the speed it reached and computes the ego's reward; other
 // colliding cars leave, an ego collision ends the episode. `run`, `train` and `eval` all run their
 // episodes here and differ only in their sinks.
 #include <atomic>
@@ -12,6 +12,7 @@
 #include "episode/episode_sink.hpp"
 #include "plan/plan.hpp"
 #include "policy/driver.hpp"
+#include "powertrain/traction_limit.hpp"
 #include "traffic/traffic.hpp"
 
 namespace ecosim {
@@ -53,6 +54,8 @@ class EpisodeLoop {
  private:
   void start(const EpisodeSpec& spec, EpisodeResult& out, bool record);
   void command_all(EpisodeResult& out, Rng& rng);
+  double reachable(std::size_t i, double v0, double v1, EpisodeResult& out) const;
+  const BevParams& car_vehicle(int level) const;
   bool settle_collisions(int t, EpisodeResult& out);  // true if the ego collided
   const RewardComponents& ego_energy_and_reward(int t, bool ego_hit, EpisodeResult& out,
                                                 bool record);
@@ -75,6 +78,10 @@ class EpisodeLoop {
   std::vector<NeighbourScan> scans_;  // of every vehicle, this step
   std::vector<Collision> found_;
   std::vector<std::pair<int, int>> sumo_only_;  // pairs only SUMO reported, this episode
+  // The traction limit of the ego (0) and of each level's cars (1 + level), where it applies.
+  std::array<TractionLimit, 4> limit_;
+  bool limit_ego_ = false, limit_cars_ = false;
+  double ego_wanted_mps_ = 0;  // the ego's driver's command this step, before the limit
   BevState battery_;
   std::vector<BevState> car_battery_;  // vehicle i's, with the plan's fleet_energy (0: unused)
   std::vector<int> removed_step_;      // vehicle i's removal step, or -1

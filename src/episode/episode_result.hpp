@@ -14,6 +14,7 @@
 #include "policy/fsm_controller.hpp"
 #include "policy/policy.hpp"
 #include "powertrain/bev_powertrain.hpp"
+#include "powertrain/traction_limit.hpp"
 
 namespace ecosim {
 
@@ -30,7 +31,8 @@ struct VehicleStepRow {
 struct EgoStepRow {
   int step;  // 1..steps
   int action;
-  double speed_mps;          // commanded, reached by SUMO exactly
+  double speed_mps;          // reached: the command limited to what the powertrain can deliver
+  double commanded_mps;      // the driver's command (the action's speed), before the limit
   std::int64_t observation;  // the one the action was chosen on, -1 if the driver has none
   PolicySource source;       // a tabular policy's row or its fallback
   double probability;        // of the action; NaN if not known
@@ -75,6 +77,12 @@ struct EpisodeResult {
   bool fsm = false;              // the ego's driver reported modes (the FSM)
   std::array<int, kFsmModes> fsm_mode_steps{};  // steps in A, C, L, R, P
   PowertrainDiagnostics diagnostics;
+  // The traction limit's cuts (kinematics.powertrain_limit): the ego's, and every car's summed.
+  LimitCounts ego_limit, cars_limit;
+  // Steps whose battery energy fell short of the wheels' work (spec section 8's balance): the
+  // ego's, and the cars' summed over cars (counted with the fleet's energy only).
+  int ego_balance_violations = 0;
+  int cars_balance_violations = 0;
   RewardComponents reward_sum;
   std::vector<VehicleStepRow> vehicle_steps;  // when recorded
   std::vector<EgoStepRow> ego_steps;          // when recorded

@@ -107,6 +107,34 @@ std::vector<CheckResult> evaluate_checks(const std::vector<CampaignCheck>& check
   return out;
 }
 
+// Not a metric with a bound of the campaign's choosing: a world in which a battery makes energy
+// (kinematics.powertrain_limit none) gives results no energy finding can rest on.
+CheckResult energy_balance_check(const std::vector<CellMetrics>& cells) {
+  CheckResult r;
+  r.check.name = "energy_balance";
+  std::int64_t violations = 0, episodes = 0;
+  std::string worst;
+  std::int64_t worst_n = 0;
+  for (const CellMetrics& m : cells) {
+    violations += m.balance_violations;
+    episodes += m.episodes;
+    if (m.balance_violations > worst_n) {
+      worst_n = m.balance_violations;
+      worst = m.policy + " / " + m.environment + " / n_c = " + std::to_string(m.cars);
+    }
+  }
+  r.episodes = episodes;
+  r.value = static_cast<double>(violations);
+  r.passed = violations == 0;
+  r.message =
+      "energy_balance (every vehicle-step: battery energy >= kinetic energy change + "
+      "road-load work): " +
+      std::string(r.passed ? "pass" : "FAIL") + ", " + std::to_string(violations) +
+      " violating vehicle-steps in " + std::to_string(episodes) + " episodes" +
+      (worst_n > 0 ? " (most in " + worst + ": " + std::to_string(worst_n) + ")" : "");
+  return r;
+}
+
 std::string junit_xml(const std::string& suite, const std::vector<CheckResult>& results) {
   int failures = 0;
   for (const auto& r : results) failures += r.passed ? 0 : 1;

@@ -20,6 +20,9 @@ struct CheckResult {
 
 std::vector<CheckResult> evaluate_checks(const std::vector<CampaignCheck>& checks,
                                          const std::vector<CellMetrics>& cells);
+// The energy balance (spec section 8), which every campaign's --check also passes: no
+// vehicle-step of any cell whose battery energy fell short of the wheels' work.
+CheckResult energy_balance_check(const std::vector<CellMetrics>& cells);
 // A JUnit XML document: one test suite named `suite`, one test case per check.
 std::string junit_xml(const std::string& suite, const std::vector<CheckResult>& results);
 

@@ -88,6 +88,20 @@ void add_kinematics_keys(Table& t) {
            "hard accelerate / hard decelerate");
   t.number("kinematics.lane_change_s", 1, 2, ECOSIM_FIELD(kinematics.lane_change_s),
            "duration of a lane change: 2 [FSM17] or 1 (within the step)");
+  // Left out of the resolved configuration when none, so that runs of the world before the limit
+  // keep their identity.
+  t.choice<PowertrainLimit>(
+       "kinematics.powertrain_limit",
+       {{"all", PowertrainLimit::All},
+        {"ego", PowertrainLimit::Ego},
+        {"none", PowertrainLimit::None}},
+       ECOSIM_FIELD(kinematics.powertrain_limit),
+       "whose commanded speed is limited to what its vehicle's motor and brakes can deliver over "
+       "the step: all (every vehicle, on its level's vehicle file), ego, or none (the paper's "
+       "backward model: a car follows any command)")
+      .written = [](const ExperimentConfig& c) {
+    return c.kinematics.powertrain_limit != PowertrainLimit::None;
+  };
 }
 
 void add_observation_keys(Table& t) {

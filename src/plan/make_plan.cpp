@@ -9,6 +9,12 @@
 namespace ecosim {
 namespace {
 
+// The cars' vehicle files are used when their energy is counted (not in training) or when their
+// speeds are limited to what their powertrain can deliver (also in training: the traffic moves).
+bool cars_need_vehicles(const ExperimentConfig& c, bool ego_learns) {
+  return (c.fleet_energy && !ego_learns) || c.kinematics.powertrain_limit == PowertrainLimit::All;
+}
+
 void apply_overrides(const ConfigOverrides& o, ExperimentConfig& c) {
   if (o.episodes) c.episodes = *o.episodes;
   if (o.seed) c.seed = *o.seed;
@@ -47,10 +53,10 @@ std::vector<InputFile> plan_inputs(const PlanRequest& r, const ExperimentConfig&
       files.push_back(cache.policy_input("policy:level" + std::to_string(k), spec));
     }
   }
-  // A level's own vehicle (the ego's is an input already); none while the fleet is not counted.
+  // A level's own vehicle (the ego's is an input already), while something uses it.
   for (int k = 0; k < 3; ++k) {
     const std::filesystem::path& v = c.fleet_vehicle[static_cast<std::size_t>(k)];
-    if (!c.fleet_energy || r.ego_learns || v.empty()) continue;
+    if (!cars_need_vehicles(c, r.ego_learns) || v.empty()) continue;
     for (const InputFile& f : cache.vehicle(v).files) {
       files.push_back({"fleet.level" + std::to_string(k) + ":" + f.role, f.path, f.content});
     }
@@ -86,7 +92,8 @@ Plan make_plan(PlanRequest r) {
   const VehicleFile& vehicle = cache.vehicle(c.vehicle);
   p.vehicle = vehicle.params;
   // A training stores no episode, so nothing would keep the cars' energy: not counted there.
-  if (c.fleet_energy && !r.ego_learns) {
+  p.fleet_energy = c.fleet_energy && !r.ego_learns;
+  if (cars_need_vehicles(c, r.ego_learns)) {
     auto& level = p.level_vehicle.emplace();
     for (std::size_t k = 0; k < 3; ++k) {
       if (c.fleet_vehicle[k].empty()) {

@@ -31,9 +31,12 @@ enum class EgoKind {
 struct Plan {
   ExperimentConfig config;  // resolved: overrides applied, checked
   BevParams vehicle;        // the ego's powertrain
-  // The cars' powertrains by level (config.fleet_vehicle, or the ego's) when the fleet's energy is
-  // counted (config.fleet_energy); none: the ego's only (also in plans made by hand in tests).
+  // The cars' powertrains by level (config.fleet_vehicle, or the ego's), when something needs them:
+  // the fleet's energy or the cars' traction limit; none: the ego's for every level (also in plans
+  // made by hand in tests).
   std::optional<std::array<BevParams, 3>> level_vehicle;
+  // The cars' energy is counted (config.fleet_energy; never in training, which stores no episode).
+  bool fleet_energy = false;
   EgoKind ego = EgoKind::Policy;
   std::shared_ptr<const Policy> ego_policy;                   // for EgoKind::Policy
   std::array<std::shared_ptr<const Policy>, 3> level_policy;  // by driver level

@@ -4,14 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
+#include "powertrain/step_motion.hpp"
 #include "util/errors.hpp"
 
 namespace ecosim {
 namespace {
-
-constexpr double kRadPerSecToRpm = 30.0 / std::numbers::pi;
 
 [[noreturn]] void fail(const BevState& s, const char* what, double a, double b, double c,
                        const char* names) {
@@ -47,20 +45,16 @@ BevStepSignals bev_step(const BevParams& p, BevState& s, double v0, double v1, d
   if (!std::isfinite(s.soc_pct)) fail(s, "SOC is not finite", s.soc_pct, 0, 0, "soc, -, -");
   ++diag.steps;
   const double g = p.final_drive_ratio;
-  const double r = p.wheel_radius_m;
   const double eta_gear = p.driveline_efficiency;
 
-  // Mean speed and constant acceleration over the step [chosen; matches SUMO's ballistic update].
-  const double V = 0.5 * (v0 + v1);
-  const double accel = (v1 - v0) / dt;
-  const double w = V * g / r;  // (1.1)
-  const double rpm = w * kRadPerSecToRpm;
-  const double T_a = accel * p.mass_kg * r;  // (1.2)
-  // (1.3) with EPA forces, hence the factor r. A car at rest has no rolling resistance [chosen].
-  const double T_l =
-      V > 0 ? r * (p.road_load_a_n + p.road_load_b_n_per_mps * V + p.road_load_c_n_per_mps2 * V * V)
-            : 0.0;
-  const double T_whl = T_a + T_l;  // (1.4)
+  // Mean speed and constant acceleration over the step [chosen; matches SUMO's ballistic update],
+  // (1.1)-(1.4) with EPA forces, hence the factor r; no rolling resistance at rest [chosen].
+  const StepMotion m = step_motion(p, v0, v1, dt);
+  const double V = m.mean_speed_mps;
+  const double accel = m.accel_mps2;
+  const double w = m.mg_speed_radps;
+  const double rpm = m.mg_speed_rpm;
+  const double T_whl = m.wheel_torque_nm;
 
   // (1.5) motoring torque, saturated at T_mgMax(w).
   double T_mg_pos = 0.0;

@@ -73,7 +73,9 @@ std::vector<CellMetrics> read_cell_metrics(SqliteDb& db, std::int64_t campaign_i
       "ego_collisions_filtered, collision_rate_pct, collision_rate_lo_pct, collision_rate_hi_pct, "
       "collision_rate_filtered_pct, collision_rate_filtered_lo_pct, "
       "collision_rate_filtered_hi_pct, lane_changes, lane_changes_half, mpge, mpge_half, "
-      "mpge_clean, mpge_clean_half, mean_speed_mps, mean_speed_half FROM cell_metrics "
+      "mpge_clean, mpge_clean_half, mean_speed_mps, mean_speed_half, "
+      "coalesce(limit_cut_steps, 0), coalesce(cars_limit_cut_steps, 0), "
+      "coalesce(balance_violations, 0) FROM cell_metrics "
       "WHERE campaign_id = ?1 ORDER BY position");
   q.bind(1, campaign_id);
   std::vector<CellMetrics> out;
@@ -101,6 +103,9 @@ std::vector<CellMetrics> read_cell_metrics(SqliteDb& db, std::int64_t campaign_i
                    &m.mean_speed_mps,
                    &m.mean_speed_half};
     for (int i = 0; i < 14; ++i) *d[i] = column_or_nan(q, 7 + i);
+    m.limit_cut_steps = q.column_int(21);
+    m.cars_limit_cut_steps = q.column_int(22);
+    m.balance_violations = q.column_int(23);
     out.push_back(m);
   }
   return out;

@@ -41,6 +41,9 @@ struct CellMetrics {
   double mpge = 0, mpge_half = 0;              // over episodes with an MPGe
   double mpge_clean = 0, mpge_clean_half = 0;  // over those without an ego collision
   double mean_speed_mps = 0, mean_speed_half = 0;
+  // Issue 30: steps whose command the traction limit cut (the ego's, the cars'), and vehicle-steps
+  // that broke the energy balance (the ego's and the counted cars'); 0 for episodes stored before.
+  std::int64_t limit_cut_steps = 0, cars_limit_cut_steps = 0, balance_violations = 0;
 };
 
 // The cells with at least one stored episode, in campaign order.

@@ -58,7 +58,13 @@ void insert_summary(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c
                                    "collision_kind",
                                    "collisions",
                                    "sumo_only_collisions",
-                                   "steps_recorded"};
+                                   "steps_recorded",
+                                   "limit_cut_steps",
+                                   "limit_cut_mps",
+                                   "cars_limit_cut_steps",
+                                   "cars_limit_cut_mps",
+                                   "balance_violations",
+                                   "cars_balance_violations"};
   for (auto& d : diagnostic_columns()) cols.push_back(d);
   cols = with_rewards(cols);
   cols.insert(cols.end(), kFsmColumns.begin(), kFsmColumns.end());
@@ -94,6 +100,15 @@ void insert_summary(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c
   const auto reward = e.reward_sum.values();
   for (std::size_t i = 0; i < reward.size(); ++i) ep.set(kRewardColumns[i], reward[i]);
   ep.set("steps_recorded", steps_recorded ? 1 : 0);
+  ep.set("limit_cut_steps", e.ego_limit.steps).set("limit_cut_mps", e.ego_limit.cut_mps);
+  ep.set("cars_limit_cut_steps", e.cars_limit.steps);
+  ep.set("cars_limit_cut_mps", e.cars_limit.cut_mps);
+  ep.set("balance_violations", e.ego_balance_violations);
+  if (e.fleet_counted) {
+    ep.set("cars_balance_violations", e.cars_balance_violations);
+  } else {
+    ep.set_null("cars_balance_violations");
+  }
   for (std::size_t m = 0; m < kFsmColumns.size(); ++m) {
     if (e.fsm) {
       ep.set(kFsmColumns[m], e.fsm_mode_steps[m]);
@@ -123,12 +138,27 @@ void insert_vehicle_steps(SqliteDb& db, std::int64_t run_id, const EpisodeResult
 }
 
 void insert_ego_steps(SqliteDb& db, std::int64_t run_id, const EpisodeResult& e) {
-  InsertStatement es(
-      db, "ego_steps",
-      with_rewards({"run_id", "episode", "step", "action", "speed_mps", "mg_speed_radps",
-                    "wheel_torque_nm", "mg_torque_nm", "friction_brake_torque_nm", "mg_power_w",
-                    "battery_current_a", "battery_power_w", "soc_pct", "energy_j", "distance_m",
-                    "observation", "policy_source", "action_probability"}));
+  InsertStatement es(db, "ego_steps",
+                     with_rewards({"run_id",
+                                   "episode",
+                                   "step",
+                                   "action",
+                                   "speed_mps",
+                                   "mg_speed_radps",
+                                   "wheel_torque_nm",
+                                   "mg_torque_nm",
+                                   "friction_brake_torque_nm",
+                                   "mg_power_w",
+                                   "battery_current_a",
+                                   "battery_power_w",
+                                   "soc_pct",
+                                   "energy_j",
+                                   "distance_m",
+                                   "observation",
+                                   "policy_source",
+                                   "action_probability",
+                                   "commanded_speed_mps",
+                                   "accel_mps2"}));
   for (const EgoStepRow& r : e.ego_steps) {
     const BevStepSignals& p = r.powertrain;
     es.set("run_id", run_id).set("episode", e.spec.index).set("step", r.step);
@@ -139,6 +169,7 @@ void insert_ego_steps(SqliteDb& db, std::int64_t run_id, const EpisodeResult& e)
     es.set("mg_power_w", p.mg_power_w).set("battery_current_a", p.battery_current_a);
     es.set("battery_power_w", p.battery_power_w).set("soc_pct", p.soc_pct);
     es.set("energy_j", p.energy_j).set("distance_m", p.distance_m);
+    es.set("commanded_speed_mps", r.commanded_mps).set("accel_mps2", p.accel_mps2);
     if (r.observation >= 0) {
       es.set("observation", r.observation);
     } else {

@@ -236,6 +236,23 @@ CREATE TABLE fleet_cars (
 ) WITHOUT ROWID;
 )sql";
 
+// Version 8 (issue 30): energy that adds up. Per episode, the traction limit's cuts (the steps
+// whose commanded speed the vehicle's powertrain could not deliver, and the m/s cut over them: the
+// ego's, and every car's summed) and the steps whose battery energy fell short of the wheels' work
+// (the energy balance, spec section 8: the ego's, and the cars' where their energy is counted, else
+// NULL). Per ego step, the driver's command before the limit (speed_mps is the speed reached) and
+// the acceleration reached. NULL in rows written before.
+constexpr const char* kSchemaV8 = R"sql(
+ALTER TABLE episodes ADD COLUMN limit_cut_steps INTEGER;
+ALTER TABLE episodes ADD COLUMN limit_cut_mps REAL;
+ALTER TABLE episodes ADD COLUMN cars_limit_cut_steps INTEGER;
+ALTER TABLE episodes ADD COLUMN cars_limit_cut_mps REAL;
+ALTER TABLE episodes ADD COLUMN balance_violations INTEGER;
+ALTER TABLE episodes ADD COLUMN cars_balance_violations INTEGER;
+ALTER TABLE ego_steps ADD COLUMN commanded_speed_mps REAL;
+ALTER TABLE ego_steps ADD COLUMN accel_mps2 REAL;
+)sql";
+
 // The views over the campaigns, made anew after every upgrade (they hold no data, so the current
 // definition replaces whatever an older version made): per cell, the paper's four metrics with
 // their 95 % intervals (Wilson for the collision rates, normal for the means), and (version 5,
@@ -259,7 +276,9 @@ SELECT c.campaign_id, c.position, c.policy, c.environment, c.cars, c.episodes AS
             AND k.problem_scenario IN ('outer_lanes_into_middle', 'overtake_cut'))) AS hit_filtered,
        e.ego_lane_changes AS lane_changes, e.mpge, e.mean_speed_mps AS speed,
        e.distance_m AS distance, e.energy_j AS energy,
-       e.energy_j - e.kinetic_energy_change_j AS energy_ke, e.ego_addon_aborts AS aborts
+       e.energy_j - e.kinetic_energy_change_j AS energy_ke, e.ego_addon_aborts AS aborts,
+       e.limit_cut_steps AS cut_steps, e.cars_limit_cut_steps AS cars_cut_steps,
+       e.balance_violations + coalesce(e.cars_balance_violations, 0) AS violations
 FROM campaign_cells c JOIN episodes e ON e.run_id = c.run_id AND e.episode < c.episodes;
 CREATE VIEW cell_sums AS
 SELECT c.campaign_id, c.position, c.policy, c.environment, c.cars, c.episodes AS planned,
@@ -271,7 +290,9 @@ SELECT c.campaign_id, c.position, c.policy, c.environment, c.cars, c.episodes AS
        avg(CASE WHEN NOT x.hit THEN x.mpge * x.mpge END) AS mc2,
        avg(x.speed) AS v, avg(x.speed * x.speed) AS v2,
        sum(x.distance) AS dist, sum(x.energy) AS energy, sum(x.energy_ke) AS energy_ke,
-       count(x.energy_ke) AS n_ke, sum(x.aborts) AS aborts
+       count(x.energy_ke) AS n_ke, sum(x.aborts) AS aborts,
+       sum(x.cut_steps) AS cut_steps, sum(x.cars_cut_steps) AS cars_cut_steps,
+       sum(x.violations) AS violations
 FROM campaign_cells c LEFT JOIN cell_episodes x
   ON x.campaign_id = c.campaign_id AND x.policy = c.policy AND x.environment = c.environment
  AND x.cars = c.cars
@@ -301,7 +322,9 @@ SELECT campaign_id, position, policy, environment, cars, planned AS episodes_pla
        n - nm AS mpge_undefined_episodes,
        CASE WHEN energy > 0 THEN (33.705 * 3.6e6 / 1609.344) * dist / energy END AS mpge_total,
        CASE WHEN n_ke = n AND energy_ke > 0 THEN (33.705 * 3.6e6 / 1609.344) * dist / energy_ke END AS mpge_ke_corrected,
-       aborts AS addon_aborts
+       aborts AS addon_aborts,
+       cut_steps AS limit_cut_steps, cars_cut_steps AS cars_limit_cut_steps,
+       violations AS balance_violations
 FROM cell_sums, z WHERE n > 0;
 )sql";
 
@@ -384,7 +407,7 @@ const Columns& expected_columns() {
   static const Columns c = [] {
     SqliteDb m = SqliteDb::open_memory("expected-results-schema");
     for (const char* script :
-         {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4, kSchemaV5, kSchemaV6, kSchemaV7}) {
+         {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4, kSchemaV5, kSchemaV6, kSchemaV7, kSchemaV8}) {
       m.exec(script);
     }
     return table_columns(m);
@@ -434,6 +457,7 @@ void ensure_results_schema(SqliteDb& db) {
   if (v < 5) db.exec(kSchemaV5);
   if (v < 6) db.exec(kSchemaV6);
   if (v < 7) db.exec(kSchemaV7);
+  if (v < 8) db.exec(kSchemaV8);
   // A new database has just been made by the scripts; one that existed may have been altered.
   if (v > 0) check_columns(db);
   // The views hold no data: made anew after an upgrade, or when one was dropped.

@@ -21,6 +21,7 @@
 #include "support/kill_run.hpp"
 #include "support/scenario_builder.hpp"
 #include "support/temp_dir.hpp"
+#include "util/data_dir.hpp"
 
 namespace ecosim {
 namespace {
@@ -491,15 +492,56 @@ TEST(EvalCommand, AFailingCheckExitsWithThreeAndWritesJunit) {
                                "pass, 0 from 4 episodes"));
   EXPECT_THAT(r.out,
               HasSubstr("check: random keeps its lane (lane_changes, estimate <= 0): FAIL, "));
-  EXPECT_THAT(r.out, HasSubstr("checks: 1 passed, 1 failed (JUnit report: " + junit.string()));
+  EXPECT_THAT(r.out, HasSubstr("check: energy_balance (every vehicle-step: battery energy >= "
+                               "kinetic energy change + road-load work): pass, 0 violating "
+                               "vehicle-steps in 48 episodes"));
+  EXPECT_THAT(r.out, HasSubstr("checks: 2 passed, 1 failed (JUnit report: " + junit.string()));
   ASSERT_TRUE(std::filesystem::exists(junit));
   const std::string x = read_file(junit);
-  EXPECT_THAT(x, HasSubstr("<testsuite name=\"ecosim eval c\" tests=\"2\" failures=\"1\""));
+  EXPECT_THAT(x, HasSubstr("<testsuite name=\"ecosim eval c\" tests=\"3\" failures=\"1\""));
+  EXPECT_THAT(x, HasSubstr("name=\"energy_balance\"/>"));
   EXPECT_THAT(x, HasSubstr("name=\"level-0 keeps its lane\"/>"));
   EXPECT_THAT(x, HasSubstr("name=\"random keeps its lane\">\n      <failure message=\"random keeps "
                            "its lane (lane_changes, estimate &lt;= 0): FAIL"));
   // The episodes are stored all the same.
   EXPECT_EQ(count_rows(db, "SELECT count(*) FROM episodes"), kCells * kEpisodes);
+}
+
+// A campaign in the world without the traction limit (kinematics.powertrain_limit none), whose ego
+// hard-accelerates: its battery makes energy, so --check fails on the energy balance, though the
+// campaign's own check passes; the same campaign with the limit passes.
+TEST(EvalCommand, AViolatedEnergyBalanceFailsTheCheck) {
+  test::TempDir dir;
+  std::string base = read_file(test::level0_experiment());
+  const std::string rel = "../../data/";  // the vehicle, relative to the file's folder
+  base.replace(base.find(rel), rel.size(), data_dir().string() + "/");
+  const auto run = [&](const std::string& limit) {
+    const auto experiment = dir.write("exp-" + limit + ".yaml",
+                                      base + "kinematics: {powertrain_limit: " + limit + "}\n");
+    std::string text =
+        campaign_text("  - {policies: [h], environments: [level0]}\n",
+                      "checks:\n  - {name: h, policy: h, environment: level0, "
+                      "cars: 0, metric: lane_changes, statistic: estimate, max: 0}\n",
+                      "[0]");
+    text.replace(text.find(test::level0_experiment().string()),
+                 test::level0_experiment().string().size(), experiment.string());
+    const std::string policies = "policies: {a: random";
+    text.replace(text.find(policies), policies.size(),
+                 "policies: {h: 'constant:hard_accelerate', a: random");
+    const auto db = dir.path() / (limit + ".db");
+    auto args = eval_args(dir.write("c-" + limit + ".yaml", text), db);
+    args.push_back("--check");
+    return test::run_ecosim(args);
+  };
+  const auto none = run("none");
+  EXPECT_EQ(none.code, 3) << none.err;
+  EXPECT_THAT(none.out, HasSubstr("check: energy_balance"));
+  EXPECT_THAT(none.out, HasSubstr("FAIL, "));
+  EXPECT_THAT(none.out, HasSubstr("(most in h / level0 / n_c = 0: "));
+  EXPECT_THAT(none.out, HasSubstr("checks: 1 passed, 1 failed"));
+  const auto all = run("all");
+  EXPECT_EQ(all.code, 0) << all.err;
+  EXPECT_THAT(all.out, HasSubstr("checks: 2 passed, 0 failed"));
 }
 
 TEST(EvalCommand, PassingChecksExitWithZeroAndJunitBesideTheDatabase) {
@@ -512,11 +554,11 @@ TEST(EvalCommand, PassingChecksExitWithZeroAndJunitBesideTheDatabase) {
   args.push_back("--check");
   const auto r = test::run_ecosim(args);
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("checks: 1 passed, 0 failed"));
+  EXPECT_THAT(r.out, HasSubstr("checks: 2 passed, 0 failed"));
   EXPECT_THAT(r.out, Not(HasSubstr("FAIL")));
   const auto junit = dir.path() / "r.db.checks.xml";
   ASSERT_TRUE(std::filesystem::exists(junit));
-  EXPECT_THAT(read_file(junit), HasSubstr("tests=\"1\" failures=\"0\""));
+  EXPECT_THAT(read_file(junit), HasSubstr("tests=\"2\" failures=\"0\""));
   EXPECT_THAT(read_file(junit), Not(HasSubstr("<failure")));
   // Without --check the same campaign does not evaluate its checks.
   std::filesystem::remove(junit);

@@ -194,6 +194,18 @@ TEST(RunCommand, TheFleetsEnergyChangesNoEpisode) {
   auto off = run_args(dir.path() / "off.db", 3, 5);
   off.insert(off.end(), {"--set", "fleet.energy=off"});
   ASSERT_EQ(test::run_ecosim(off).code, 0);
+  // The one column that differs: the cars' energy balance is counted with their energy (0 here),
+  // NULL without it.
+  EXPECT_EQ(test::count_rows(dir.path() / "on.db",
+                             "SELECT count(*) FROM episodes WHERE cars_balance_violations = 0"),
+            3);
+  EXPECT_EQ(test::count_rows(dir.path() / "off.db",
+                             "SELECT count(*) FROM episodes WHERE cars_balance_violations IS NULL"),
+            3);
+  {
+    auto on = SqliteDb::open_for_writing(dir.path() / "on.db");
+    on.exec("UPDATE episodes SET cars_balance_violations = NULL");
+  }
   EXPECT_EQ(episode_tables(dir.path() / "on.db"), episode_tables(dir.path() / "off.db"));
   EXPECT_EQ(test::count_rows(dir.path() / "on.db",
                              "SELECT count(*) FROM fleet_energy WHERE fleet = 'all'"),

@@ -99,9 +99,11 @@ TEST(EpisodeLoop, RecordsEveryVehicleAtEveryStepAndTheEgoPowertrain) {
   EXPECT_EQ(r.diagnostics.steps, 50);
 }
 
-TEST(EpisodeLoop, EgoSpeedFollowsTheCommandAndStopsAtTheBound) {
+// The world before the traction limit (kinematics.powertrain_limit none): the command is followed.
+TEST(EpisodeLoop, WithoutTheLimitEgoSpeedFollowsTheCommandAndStopsAtTheBound) {
   Rig rig("constant:hard_accelerate");
   rig.config().episode_steps = 5;
+  rig.config().kinematics.powertrain_limit = PowertrainLimit::None;
   const auto r = rig.run(hand_spec({{true, 1, 0, 20.0}}, {kEgoLevel}));
   std::vector<double> speeds;
   for (const auto& e : r.ego_steps) speeds.push_back(e.speed_mps);
@@ -111,6 +113,75 @@ TEST(EpisodeLoop, EgoSpeedFollowsTheCommandAndStopsAtTheBound) {
   EXPECT_EQ(r.ego_steps[2].action, static_cast<int>(Action::Maintain));
   // Ballistic distance: (20 + 25) / 2 + (25 + 27.22) / 2 + 3 * 27.22.
   EXPECT_NEAR(r.distance_m, 22.5 + 26.11 + 3 * 27.22, 1e-9);
+}
+
+// With the traction limit (the default) the ego reaches what its motor gives, is charged for
+// that, and its step rows say what it was told and what it did; the battery never makes energy.
+// Without the limit, the same command is followed and the balance breaks.
+TEST(EpisodeLoop, TheEgoReachesWhatItsMotorGivesAndIsChargedForThat) {
+  Rig rig("constant:hard_accelerate");
+  rig.config().episode_steps = 8;
+  const auto r = rig.run(hand_spec({{true, 1, 0, 20.0}}, {kEgoLevel}));
+  const TractionLimit limit(leaf());
+  LimitCounts expected;
+  double v = 20.0;
+  ASSERT_EQ(r.ego_steps.size(), 8u);
+  for (const auto& e : r.ego_steps) {
+    const double wanted = std::min(v + 5.0, 27.22);
+    const double reached = limit.limit(v, wanted, 1.0, expected);
+    EXPECT_EQ(e.commanded_mps, wanted) << e.step;
+    EXPECT_EQ(e.speed_mps, reached) << e.step;
+    EXPECT_LT(reached - v, 3.0) << e.step;  // never +5 m/s at highway speed
+    EXPECT_EQ(e.powertrain.accel_mps2, reached - v) << e.step;
+    // The action recorded is the one drawn, hard accelerate while allowed.
+    if (v < 27.22) {
+      EXPECT_EQ(e.action, static_cast<int>(Action::HardAccelerate)) << e.step;
+    }
+    v = reached;
+  }
+  EXPECT_GE(expected.steps, 3);
+  EXPECT_EQ(r.ego_limit.steps, expected.steps);
+  EXPECT_DOUBLE_EQ(r.ego_limit.cut_mps, expected.cut_mps);
+  EXPECT_EQ(r.diagnostics.motor_torque_saturated, 0);
+  EXPECT_EQ(r.ego_balance_violations, 0);
+  // The reward's speed term is the speed reached: v = (V - v_n) / a_n with V the reached speed.
+  EXPECT_NEAR(r.ego_steps[0].reward.v, (r.ego_steps[0].speed_mps - 22.22) / 2.5, 1e-12);
+
+  rig.config().kinematics.powertrain_limit = PowertrainLimit::None;
+  const auto old = rig.run(hand_spec({{true, 1, 0, 20.0}}, {kEgoLevel}));
+  EXPECT_EQ(old.ego_steps[0].speed_mps, 25.0);
+  EXPECT_EQ(old.ego_limit.steps, 0);
+  EXPECT_GT(old.diagnostics.motor_torque_saturated, 0);
+  EXPECT_GT(old.ego_balance_violations, 0);
+}
+
+// The cars are limited too, each on its level's vehicle (powertrain_limit all), and not with ego.
+TEST(EpisodeLoop, TheCarsReachWhatTheirMotorGivesUnlessOnlyTheEgoIsLimited) {
+  const auto car_speeds = [](PowertrainLimit who) {
+    Rig rig("level0", "constant:hard_accelerate");
+    rig.config().episode_steps = 4;
+    rig.config().kinematics.powertrain_limit = who;
+    const auto r =
+        rig.run(hand_spec({{true, 0, 400, 20.0}, {false, 1, 100, 18.0}}, {kEgoLevel, 1}));
+    std::vector<double> v;
+    for (const auto& row : r.vehicle_steps) {
+      if (row.vehicle == 1) v.push_back(row.speed);
+    }
+    return std::pair{v, r.cars_limit};
+  };
+  const auto [limited, cut] = car_speeds(PowertrainLimit::All);
+  const TractionLimit limit(leaf());
+  LimitCounts n;
+  double v = 18.0;
+  ASSERT_EQ(limited.size(), 5u);
+  for (std::size_t k = 1; k < limited.size(); ++k) {
+    v = limit.limit(v, std::min(v + 5.0, 27.22), 1.0, n);
+    EXPECT_EQ(limited[k], v) << k;
+  }
+  EXPECT_EQ(cut.steps, n.steps);
+  const auto [unlimited, no_cut] = car_speeds(PowertrainLimit::Ego);
+  EXPECT_EQ(unlimited[1], 23.0);
+  EXPECT_EQ(no_cut.steps, 0);
 }
 
 // The loop one decision at a time (what an environment stepped from outside uses) is the same

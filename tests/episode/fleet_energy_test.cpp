@@ -52,6 +52,7 @@ Plan fleet_plan(int steps) {
   BevParams heavy = leaf();  // level 2 on a heavier car, to see each level's own powertrain
   heavy.mass_kg *= 1.5;
   p.level_vehicle = std::array<BevParams, 3>{leaf(), leaf(), heavy};
+  p.fleet_energy = true;
   return p;
 }
 
@@ -132,6 +133,7 @@ TEST(FleetEnergy, ACarRemovedAfterACollisionCountsUntilItsRemoval) {
 TEST(FleetEnergy, APlanWithoutTheFleetCountsTheEgoOnly) {
   Plan plan = fleet_plan(5);
   plan.level_vehicle.reset();
+  plan.fleet_energy = false;
   FakeTraffic traffic{test::ring3(), test::kCar};
   int step = 0;
   TraceDriver ego(std::vector<double>(6, 22.0), &step, true),

@@ -65,6 +65,9 @@ def main():
         fail("the fleet's paired comparison against AV w/ e")
     if not os.path.exists(os.path.join(a.dir, "fig-fleet-mpge.png")):
         fail("fig-fleet-mpge.png")
+    balance = md.split("## Energy balance and the traction limit")
+    if len(balance) != 2 or "**0 violating vehicle-steps**" not in balance[1].split("\n## ")[0]:
+        fail("the energy balance's section, with no violating step (the default world)")
     addon = md.split("## The safety add-on beside the filter")
     if len(addon) != 2 or addon[1].split("\n## ")[0].count("### ") != 2:
         fail("no add-on section with its two tables (AV w/ e and level-1 vs mix)")

@@ -242,3 +242,26 @@ TEST(Gates, JunitEscapesXml) {
 
 }  // namespace
 }  // namespace ecosim
+
+namespace ecosim {
+namespace {
+
+// The energy balance is a gate of every campaign: a single violating vehicle-step fails it, and
+// the message names the cell with the most.
+TEST(Gates, TheEnergyBalanceFailsOnASingleViolatingStep) {
+  std::vector<CellMetrics> cells = {cell("av", "mix", 0), cell("av", "mix", 10)};
+  const CheckResult ok = energy_balance_check(cells);
+  EXPECT_TRUE(ok.passed);
+  EXPECT_EQ(ok.check.name, "energy_balance");
+  EXPECT_EQ(ok.episodes, 48);
+  EXPECT_THAT(ok.message, HasSubstr("pass, 0 violating vehicle-steps in 48 episodes"));
+  cells[1].balance_violations = 1;
+  const CheckResult bad = energy_balance_check(cells);
+  EXPECT_FALSE(bad.passed);
+  EXPECT_THAT(bad.message, HasSubstr("FAIL, 1 violating vehicle-steps in 48 episodes (most in "
+                                     "av / mix / n_c = 10: 1)"));
+  EXPECT_TRUE(energy_balance_check({}).passed);  // no cells: nothing violated
+}
+
+}  // namespace
+}  // namespace ecosim

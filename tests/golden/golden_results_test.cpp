@@ -40,6 +40,32 @@ constexpr const char* kGoldenSteps = "ac0a3059b3b41444";
 constexpr const char* kGoldenRuns = "a3df2a1a68c58ac5";
 constexpr const char* kGoldenTraining = "d334ce3dbfe6dbbd";
 constexpr const char* kGoldenPolicy = "3bf877840e85d62b";
+// Issue 30: the traction limit (kinematics.powertrain_limit, default all) changes what every
+// vehicle reaches, so every output of the default world is new. The hashes above are kept, as
+// those of the world before it: the same commands with powertrain_limit none, hashed without
+// results schema 8's new columns, must give them bit for bit (runs of that world keep their
+// identity and their episodes).
+constexpr const char* kLimitedEpisodes = "a9834ad57103d141";
+constexpr const char* kLimitedSteps = "738a830587a78db6";
+constexpr const char* kLimitedRuns = "43a81537b75459d5";
+constexpr const char* kLimitedTraining = "82b8c26ffed3537b";
+constexpr const char* kLimitedPolicy = "ebd27cf96c65e97a";
+
+// Results schema 8's columns (issue 30), dropped to hash the world without the limit as before.
+constexpr const char* kDropSchema8Columns =
+    "DROP VIEW cell_metrics; DROP VIEW cell_sums; DROP VIEW cell_episodes; "
+    "ALTER TABLE episodes DROP COLUMN limit_cut_steps; "
+    "ALTER TABLE episodes DROP COLUMN limit_cut_mps; "
+    "ALTER TABLE episodes DROP COLUMN cars_limit_cut_steps; "
+    "ALTER TABLE episodes DROP COLUMN cars_limit_cut_mps; "
+    "ALTER TABLE episodes DROP COLUMN balance_violations; "
+    "ALTER TABLE episodes DROP COLUMN cars_balance_violations; "
+    "ALTER TABLE ego_steps DROP COLUMN commanded_speed_mps; "
+    "ALTER TABLE ego_steps DROP COLUMN accel_mps2; ";
+
+struct Hashes {
+  std::string episodes, steps, runs, training, policy;
+};
 
 std::string fnv1a(const std::string& s) {
   std::uint64_t h = 14695981039346656037ull;
@@ -113,76 +139,103 @@ class GoldenResults : public ::testing::Test {
     return out;
   }
 
+  // The fixture's commands with `extra` arguments (--set ...) into `name`.db, hashed; `before`:
+  // drop results schema 8's columns first.
+  Hashes run_fixture(const std::string& name, const std::vector<std::string>& extra, bool before) {
+    const auto db = dir_.path() / (name + ".db");
+    // Run 1: level-0 ego (the default), level-1 cars random, level-2 cars always moving left: lane
+    // changes and collisions of every kind of driver. (This configuration once had a second `ego:`
+    // map with `policy: random`, which YAML read silently as the first; duplicate keys are errors
+    // now, and the line that never took effect is gone: the stored hashes are those of what ran.)
+    const auto run_cfg = dir_.write(
+        name + ".yaml",
+        experiment_head(5, 6, 60) +
+            "traffic: {cars: [24, 30], mix: {level0: 0.3, level1: 0.4, level2: 0.3}, policies: "
+            "{level0: level0, level1: random, level2: 'constant:move_left'}}\n"
+            "record: {steps: all, out: " +
+            name + ".db}\n");
+    const std::string scenario = test::shipped_scenario().string();
+    const auto with = [&](std::vector<std::string> args) {
+      args.insert(args.end(), extra.begin(), extra.end());
+      return test::run_ecosim(args).code;
+    };
+    EXPECT_EQ(with({"run", scenario, "--config", run_cfg.string(), "--quiet"}), 0);
+    // Run 2: the FSM ego in the same traffic, on 2 workers.
+    EXPECT_EQ(with({"run", scenario, "--config", run_cfg.string(), "--ego-policy", "fsm",
+                    "--workers", "2", "--quiet"}),
+              0);
+    // A short training against level-0 and random cars.
+    const auto train_cfg = dir_.write(
+        name + ".train.yaml",
+        experiment_head(9, 30, 50) +
+            "traffic: {cars: [10, 20], mix: {level0: 0.5, level1: 0.5, level2: 0}, policies: "
+            "{level1: random}}\nreward: {w5: 0}\nrecord: {steps: none, out: " +
+            name +
+            ".db}\n"
+            "training: {name: golden, observations: 13, min_visits: 2, block_episodes: 10, "
+            "checkpoint_episodes: 10, policy: " +
+            name + ".policy}\n");
+    EXPECT_EQ(with({"train", train_cfg.string(), "--quiet"}), 0);
+    // Run 3: the trained policy as the ego.
+    const auto policy = dir_.path() / (name + ".policy");
+    EXPECT_EQ(with({"run", scenario, "--config", run_cfg.string(), "--ego-policy", policy.string(),
+                    "--episodes", "2", "--quiet"}),
+              0);
+
+    // Every command names the simulator in its run row (run, train: given to the plan by the
+    // command).
+    EXPECT_EQ(
+        test::count_rows(db, "SELECT count(*) FROM runs WHERE sumo_version LIKE 'SUMO 1.15%'"),
+        test::count_rows(db, "SELECT count(*) FROM runs"));
+    EXPECT_EQ(test::count_rows(db, "SELECT count(*) FROM runs WHERE kind = 'train'"), 1);
+    // The fixture covers what it must: lane changes, ego and other collisions, FSM modes.
+    EXPECT_GT(test::count_rows(db, "SELECT sum(lane_changes_total) FROM episodes"), 20);
+    EXPECT_GT(
+        test::count_rows(db, "SELECT count(*) FROM episodes WHERE collision_step IS NOT NULL"), 1);
+    EXPECT_GT(test::count_rows(db, "SELECT count(*) FROM collisions WHERE vehicle_a > 0"), 0);
+    EXPECT_GT(test::count_rows(db, "SELECT sum(fsm_steps_a + fsm_steps_c) FROM episodes"), 0);
+    EXPECT_EQ(test::count_rows(db, "SELECT count(*) FROM training_blocks"), 3);
+
+    if (const char* keep = std::getenv("ECOSIM_GOLDEN_KEEP")) {  // to see what changed
+      std::filesystem::copy_file(db, std::string(keep) + (before ? ".before" : ""),
+                                 std::filesystem::copy_options::overwrite_existing);
+    }
+    if (before) SqliteDb::open_for_writing(db).exec(kDropSchema8Columns);
+    const std::string episodes =
+        fnv1a(normalise(test::dump_table(db, "episodes", "run_id, episode")));
+    const std::string steps =
+        fnv1a(test::dump_table(db, "vehicle_steps", "run_id, episode, step, vehicle") +
+              test::dump_table(db, "ego_steps", "run_id, episode, step") +
+              test::dump_table(db, "collisions", "run_id, episode, step, vehicle_a, vehicle_b"));
+    const std::string runs = fnv1a(runs_text(db));
+    const std::string training = fnv1a(test::dump_table(db, "training_blocks", "run_id, block"));
+    const std::string trained = fnv1a(policy_text(policy));
+    std::printf("golden hashes (%s): episodes %s steps %s runs %s training %s policy %s\n",
+                before ? "powertrain_limit none" : "default", episodes.c_str(), steps.c_str(),
+                runs.c_str(), training.c_str(), trained.c_str());
+    return {episodes, steps, runs, training, trained};
+  }
+
   test::TempDir dir_;
 };
 
 TEST_F(GoldenResults, RunTrainAndTrainedPolicyHashToTheStoredValues) {
-  const auto db = dir_.path() / "golden.db";
-  // Run 1: level-0 ego (the default), level-1 cars random, level-2 cars always moving left: lane
-  // changes and collisions of every kind of driver. (This configuration once had a second `ego:`
-  // map with `policy: random`, which YAML read silently as the first; duplicate keys are errors
-  // now, and the line that never took effect is gone: the stored hashes are those of what ran.)
-  const auto run_cfg = dir_.write(
-      "golden.yaml",
-      experiment_head(5, 6, 60) +
-          "traffic: {cars: [24, 30], mix: {level0: 0.3, level1: 0.4, level2: 0.3}, policies: "
-          "{level0: level0, level1: random, level2: 'constant:move_left'}}\n"
-          "record: {steps: all, out: golden.db}\n");
-  const std::string scenario = test::shipped_scenario().string();
-  ASSERT_EQ(test::run_ecosim({"run", scenario, "--config", run_cfg.string(), "--quiet"}).code, 0);
-  // Run 2: the FSM ego in the same traffic, on 2 workers.
-  ASSERT_EQ(test::run_ecosim({"run", scenario, "--config", run_cfg.string(), "--ego-policy", "fsm",
-                              "--workers", "2", "--quiet"})
-                .code,
-            0);
-  // A short training against level-0 and random cars.
-  const auto train_cfg = dir_.write(
-      "golden.train.yaml",
-      experiment_head(9, 30, 50) +
-          "traffic: {cars: [10, 20], mix: {level0: 0.5, level1: 0.5, level2: 0}, policies: "
-          "{level1: random}}\nreward: {w5: 0}\nrecord: {steps: none, out: golden.db}\n"
-          "training: {name: golden, observations: 13, min_visits: 2, block_episodes: 10, "
-          "checkpoint_episodes: 10, policy: golden.policy}\n");
-  ASSERT_EQ(test::run_ecosim({"train", train_cfg.string(), "--quiet"}).code, 0);
-  // Run 3: the trained policy as the ego.
-  const auto policy = dir_.path() / "golden.policy";
-  ASSERT_EQ(test::run_ecosim({"run", scenario, "--config", run_cfg.string(), "--ego-policy",
-                              policy.string(), "--episodes", "2", "--quiet"})
-                .code,
-            0);
+  const Hashes h = run_fixture("golden", {}, false);
+  EXPECT_EQ(h.episodes, kLimitedEpisodes);
+  EXPECT_EQ(h.steps, kLimitedSteps);
+  EXPECT_EQ(h.runs, kLimitedRuns);
+  EXPECT_EQ(h.training, kLimitedTraining);
+  EXPECT_EQ(h.policy, kLimitedPolicy);
+}
 
-  // Every command names the simulator in its run row (run, train: given to the plan by the
-  // command).
-  EXPECT_EQ(test::count_rows(db, "SELECT count(*) FROM runs WHERE sumo_version LIKE 'SUMO 1.15%'"),
-            test::count_rows(db, "SELECT count(*) FROM runs"));
-  EXPECT_EQ(test::count_rows(db, "SELECT count(*) FROM runs WHERE kind = 'train'"), 1);
-  // The fixture covers what it must: lane changes, ego and other collisions, FSM modes.
-  EXPECT_GT(test::count_rows(db, "SELECT sum(lane_changes_total) FROM episodes"), 20);
-  EXPECT_GT(test::count_rows(db, "SELECT count(*) FROM episodes WHERE collision_step IS NOT NULL"),
-            1);
-  EXPECT_GT(test::count_rows(db, "SELECT count(*) FROM collisions WHERE vehicle_a > 0"), 0);
-  EXPECT_GT(test::count_rows(db, "SELECT sum(fsm_steps_a + fsm_steps_c) FROM episodes"), 0);
-  EXPECT_EQ(test::count_rows(db, "SELECT count(*) FROM training_blocks"), 3);
-
-  if (const char* keep = std::getenv("ECOSIM_GOLDEN_KEEP")) {  // to see what changed
-    std::filesystem::copy_file(db, keep, std::filesystem::copy_options::overwrite_existing);
-  }
-  const std::string episodes =
-      fnv1a(normalise(test::dump_table(db, "episodes", "run_id, episode")));
-  const std::string steps =
-      fnv1a(test::dump_table(db, "vehicle_steps", "run_id, episode, step, vehicle") +
-            test::dump_table(db, "ego_steps", "run_id, episode, step") +
-            test::dump_table(db, "collisions", "run_id, episode, step, vehicle_a, vehicle_b"));
-  const std::string runs = fnv1a(runs_text(db));
-  const std::string training = fnv1a(test::dump_table(db, "training_blocks", "run_id, block"));
-  const std::string trained = fnv1a(policy_text(policy));
-  EXPECT_EQ(episodes, kGoldenEpisodes);
-  EXPECT_EQ(steps, kGoldenSteps);
-  EXPECT_EQ(runs, kGoldenRuns);
-  EXPECT_EQ(training, kGoldenTraining);
-  EXPECT_EQ(trained, kGoldenPolicy);
-  std::printf("golden hashes: episodes %s steps %s runs %s training %s policy %s\n",
-              episodes.c_str(), steps.c_str(), runs.c_str(), training.c_str(), trained.c_str());
+TEST_F(GoldenResults, WithoutTheTractionLimitTheWorldBeforeIssue30IsUnchanged) {
+  const std::vector<std::string> none = {"--set", "kinematics.powertrain_limit=none"};
+  const Hashes h = run_fixture("golden", none, true);  // the same names: they are hashed
+  EXPECT_EQ(h.episodes, kGoldenEpisodes);
+  EXPECT_EQ(h.steps, kGoldenSteps);
+  EXPECT_EQ(h.runs, kGoldenRuns);
+  EXPECT_EQ(h.training, kGoldenTraining);
+  EXPECT_EQ(h.policy, kGoldenPolicy);
 }
 
 }  // namespace

@@ -245,21 +245,34 @@ def test_with_vehicle_streams_and_the_cell_seed_env_gives_the_campaigns_episodes
         "episodes e ON e.run_id = c.run_id WHERE c.policy = 'av_with_e' ORDER BY c.cars, e.episode").fetchall()
     assert len(stored) == 4
     policy = ecosim.Policy(AV)
+
+    def play(env, k):
+        """Episode k with the shipped AV w/ e; what the ego observed at every step, and the end."""
+        obs, _ = env.reset(options={"episode": k})
+        observed = [repr(obs)]
+        done = False
+        while not done:
+            a, p, s = policy.choose(env)
+            obs, _, terminated, truncated, info = env.step(a, p, s)
+            observed.append(repr(obs))
+            done = terminated or truncated
+        return observed, info
+
+    for cars in (0, 20):
+        with ecosim.Env(SCENARIO, cars=cars, seed=ecosim.cell_seed(7000, cars), episode_steps=40,
+                        vehicle_streams=True) as env:
+            for k in range(2):
+                _, info = play(env, k)
+                got = (cars, k, info["step"], info["reward_sum"]["r"], info["energy_j"])
+                assert got == stored[(cars > 0) * 2 + k]
+    # Without vehicle_streams the run's shared stream gives the traffic other decisions, which the
+    # ego comes to see (over 200 steps: in 40 the ego may meet none of them).
     differs = 0
-    for streams in (True, False):
-        for cars in (0, 20):
-            with ecosim.Env(SCENARIO, cars=cars, seed=ecosim.cell_seed(7000, cars), episode_steps=40,
+    for k in range(2):
+        seen = []
+        for streams in (True, False):
+            with ecosim.Env(SCENARIO, cars=20, seed=ecosim.cell_seed(7000, 20), episode_steps=200,
                             vehicle_streams=streams) as env:
-                for k in range(2):
-                    env.reset(options={"episode": k})
-                    done = False
-                    while not done:
-                        a, p, s = policy.choose(env)
-                        _, _, terminated, truncated, info = env.step(a, p, s)
-                        done = terminated or truncated
-                    got = (cars, k, info["step"], info["reward_sum"]["r"], info["energy_j"])
-                    if streams:
-                        assert got == stored[(cars > 0) * 2 + k]
-                    else:
-                        differs += got != stored[(cars > 0) * 2 + k]
-    assert differs > 0  # the run's shared stream gives other episodes in traffic
+                seen.append(play(env, k)[0])
+        differs += seen[0] != seen[1]
+    assert differs > 0

@@ -117,26 +117,53 @@ int user_version(SqliteDb& db) {
   return v.step() ? static_cast<int>(v.column_int(0)) : -1;
 }
 
-// What version 7 added (issue 23): the fleet's tables and view.
-constexpr const char* kDropVersion7 =
-    "DROP VIEW cell_fleet; DROP TABLE fleet_cars; DROP TABLE fleet_energy; ";
-
-// What versions 4 to 7 added (5: the kinetic energy column and the views' energy columns; 6: the
-// add-on's column; 7: the fleet's).
-constexpr const char* kDropVersion4 =
-    "DROP VIEW cell_fleet; DROP TABLE fleet_cars; DROP TABLE fleet_energy; "
+// What version 8 added (issue 30): the traction limit's and the energy balance's columns; the
+// campaign views read them, so they go first.
+const std::string kDropVersion8 =
     "DROP VIEW cell_metrics; DROP VIEW cell_sums; DROP VIEW cell_episodes; "
-    "DROP TABLE campaign_cells; DROP TABLE campaigns; "
-    "ALTER TABLE episodes DROP COLUMN kinetic_energy_change_j; "
-    "ALTER TABLE episodes DROP COLUMN ego_addon_aborts; ";
+    "ALTER TABLE episodes DROP COLUMN limit_cut_steps; "
+    "ALTER TABLE episodes DROP COLUMN limit_cut_mps; "
+    "ALTER TABLE episodes DROP COLUMN cars_limit_cut_steps; "
+    "ALTER TABLE episodes DROP COLUMN cars_limit_cut_mps; "
+    "ALTER TABLE episodes DROP COLUMN balance_violations; "
+    "ALTER TABLE episodes DROP COLUMN cars_balance_violations; "
+    "ALTER TABLE ego_steps DROP COLUMN commanded_speed_mps; "
+    "ALTER TABLE ego_steps DROP COLUMN accel_mps2; ";
+
+// What versions 7 and 8 added (7, issue 23: the fleet's tables and view).
+const std::string kDropVersion7 =
+    kDropVersion8 + "DROP VIEW cell_fleet; DROP TABLE fleet_cars; DROP TABLE fleet_energy; ";
+
+// What versions 4 to 8 added (5: the kinetic energy column and the views' energy columns; 6: the
+// add-on's column; 7: the fleet's; 8: the energy balance's).
+const std::string kDropVersion4 = kDropVersion7 +
+                                  "DROP TABLE campaign_cells; DROP TABLE campaigns; "
+                                  "ALTER TABLE episodes DROP COLUMN kinetic_energy_change_j; "
+                                  "ALTER TABLE episodes DROP COLUMN ego_addon_aborts; ";
+
+// A version-7 database gains the columns of the traction limit and the energy balance (NULL in its
+// episodes) and the views that sum them.
+TEST(CycleResults, VersionSevenIsUpgradedToTheEnergyBalanceColumns) {
+  test::TempDir dir;
+  auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
+  ensure_results_schema(db);
+  db.exec(kDropVersion8 + "PRAGMA user_version = 7");
+  EXPECT_THROW(db.exec("SELECT balance_violations FROM episodes"), Error);
+  ensure_results_schema(db);
+  db.exec(
+      "SELECT limit_cut_steps, limit_cut_mps, cars_limit_cut_steps, cars_limit_cut_mps, "
+      "balance_violations, cars_balance_violations FROM episodes");
+  db.exec("SELECT commanded_speed_mps, accel_mps2 FROM ego_steps");
+  db.exec("SELECT limit_cut_steps, cars_limit_cut_steps, balance_violations FROM cell_metrics");
+  EXPECT_EQ(user_version(db), kResultsSchemaVersion);
+}
 
 // A version-5 database (no episodes.ego_addon_aborts, issue 20) gains the column and the views'.
 TEST(CycleResults, VersionFiveIsUpgradedToTheAddOnsColumn) {
   test::TempDir dir;
   auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
   ensure_results_schema(db);
-  db.exec(std::string(kDropVersion7) +
-          "DROP VIEW cell_metrics; DROP VIEW cell_sums; DROP VIEW cell_episodes; "
+  db.exec(kDropVersion7 +
           "ALTER TABLE episodes DROP COLUMN ego_addon_aborts; PRAGMA user_version = 5");
   ensure_results_schema(db);
   db.exec("SELECT ego_addon_aborts FROM episodes");
@@ -149,7 +176,7 @@ TEST(CycleResults, VersionSixIsUpgradedToTheFleetsTables) {
   test::TempDir dir;
   auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
   ensure_results_schema(db);
-  db.exec(std::string(kDropVersion7) + "PRAGMA user_version = 6");
+  db.exec(kDropVersion7 + "PRAGMA user_version = 6");
   EXPECT_THROW(db.exec("SELECT * FROM fleet_energy"), Error);
   ensure_results_schema(db);
   db.exec("SELECT fleet, vehicles, removed, distance_m, energy_j, mpge FROM fleet_energy");
@@ -163,7 +190,7 @@ TEST(CycleResults, OlderSchemaIsUpgradedInPlace) {
   test::TempDir dir;
   auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
   ensure_results_schema(db);
-  db.exec(std::string(kDropVersion4) +
+  db.exec(kDropVersion4 +
           "ALTER TABLE collisions DROP COLUMN problem_scenario; PRAGMA user_version = 2");
   EXPECT_THROW(db.exec("SELECT problem_scenario FROM collisions"), Error);
   EXPECT_THROW(db.exec("SELECT * FROM cell_metrics"), Error);
@@ -178,7 +205,7 @@ TEST(CycleResults, VersionThreeIsUpgradedToCampaigns) {
   test::TempDir dir;
   auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
   ensure_results_schema(db);
-  db.exec(std::string(kDropVersion4) + "PRAGMA user_version = 3");
+  db.exec(kDropVersion4 + "PRAGMA user_version = 3");
   EXPECT_THROW(db.exec("SELECT * FROM campaigns"), Error);
   ensure_results_schema(db);
   EXPECT_EQ(count(db, "campaigns"), 0);

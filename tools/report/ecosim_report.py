@@ -20,6 +20,7 @@ except ImportError as e:
           "(Debian: apt install python3-matplotlib; tools/setup.sh installs it)", file=sys.stderr)
     sys.exit(1)
 import report_addon as addon  # noqa: E402
+import report_balance as balance  # noqa: E402
 import report_data as data  # noqa: E402
 import report_findings as findings  # noqa: E402
 import report_fleet as fleet  # noqa: E402
@@ -230,6 +231,7 @@ def main(argv):
         doc.h(3, "Fig. 1.4 " + name)
         figure_table(doc, metrics, av, metric)
     energy_table(doc, metrics, ["av_with_e", "av_without_e", "fsm"])
+    balance.section(doc, metrics, lambda p: figs.LABEL.get(p, p))
     doc.h(2, "Fig. 1.5: collision rates of level-k and AV w/ e")
     doc.img(fig["1.5"], "Fig. 1.5")
     doc.h(3, "Fig. 1.5 vs Level-0, %")

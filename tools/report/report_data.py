@@ -64,8 +64,10 @@ METRIC_COLUMNS = [
 
 
 # Results schema 5 (issue 18): energy beside the mean of per-episode MPGe; schema 6 (issue 20):
-# the safety add-on's aborts. None from older databases.
-ENERGY_COLUMNS = ["mpge_undefined_episodes", "mpge_total", "mpge_ke_corrected", "addon_aborts"]
+# the safety add-on's aborts; schema 8 (issue 30): the traction limit's cuts and the energy
+# balance's violations. None from older databases.
+ENERGY_COLUMNS = ["mpge_undefined_episodes", "mpge_total", "mpge_ke_corrected", "addon_aborts",
+                  "limit_cut_steps", "cars_limit_cut_steps", "balance_violations"]
 
 
 def cell_metrics(con, campaign_id):
