@@ -8,7 +8,7 @@ ecosim_warnings(powertrain_bench)
 # Co-simulation step against bare libsumo; direct libsumo calls need SUMO's imported target here
 # too (imported targets are local to the directory that finds them).
 find_package(SUMO REQUIRED CONFIG HINTS /usr/share/sumo/cmake)
-add_executable(cosim_step_bench cosim_step_bench.cpp state_reads.cpp)
+add_executable(cosim_step_bench cosim_step_bench.cpp state_reads.cpp recorded_calls.cpp)
 target_link_libraries(cosim_step_bench PRIVATE ecosim_episode ecosim_sumo SUMO::libsumocpp CLI11::CLI11)
 ecosim_warnings(cosim_step_bench)
 

@@ -8,13 +8,16 @@
 //   (c) ecosim: EpisodeLoop::run (record_steps = none);
 //   (d) ecosim: EpisodeLoop::run (record_steps = all, rows kept in memory, nothing written);
 //   (f) ecosim as (c) with fleet.energy off: the ego's powertrain only (issue 23: (c)/(f) is what
-//       counting every car's energy costs, target <= 1.02).
+//       counting every car's energy costs, target <= 1.02);
+//   (g) the calls alone: the SumoTraffic calls that (c)'s loop made, recorded once and replayed
+//       with none of ecosim's logic (recorded_calls.hpp), so that (c) - (g) is ecosim's own work
+//       per step (issue 31: target <= 5 us for 31 vehicles) and (g) - (a) the price of the calls.
 // and (e), apart: the ways of reading every vehicle's state after a step (state_reads.hpp).
 // Every arm's time includes the episode reset (SumoTraffic::reset: remove + add 31 vehicles + one
 // insertion step) once per episode; cost per step = arm time / decision steps actually run. Arms
 // alternate, each is repeated, and the median repetition is reported.
 // Run (from the repository top): build/release/bench/cosim_step_bench
-//   options: --episodes N (default 50), --reps N (default 3), --arms abcdef (subset, for
+//   options: --episodes N (default 50), --reps N (default 3), --arms abcdefg (subset, for
 //   profiling),
 //            --scenario FILE.sumocfg (default sumo_scenarios/highway3/scenario.sumocfg)
 #include <libsumo/libsumo.h>
@@ -33,6 +36,7 @@
 #include "experiment/episode_setup.hpp"
 #include "experiment/experiment_config.hpp"
 #include "plan/command_inputs.hpp"
+#include "recorded_calls.hpp"
 #include "state_reads.hpp"
 #include "sumo/sumo_traffic.hpp"
 
@@ -44,12 +48,13 @@ using ecosim::bench::Clock;
 constexpr int kCars = 30;
 constexpr int kVehicles = kCars + 1;
 constexpr double kTargetRatio = 1.10;  // issue 8
+constexpr double kTargetOwnUs = 5.0;   // issue 31: ecosim's own work per step, (c) - (g)
 
 struct Options {
   std::filesystem::path scenario = "sumo_scenarios/highway3/scenario.sumocfg";
   int episodes = 50;
   int reps = 3;
-  std::string arms = "abcdef";
+  std::string arms = "abcdefg";
 };
 
 struct Episode {
@@ -139,6 +144,37 @@ Timing run_ecosim(ecosim::EpisodeLoop& loop, const std::vector<Episode>& episode
   return t;
 }
 
+// (g): the recorded calls of (c)'s episodes made again, with the same resets.
+Timing run_calls(ecosim::SumoTraffic& traffic,
+                 const std::vector<ecosim::bench::TrafficCall>& calls) {
+  Timing t;
+  const Clock::time_point t0 = Clock::now();
+  t.steps = ecosim::bench::replay_calls(traffic, calls);
+  t.seconds = seconds_since(t0);
+  return t;
+}
+
+// The median over repetitions of x[r] / y[r]: arms that ran next to each other within a
+// repetition; on a shared machine whose speed drifts between repetitions, the steadier figure.
+double median_ratio(const std::vector<Timing>& x, const std::vector<Timing>& y) {
+  std::vector<double> v;
+  for (std::size_t r = 0; r < x.size() && r < y.size(); ++r) {
+    v.push_back(x[r].us_per_step() / y[r].us_per_step());
+  }
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// The same for the difference x[r] - y[r], in us per step.
+double median_difference(const std::vector<Timing>& x, const std::vector<Timing>& y) {
+  std::vector<double> v;
+  for (std::size_t r = 0; r < x.size() && r < y.size(); ++r) {
+    v.push_back(x[r].us_per_step() - y[r].us_per_step());
+  }
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
 const Timing& median(std::vector<Timing>& v) {
   std::sort(v.begin(), v.end(),
             [](const Timing& x, const Timing& y) { return x.us_per_step() < y.us_per_step(); });
@@ -153,7 +189,7 @@ int run(const Options& o) {
   const std::unique_ptr<ecosim::Driver> ego = ecosim::make_ego_driver(plan);
   ecosim::EpisodeLoop loop(traffic, plan, *ego);
   ecosim::Plan ego_only = plan;  // fleet.energy off
-  ego_only.level_vehicle.reset();
+  ego_only.fleet_energy = false;
   ecosim::EpisodeLoop loop_ego_only(traffic, ego_only, *ego);
 
   std::vector<Episode> episodes;
@@ -170,9 +206,33 @@ int run(const Options& o) {
   }
   const int steps = c.episode_steps;
   const double bare_speed = 0.5 * (c.initial_speed_min_mps + c.initial_speed_max_mps);
-  const bool arm[5] = {o.arms.find('a') != std::string::npos, o.arms.find('b') != std::string::npos,
-                       o.arms.find('c') != std::string::npos, o.arms.find('d') != std::string::npos,
-                       o.arms.find('f') != std::string::npos};
+  constexpr std::size_t kArms = 6;
+  const bool arm[kArms] = {
+      o.arms.find('a') != std::string::npos, o.arms.find('b') != std::string::npos,
+      o.arms.find('c') != std::string::npos, o.arms.find('d') != std::string::npos,
+      o.arms.find('f') != std::string::npos, o.arms.find('g') != std::string::npos};
+  // (g)'s calls: (c)'s episodes run once through a recording traffic, before any timing.
+  std::vector<ecosim::bench::TrafficCall> calls;
+  if (arm[5]) {
+    ecosim::bench::RecordingTraffic recording(traffic, calls);
+    ecosim::EpisodeLoop recorded(recording, plan, *ego);
+    EcosimTally unused;
+    run_ecosim(recorded, episodes, false, unused);
+  }
+  // What (c)'s steps ask of libsumo, counted by SumoTraffic over one pass of the episodes.
+  {
+    const ecosim::SumoCallCounts before = traffic.calls();
+    EcosimTally unused;
+    run_ecosim(loop, episodes, false, unused);
+    const ecosim::SumoCallCounts n = traffic.calls() - before;
+    const double st = static_cast<double>(n.steps);
+    std::printf(
+        "(c) per decision step, libsumo calls: %.1f getters (of which %.2f lane and %.2f lateral "
+        "reads), %.2f setSpeed, %.3f changeLane, %.0f getCollisions (resets apart)\n",
+        static_cast<double>(n.getters) / st, static_cast<double>(n.lane_reads) / st,
+        static_cast<double>(n.lateral_reads) / st, static_cast<double>(n.set_speed) / st,
+        static_cast<double>(n.change_lane) / st, static_cast<double>(n.collision_reports) / st);
+  }
 
   std::printf("cosim_step_bench: %s (%s), %s via libsumo\n", o.scenario.c_str(), c.file.c_str(),
               libsumo::Simulation::getVersion().second.c_str());
@@ -194,9 +254,10 @@ int run(const Options& o) {
     if (arm[2]) run_ecosim(loop, one, false, unused);
     if (arm[3]) run_ecosim(loop, one, true, unused);
     if (arm[4]) run_ecosim(loop_ego_only, one, false, unused);
+    if (arm[5]) run_calls(traffic, calls);
   }
 
-  std::vector<Timing> times[5];
+  std::vector<Timing> times[kArms];
   EcosimTally tally_c, tally_d;
   for (int r = 0; r < o.reps; ++r) {
     if (arm[0]) times[0].push_back(run_bare(traffic, episodes, steps, bare_speed, false));
@@ -205,15 +266,17 @@ int run(const Options& o) {
     if (arm[3]) times[3].push_back(run_ecosim(loop, episodes, true, tally_d));
     EcosimTally tally_f;
     if (arm[4]) times[4].push_back(run_ecosim(loop_ego_only, episodes, false, tally_f));
+    if (arm[5]) times[5].push_back(run_calls(traffic, calls));
   }
 
-  const char* names[5] = {"(a) bare libsumo, speeds set once",
-                          "(b) bare libsumo, setSpeed x31/step", "(c) ecosim, record_steps none",
-                          "(d) ecosim, record_steps all", "(f) ecosim, none, fleet.energy off"};
+  const char* names[kArms] = {
+      "(a) bare libsumo, speeds set once",  "(b) bare libsumo, setSpeed x31/step",
+      "(c) ecosim, record_steps none",      "(d) ecosim, record_steps all",
+      "(f) ecosim, none, fleet.energy off", "(g) (c)'s SUMO calls alone"};
   std::printf("%-37s %9s %10s %10s %15s  %s\n", "arm", "us/step", "steps/s", "steps", "veh upd/s",
               "us/step of each rep");
-  double med[5] = {0, 0, 0, 0, 0};
-  for (std::size_t a = 0; a < 5; ++a) {
+  double med[kArms] = {0, 0, 0, 0, 0, 0};
+  for (std::size_t a = 0; a < kArms; ++a) {
     if (!arm[a]) continue;
     std::vector<Timing> v = times[a];
     std::string reps;
@@ -247,18 +310,21 @@ int run(const Options& o) {
   std::printf("\n");
   if (arm[0] && arm[2]) {
     const double q = med[2] / med[0];
-    // The median of the ratios within each repetition, whose arms ran next to each other: on a
-    // shared machine whose speed drifts between repetitions this is the steadier figure.
-    std::vector<double> paired;
-    for (std::size_t r = 0; r < times[0].size(); ++r) {
-      paired.push_back(times[2][r].us_per_step() / times[0][r].us_per_step());
-    }
-    std::sort(paired.begin(), paired.end());
-    const double p = paired[paired.size() / 2];
-    std::printf("(c)/(a) ecosim / bare libsumo        = %.3f   target <= %.2f: %s\n", q,
-                kTargetRatio, q <= kTargetRatio ? "PASS" : "FAIL");
+    const double p = median_ratio(times[2], times[0]);  // the headline figure (issue 31)
     std::printf("(c)/(a) median of per-repetition ratios = %.3f   target <= %.2f: %s\n", p,
                 kTargetRatio, p <= kTargetRatio ? "PASS" : "FAIL");
+    std::printf("(c)/(a) ratio of the medians           = %.3f\n", q);
+  }
+  if (arm[2] && arm[5]) {
+    const double own = median_difference(times[2], times[5]);
+    std::printf(
+        "(c)-(g) ecosim's own work            = %.2f us/step (median of per-repetition "
+        "differences)   target <= %.1f: %s\n",
+        own, kTargetOwnUs, own <= kTargetOwnUs ? "PASS" : "FAIL");
+  }
+  if (arm[0] && arm[5]) {
+    std::printf("(g)-(a) the price of ecosim's calls  = %.2f us/step; (g)/(a) = %.3f\n",
+                median_difference(times[5], times[0]), median_ratio(times[5], times[0]));
   }
   if (arm[1] && arm[2]) {
     std::printf("(c)/(b) ecosim / commanded libsumo   = %.3f\n", med[2] / med[1]);
@@ -268,12 +334,7 @@ int run(const Options& o) {
   if (arm[2] && arm[3])
     std::printf("(d)/(c) record all / record none     = %.3f\n", med[3] / med[2]);
   if (arm[2] && arm[4]) {
-    std::vector<double> paired;  // within each repetition, as above
-    for (std::size_t r = 0; r < times[2].size(); ++r) {
-      paired.push_back(times[2][r].us_per_step() / times[4][r].us_per_step());
-    }
-    std::sort(paired.begin(), paired.end());
-    const double p = paired[paired.size() / 2];
+    const double p = median_ratio(times[2], times[4]);
     std::printf(
         "(c)/(f) fleet energy on / off        = %.3f   median of per-repetition ratios "
         "%.3f   target <= 1.02: %s\n",
@@ -294,10 +355,10 @@ int main(int argc, char** argv) {
   CLI::App app{"Cost of a co-simulation step against bare libsumo (docs/performance.md)",
                "cosim_step_bench"};
   ecosim::bench::add_repetition_options(app, o.episodes, o.reps);
-  app.add_option("--arms", o.arms, "Arms to run, among a, b, c, d, e (default abcde)")
+  app.add_option("--arms", o.arms, "Arms to run, among a, b, c, d, e, f, g (default abcdefg)")
       ->check([](const std::string& v) {
-        return v.empty() || v.find_first_not_of("abcdef") != std::string::npos
-                   ? std::string("expected letters among a, b, c, d, e")
+        return v.empty() || v.find_first_not_of("abcdefg") != std::string::npos
+                   ? std::string("expected letters among a, b, c, d, e, f, g")
                    : std::string();
       });
   app.add_option("--scenario", o.scenario, "SUMO configuration (default: the shipped highway3)");

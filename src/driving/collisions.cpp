@@ -50,25 +50,44 @@ std::vector<Collision> detect_collisions(const std::vector<VehicleState>& before
   const double C = road.circumference_m;
   const double W = road.lane_width_m;
   std::vector<Collision> out;
-  const int n = static_cast<int>(after.size());
   // A quick test first: footprints that overlap laterally overlap a common lane, and pairs that
-  // never shared a lane during the step are most pairs.
-  std::vector<std::uint64_t> bits(after.size());
-  for (std::size_t i = 0; i < after.size(); ++i)
-    bits[i] = lane_bits(before[i]) | lane_bits(after[i]);
-  for (int i = 0; i < n; ++i) {
-    if (!active[static_cast<std::size_t>(i)]) continue;
+  // never shared a lane during the step are most pairs. The active vehicles' lane bits and ring
+  // positions side by side, kept between calls (the loop checks every step; issue 31).
+  struct Probe {
+    std::uint64_t bits;
+    double s_before, s_after;
+    int index;
+  };
+  thread_local std::vector<Probe> probes;
+  probes.clear();
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    if (!active[i]) continue;
+    probes.push_back(
+        {lane_bits(before[i]) | lane_bits(after[i]), before[i].s, after[i].s, static_cast<int>(i)});
+  }
+  const std::size_t m = probes.size();
+  for (std::size_t pi = 0; pi < m; ++pi) {
+    const Probe& P = probes[pi];
+    const int i = P.index;
     const VehicleState& bi = before[static_cast<std::size_t>(i)];
     const VehicleState& ai = after[static_cast<std::size_t>(i)];
-    for (int j = i + 1; j < n; ++j) {
-      if (!active[static_cast<std::size_t>(j)]) continue;
-      if ((bits[static_cast<std::size_t>(i)] & bits[static_cast<std::size_t>(j)]) == 0) continue;
+    for (std::size_t pj = pi + 1; pj < m; ++pj) {
+      const Probe& Q = probes[pj];
+      if ((P.bits & Q.bits) == 0) continue;
+      const double ds_before = ring_delta(P.s_before, Q.s_before, C);
+      const double ds_after = ring_delta(P.s_after, Q.s_after, C);
+      // Apart by a length or more at both ends, in the same order: no overlap at the end, none
+      // midway (the mean of two distances beyond L on one side is beyond L) and no pass. Most
+      // pairs that shared a lane end here, before the lateral arithmetic.
+      if (std::abs(ds_before) >= L && std::abs(ds_after) >= L &&
+          (ds_before > 0) == (ds_after > 0)) {
+        continue;
+      }
+      const int j = Q.index;
       const VehicleState& bj = before[static_cast<std::size_t>(j)];
       const VehicleState& aj = after[static_cast<std::size_t>(j)];
       const double dy_before = lateral_position_m(bj, W) - lateral_position_m(bi, W);
       const double dy_after = lateral_position_m(aj, W) - lateral_position_m(ai, W);
-      const double ds_before = ring_delta(bi.s, bj.s, C);
-      const double ds_after = ring_delta(ai.s, aj.s, C);
       // Speeds are far below C / 4 per step, so the shortest signed distances tell the order.
       const bool near = std::abs(ds_before) < 0.25 * C && std::abs(ds_after) < 0.25 * C;
       const bool at_end = std::abs(ds_after) < L && std::abs(dy_after) < w;

@@ -1,6 +1,7 @@
 #include "driving/neighbours.hpp"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <span>
 
@@ -57,16 +58,16 @@ struct LaneNearest {
 // me.s can wrap to exactly 0 at the very end. So the nearest in front is the first entry (with
 // the entries equal to it), or one of those wrapped to 0 at the end; the nearest behind is the
 // last entry with ahead > 0 (with the entries before it that give the same C - ahead).
+// `p` is the index of the first entry at or after me_s (a lower bound; LaneCursor keeps it).
 LaneNearest nearest_in_lane(std::span<const int> lane, const std::vector<VehicleState>& states,
-                            int self, double me_s, double C) {
+                            int self, double me_s, double C, std::size_t p) {
   LaneNearest r;
   const std::size_t n = lane.size();
   if (n == 0) return r;
-  const auto first_at_or_after =
-      std::lower_bound(lane.begin(), lane.end(), me_s,
-                       [&](int j, double s) { return states[static_cast<std::size_t>(j)].s < s; });
-  const auto p = static_cast<std::size_t>(first_at_or_after - lane.begin());
-  const auto cyclic = [&](std::size_t k) { return lane[(p + k) % n]; };
+  const auto cyclic = [&](std::size_t k) {  // k < n, so one subtraction wraps it
+    const std::size_t q = p + k;
+    return lane[q < n ? q : q - n];
+  };
   const auto ahead_of = [&](int j) {
     return wrap_ring(states[static_cast<std::size_t>(j)].s - me_s, C);
   };
@@ -101,6 +102,18 @@ LaneNearest nearest_in_lane(std::span<const int> lane, const std::vector<Vehicle
   }
   return r;
 }
+
+// The first entry of a lane at or after a position, for positions visited in increasing order (the
+// vehicles of a lane, in their sorted order): the lower bound moves forward only, so a whole lane's
+// bounds cost one pass instead of a binary search each (issue 31).
+struct LaneCursor {
+  std::span<const int> lane;
+  std::size_t p = 0;
+  std::size_t at_or_after(const std::vector<VehicleState>& states, double s) {
+    while (p < lane.size() && states[static_cast<std::size_t>(lane[p])].s < s) ++p;
+    return p;
+  }
+};
 
 }  // namespace
 
@@ -155,8 +168,9 @@ void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vec
   struct Entry {
     int lane, vehicle;
   };
-  std::vector<Entry> entries;
-  entries.reserve(states.size() + 4);
+  // Scratch of every call, kept between calls: the loop scans every step (issue 31).
+  thread_local std::vector<Entry> entries;
+  entries.clear();
   bool on_ring = true;
   for (std::size_t j = 0; j < states.size(); ++j) {
     if (!active[j]) continue;
@@ -182,14 +196,16 @@ void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vec
     if (at(a.vehicle).s != at(b.vehicle).s) return at(a.vehicle).s < at(b.vehicle).s;
     return a.vehicle < b.vehicle;
   });
-  std::vector<int> order(entries.size());
+  thread_local std::vector<int> order;
+  order.resize(entries.size());
   for (std::size_t k = 0; k < entries.size(); ++k) order[k] = entries[k].vehicle;
   // Each lane's run in `order`; few lanes, so a linear list.
   struct LaneRun {
     int lane;
     std::size_t begin, end;
   };
-  std::vector<LaneRun> runs;
+  thread_local std::vector<LaneRun> runs;
+  runs.clear();
   for (std::size_t k = 0; k < entries.size(); ++k) {
     const int lane = entries[k].lane;
     if (runs.empty() || runs.back().lane != lane) runs.push_back({lane, k, k});
@@ -201,18 +217,32 @@ void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vec
     }
     return std::span<const int>();
   };
+  // Cursors into the scanning vehicle's lane and its two neighbours, renewed with each lane.
+  int cursor_lane = 0;
+  std::array<LaneCursor, 3> cursor;  // lane - 1, lane, lane + 1
+  bool have_cursors = false;
   for (const Entry& e : entries) {
     const int i = e.vehicle;
     const VehicleState& me = at(i);
     if (e.lane != me.lane) continue;  // each vehicle scans once, from its own lane
+    if (!have_cursors || cursor_lane != me.lane) {
+      for (int d = -1; d <= 1; ++d)
+        cursor[static_cast<std::size_t>(d + 1)] = {lane_vehicles(me.lane + d)};
+      cursor_lane = me.lane;
+      have_cursors = true;
+    }
     Slots slots;
     NeighbourScan& scan = out[static_cast<std::size_t>(i)];
-    const LaneNearest own = nearest_in_lane(lane_vehicles(me.lane), states, i, me.s, C);
+    LaneCursor& own_cursor = cursor[1];
+    const LaneNearest own =
+        nearest_in_lane(own_cursor.lane, states, i, me.s, C, own_cursor.at_or_after(states, me.s));
     if (own.ahead < L || own.behind < L) scan.own_overlap = true;
     slots.best[slot_index(Neighbour::Front)] = own.ahead;
     slots.who[slot_index(Neighbour::Front)] = own.front;
     for (const int side : {+1, -1}) {
-      const LaneNearest n = nearest_in_lane(lane_vehicles(me.lane + side), states, i, me.s, C);
+      LaneCursor& c = cursor[static_cast<std::size_t>(side + 1)];
+      const LaneNearest n =
+          nearest_in_lane(c.lane, states, i, me.s, C, c.at_or_after(states, me.s));
       // Some car of the lane overlaps exactly when the nearest ahead or behind does.
       if (n.ahead < L || n.behind < L) (side > 0 ? scan.left_overlap : scan.right_overlap) = true;
       const Neighbour front = side > 0 ? Neighbour::FrontLeft : Neighbour::FrontRight;

@@ -46,14 +46,22 @@ TractionLimit::TractionLimit(const BevParams& p)
   const auto& y = p.motor_max_torque_nm.y();
   x_rpm_.assign(x.data(), x.data() + x.size());
   y_nm_.assign(y.data(), y.data() + y.size());
+  // A linear interpolation stays within its two points' values, which a relative margin of 1e-12
+  // keeps clear of the rounding of that interpolation.
+  floor_nm_ = *std::min_element(y_nm_.begin(), y_nm_.end());
+  floor_nm_ -= 1e-12 * std::abs(floor_nm_);
+}
+
+bool TractionLimit::motor_allows(const StepMotion& m) const {
+  // bev_step's (1.5), to the bit.
+  const double demand = m.wheel_torque_nm / (p_.final_drive_ratio * p_.driveline_efficiency);
+  if (demand <= floor_nm_) return true;
+  return !(demand > p_.motor_max_torque_nm(m.mg_speed_rpm).value);
 }
 
 bool TractionLimit::motor_can(double v0, double v1, double dt) const {
   const StepMotion m = step_motion(p_, v0, v1, dt);
-  if (!(m.wheel_torque_nm > 0)) return true;
-  // bev_step's (1.5), to the bit.
-  const double demand = m.wheel_torque_nm / (p_.final_drive_ratio * p_.driveline_efficiency);
-  return !(demand > p_.motor_max_torque_nm(m.mg_speed_rpm).value);
+  return !(m.wheel_torque_nm > 0) || motor_allows(m);
 }
 
 bool TractionLimit::brakes_can(double v0, double v1, double dt) const {
@@ -107,10 +115,11 @@ double TractionLimit::brake_bound(double v0, double dt) const {
 }
 
 double TractionLimit::limit(double v0, double v1, double dt, LimitCounts& counts) const {
+  const StepMotion m = step_motion(p_, v0, v1, dt);
   double v = v1;
-  if (!motor_can(v0, v1, dt)) {
-    v = motor_bound(v0, v1, dt);
-  } else if (!brakes_can(v0, v1, dt)) {
+  if (m.wheel_torque_nm > 0) {
+    if (!motor_allows(m)) v = motor_bound(v0, v1, dt);
+  } else if (-m.wheel_torque_nm > p_.brake_torque_max_nm) {  // bev_step's (1.6)
     v = std::max(v1, brake_bound(v0, dt));
   }
   if (v != v1) {

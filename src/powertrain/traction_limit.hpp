@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "powertrain/bev_params.hpp"
+#include "powertrain/step_motion.hpp"
 
 namespace ecosim {
 
@@ -39,6 +40,7 @@ class TractionLimit {
   bool brakes_can(double v0, double v1, double dt) const;
 
  private:
+  bool motor_allows(const StepMotion& m) const;  // a motoring demand within the envelope
   double motor_bound(double v0, double v1, double dt) const;  // v1 beyond the motor's reach
   double brake_bound(double v0, double dt) const;             // the least speed the brakes reach
 
@@ -46,6 +48,9 @@ class TractionLimit {
   double rpm_per_mps_ = 0;            // MG rpm per m/s of vehicle speed, g / r * 30 / pi
   double torque_to_n_ = 0;            // MG torque to force at the wheels, g eta_gear / r
   std::vector<double> x_rpm_, y_nm_;  // the envelope T_mgMax(rpm)
+  // The envelope's least value: a demand at or below it is within the envelope at any speed, so
+  // most steps (cruising, slowing) need no lookup.
+  double floor_nm_ = 0;
 };
 
 }  // namespace ecosim

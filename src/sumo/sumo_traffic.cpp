@@ -185,20 +185,34 @@ void SumoTraffic::read_states(const std::vector<char>& active, std::vector<Vehic
     if (!active[i]) continue;
     const std::string& id = ids_[i];
     try {
-      // Each getter looks the vehicle up by its id; getRoadID and getLaneIndex are only needed
-      // when the vehicle is on another lane than at its last read.
+      // Each getter looks the vehicle up by its id, so a step reads as few as it can (issue 31):
+      // - the position on its lane, always;
+      // - the lane (getLaneID, and getRoadID and getLaneIndex when it is another than at the last
+      //   read) only where it can have changed: after a lane change was commanded or while one
+      //   runs (changing_), at the first read of an episode, and when the position on the lane
+      //   went down, which a car moving forward does only on entering the next edge (no car
+      //   crosses a whole edge in one step: the ring's edges are hundreds of metres);
+      // - not the speed: in speed mode 0 SUMO drives exactly the speed last set (probe note:
+      //   "setSpeed(v): v exactly, for any value"), which command() keeps.
       LaneSeen& seen = lane_seen_[i];
-      std::string lane_id = libsumo::Vehicle::getLaneID(id);
-      if (lane_id != seen.lane_id || lane_id.empty()) {
-        seen.edge_offset_m = edge_offset(libsumo::Vehicle::getRoadID(id));
-        seen.index = libsumo::Vehicle::getLaneIndex(id);
-        seen.lane_id = std::move(lane_id);
+      const double pos = libsumo::Vehicle::getLanePosition(id);
+      ++calls_.getters;
+      if (changing_[i] || seen.lane_id.empty() || pos < seen.lane_pos_m) {
+        std::string lane_id = libsumo::Vehicle::getLaneID(id);
+        ++calls_.lane_reads;
+        ++calls_.getters;
+        if (lane_id != seen.lane_id || lane_id.empty()) {
+          seen.edge_offset_m = edge_offset(libsumo::Vehicle::getRoadID(id));
+          seen.index = libsumo::Vehicle::getLaneIndex(id);
+          calls_.getters += 2;
+          seen.lane_id = std::move(lane_id);
+        }
       }
+      seen.lane_pos_m = pos;
       VehicleState& s = out[i];
-      s.s = wrap_ring(seen.edge_offset_m + libsumo::Vehicle::getLanePosition(id),
-                      road_.circumference_m);
+      s.s = wrap_ring(seen.edge_offset_m + pos, road_.circumference_m);
       s.lane = seen.index;
-      s.speed = libsumo::Vehicle::getSpeed(id);
+      s.speed = last_speed_[i];
       s.lateral_m = lateral_offset(static_cast<int>(i));
       last_lane_[i] = s.lane;
     } catch (const libsumo::TraCIException& e) {
@@ -211,6 +225,8 @@ double SumoTraffic::lateral_offset(int vehicle) {
   const auto i = static_cast<std::size_t>(vehicle);
   if (!changing_[i]) return 0.0;
   double lat = libsumo::Vehicle::getLateralLanePosition(ids_[i]);
+  ++calls_.lateral_reads;
+  ++calls_.getters;
   // A change of 2 steps is half a lane per step (measured): snap the rounding of SUMO's
   // arithmetic, so that a car is exactly centred or exactly on the line.
   const double half = 0.5 * road_.lane_width_m;
@@ -244,6 +260,7 @@ void SumoTraffic::command(int vehicle, double speed, int lane) {
     double& last = last_speed_[static_cast<std::size_t>(vehicle)];
     if (speed != last) {
       libsumo::Vehicle::setSpeed(id, speed);
+      ++calls_.set_speed;
       last = speed;
     }
     const auto i = static_cast<std::size_t>(vehicle);
@@ -264,6 +281,7 @@ void SumoTraffic::command(int vehicle, double speed, int lane) {
       }
       // 1 step: lands within the step; 2: on the line after one, centred after two (probe).
       libsumo::Vehicle::changeLane(id, lane, options_.lane_change_steps);
+      ++calls_.change_lane;
       changing_[i] = 1;
     }
   } catch (const libsumo::TraCIException& e) {
@@ -273,6 +291,7 @@ void SumoTraffic::command(int vehicle, double speed, int lane) {
 
 void SumoTraffic::step() {
   try {
+    ++calls_.steps;
     libsumo::Simulation::step();
   } catch (const libsumo::TraCIException& e) {
     sumo_failed("step", e);
@@ -294,6 +313,7 @@ int SumoTraffic::index_of(const std::string& id) const {
 
 std::vector<std::pair<int, int>> SumoTraffic::reported_collisions() {
   std::vector<std::pair<int, int>> out;
+  ++calls_.collision_reports;
   for (const auto& c : libsumo::Simulation::getCollisions()) {
     const int a = index_of(c.collider), b = index_of(c.victim);
     if (a >= 0 && b >= 0) out.emplace_back(a, b);

@@ -20,6 +20,21 @@ struct SumoOptions : TrafficRequest {
 // SUMO on the request's scenario (a TrafficFactory).
 std::unique_ptr<Traffic> make_sumo_traffic(const TrafficRequest& request);
 
+// The libsumo calls a SumoTraffic made outside its resets, for the benchmark's attribution.
+struct SumoCallCounts {
+  long long steps = 0, getters = 0, lane_reads = 0, lateral_reads = 0, set_speed = 0,
+            change_lane = 0, collision_reports = 0;
+  SumoCallCounts operator-(const SumoCallCounts& o) const {
+    return {steps - o.steps,
+            getters - o.getters,
+            lane_reads - o.lane_reads,
+            lateral_reads - o.lateral_reads,
+            set_speed - o.set_speed,
+            change_lane - o.change_lane,
+            collision_reports - o.collision_reports};
+  }
+};
+
 class SumoTraffic final : public Traffic {
  public:
   // Starts SUMO and checks the scenario: one closed ring of `lanes` lanes, the two vehicle types.
@@ -36,14 +51,16 @@ class SumoTraffic final : public Traffic {
   int lane_change_steps() const override { return options_.lane_change_steps; }
   void reset(const std::vector<Placement>& vehicles) override;
   VehicleState state(int vehicle) override;
-  // The same values as state(i), with three libsumo getters a vehicle instead of four: the edge
-  // and lane index are properties of the lane, read once per lane a vehicle enters.
+  // The same values as state(i), with one libsumo getter a vehicle (getLanePosition) at most steps:
+  // the lane only where it can have changed, the speed the one last commanded (sumo_traffic.cpp).
   void read_states(const std::vector<char>& active, std::vector<VehicleState>& out) override;
   VehiclePose pose(int vehicle) override;
   void command(int vehicle, double speed, int lane) override;
   void step() override;
   void remove(int vehicle) override;
   std::vector<std::pair<int, int>> reported_collisions() override;
+
+  const SumoCallCounts& calls() const { return calls_; }
 
   const std::string& vehicle_id(int vehicle) const {
     return ids_[static_cast<std::size_t>(vehicle)];
@@ -66,13 +83,16 @@ class SumoTraffic final : public Traffic {
   // read (the others are at their lane's centre: reading only these keeps the step's cost).
   std::vector<char> changing_;
   std::vector<double> last_lateral_;  // the offset at the last read
-  // Per vehicle: the lane it was last read on, that lane's ring offset and index (read_states).
+  // Per vehicle: the lane it was last read on, that lane's ring offset and index, and the position
+  // on it at the last read (read_states).
   struct LaneSeen {
     std::string lane_id;
     double edge_offset_m = 0;
     int index = 0;
+    double lane_pos_m = 0;
   };
   std::vector<LaneSeen> lane_seen_;
+  SumoCallCounts calls_;
 };
 
 }  // namespace ecosim

@@ -24,7 +24,12 @@ double wrap_ring_outside(double s, double c);
 // s modulo c, in [0, c). Inline: it is on the per-pair paths of the neighbour scan and the
 // collision check, and nearly every value is already within [0, c).
 inline double wrap_ring(double s, double c) {
-  return s >= 0 && s < c ? s : wrap_ring_outside(s, c);
+  if (s >= 0 && s < c) return s;
+  if (s < 0 && s >= -c) {  // one lap below, as wrap_ring_outside computes it (issue 31)
+    s += c;
+    return s >= c ? 0.0 : s;
+  }
+  return wrap_ring_outside(s, c);
 }
 // The shortest signed distance from a to b along the ring, in (-c/2, c/2].
 inline double ring_delta(double a, double b, double c) {

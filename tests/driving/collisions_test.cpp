@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <random>
+
 #include "support/ring_states.hpp"
 
 namespace ecosim {
@@ -167,6 +171,90 @@ TEST(Collisions, InactiveVehiclesAreIgnored) {
   a.add(122, 1, 20);
   a.active[1] = 0;
   EXPECT_TRUE(detect(b, a).empty());
+}
+
+}  // namespace
+}  // namespace ecosim
+
+namespace ecosim {
+namespace {
+
+// The check as it was before issue 31 made it cheaper (every active pair sharing a lane through
+// the whole test, in index order): the reference the faster one must equal on any snapshots.
+std::vector<Collision> reference_collisions(const std::vector<VehicleState>& before,
+                                            const std::vector<VehicleState>& after,
+                                            const std::vector<char>& active, const RingRoad& road,
+                                            double L, double w) {
+  const double C = road.circumference_m, W = road.lane_width_m;
+  const auto lanes = [](const VehicleState& v) {
+    std::uint64_t b = std::uint64_t{1} << v.lane;
+    if (changing_lane(v)) b |= std::uint64_t{1} << other_lane(v);
+    return b;
+  };
+  std::vector<Collision> out;
+  const int n = static_cast<int>(after.size());
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const auto I = static_cast<std::size_t>(i), J = static_cast<std::size_t>(j);
+      if (!active[I] || !active[J]) continue;
+      if (((lanes(before[I]) | lanes(after[I])) & (lanes(before[J]) | lanes(after[J]))) == 0) {
+        continue;
+      }
+      const double dyb = lateral_position_m(before[J], W) - lateral_position_m(before[I], W);
+      const double dya = lateral_position_m(after[J], W) - lateral_position_m(after[I], W);
+      const double dsb = ring_delta(before[I].s, before[J].s, C);
+      const double dsa = ring_delta(after[I].s, after[J].s, C);
+      const bool near = std::abs(dsb) < 0.25 * C && std::abs(dsa) < 0.25 * C;
+      const bool at_end = std::abs(dsa) < L && std::abs(dya) < w;
+      if (!at_end && near && std::abs(dyb) < w && std::abs(dya) < w && (dsb > 0) != (dsa > 0)) {
+        out.push_back({i, j, CollisionKind::PassThrough, 0});
+        continue;
+      }
+      const bool mid = near && std::abs(0.5 * (dsb + dsa)) < L && std::abs(0.5 * (dyb + dya)) < w;
+      if (at_end || mid) out.push_back({i, j, CollisionKind::RearEnd, 0});
+    }
+  }
+  return out;
+}
+
+// Random dense snapshots (40 vehicles on a short ring, lane changes under way, some inactive, steps
+// of up to 20 m, wrapping at the ring's start): the same pairs, in the same order, as the
+// reference.
+TEST(Collisions, TheFastCheckFindsThePairsOfTheReferenceOnRandomTraffic) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const RingRoad road = test::ring3();
+  const double C = road.circumference_m;
+  int found = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<VehicleState> before(40), after(40);
+    std::vector<char> active(40, 1);
+    for (std::size_t i = 0; i < before.size(); ++i) {
+      VehicleState& b = before[i];
+      b.s = C * u(rng);
+      b.lane = static_cast<int>(u(rng) * 3) % 3;
+      b.speed = 20;
+      const double half = 0.5 * road.lane_width_m;
+      if (u(rng) < 0.2) b.lateral_m = b.lane > 0 && u(rng) < 0.5 ? -half : (b.lane < 2 ? half : 0);
+      VehicleState& a = after[i];
+      a = b;
+      a.s = wrap_ring(b.s + 20 * u(rng), C);
+      if (u(rng) < 0.1) a.lateral_m = 0;
+      if (u(rng) < 0.05) active[i] = 0;
+    }
+    const auto fast = detect_collisions(before, after, active, road, kCar, test::kCarWidth);
+    const auto ref = reference_collisions(before, after, active, road, kCar, test::kCarWidth);
+    ASSERT_EQ(fast.size(), ref.size()) << "trial " << trial;
+    for (std::size_t k = 0; k < ref.size(); ++k) {
+      EXPECT_EQ(fast[k].a, ref[k].a) << trial;
+      EXPECT_EQ(fast[k].b, ref[k].b) << trial;
+      EXPECT_EQ(fast[k].kind == CollisionKind::PassThrough,
+                ref[k].kind == CollisionKind::PassThrough)
+          << trial;
+    }
+    found += static_cast<int>(ref.size());
+  }
+  EXPECT_GT(found, 400);  // the snapshots hold many collisions of every kind
 }
 
 }  // namespace
