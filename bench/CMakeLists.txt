@@ -26,3 +26,9 @@ ecosim_warnings(training_step_bench)
 add_executable(ingest_bench ingest_bench.cpp)
 target_link_libraries(ingest_bench PRIVATE ecosim_results CLI11::CLI11)
 ecosim_warnings(ingest_bench)
+
+# ecosim's own work in a step, part by part (issue 31; docs/performance.md).
+add_executable(step_parts_bench step_parts_bench.cpp)
+target_link_libraries(step_parts_bench PRIVATE ecosim_driving ecosim_traffic ecosim_config benchmark::benchmark)
+target_compile_definitions(step_parts_bench PRIVATE ECOSIM_SOURCE_DATA_DIR="${ECOSIM_SOURCE_DATA_DIR}")
+ecosim_warnings(step_parts_bench)

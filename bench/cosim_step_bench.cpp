@@ -1,6 +1,6 @@
 // Cost of one co-simulation step (target: ecosim / bare libsumo <= 1.10) on the shipped highway3
 // scenario with eval-vs-level0.yaml (every driver on the level-0 rule), 31 vehicles (the ego and 30
-// cars), in one process and one SUMO. Four arms, each over the same pre-drawn episodes (placements
+// cars), in one process and one SUMO. The arms, each over the same pre-drawn episodes (placements
 // from draw_episode):
 //   (a) bare libsumo: SumoTraffic::reset, setSpeed once on every vehicle, then only
 //       libsumo::Simulation::step() for the episode's steps;
@@ -9,6 +9,11 @@
 //   (d) ecosim: EpisodeLoop::run (record_steps = all, rows kept in memory, nothing written);
 //   (f) ecosim as (c) with fleet.energy off: the ego's powertrain only (issue 23: (c)/(f) is what
 //       counting every car's energy costs, target <= 1.02);
+//   (h) ecosim as (c) on FakeTraffic (src/traffic/fake_traffic.hpp) on the same ring: no SUMO at
+//       all, so a profile of it is ecosim's own work alone (its figure adds the fake's bookkeeping;
+//       its trajectories are the fake's, not SUMO's);
+//   (i) ecosim as (c) with kinematics.powertrain_limit none: (c) - (i) is what the traction limit
+//       of every vehicle costs (issue 30; here no command is cut, the drivers being level-0);
 //   (g) the calls alone: the SumoTraffic calls that (c)'s loop made, recorded once and replayed
 //       with none of ecosim's logic (recorded_calls.hpp), so that (c) - (g) is ecosim's own work
 //       per step (issue 31: target <= 5 us for 31 vehicles) and (g) - (a) the price of the calls.
@@ -17,9 +22,9 @@
 // insertion step) once per episode; cost per step = arm time / decision steps actually run. Arms
 // alternate, each is repeated, and the median repetition is reported.
 // Run (from the repository top): build/release/bench/cosim_step_bench
-//   options: --episodes N (default 50), --reps N (default 3), --arms abcdefg (subset, for
-//   profiling),
-//            --scenario FILE.sumocfg (default sumo_scenarios/highway3/scenario.sumocfg)
+//   options: --episodes N (default 50), --reps N (default 3), --arms LETTERS (default abcdefg;
+//   h and i on request; a subset for profiling), --scenario FILE.sumocfg (default
+//   sumo_scenarios/highway3/scenario.sumocfg)
 #include <libsumo/libsumo.h>
 
 #include <algorithm>
@@ -39,6 +44,7 @@
 #include "recorded_calls.hpp"
 #include "state_reads.hpp"
 #include "sumo/sumo_traffic.hpp"
+#include "traffic/fake_traffic.hpp"
 
 namespace {
 using ecosim::bench::seconds_since;
@@ -54,7 +60,7 @@ struct Options {
   std::filesystem::path scenario = "sumo_scenarios/highway3/scenario.sumocfg";
   int episodes = 50;
   int reps = 3;
-  std::string arms = "abcdefg";
+  std::string arms = "abcdefg";  // h on request
 };
 
 struct Episode {
@@ -206,11 +212,18 @@ int run(const Options& o) {
   }
   const int steps = c.episode_steps;
   const double bare_speed = 0.5 * (c.initial_speed_min_mps + c.initial_speed_max_mps);
-  constexpr std::size_t kArms = 6;
+  constexpr std::size_t kArms = 8;
   const bool arm[kArms] = {
       o.arms.find('a') != std::string::npos, o.arms.find('b') != std::string::npos,
       o.arms.find('c') != std::string::npos, o.arms.find('d') != std::string::npos,
-      o.arms.find('f') != std::string::npos, o.arms.find('g') != std::string::npos};
+      o.arms.find('f') != std::string::npos, o.arms.find('g') != std::string::npos,
+      o.arms.find('h') != std::string::npos, o.arms.find('i') != std::string::npos};
+  ecosim::Plan no_limit = plan;
+  no_limit.config.kinematics.powertrain_limit = ecosim::PowertrainLimit::None;
+  ecosim::EpisodeLoop loop_no_limit(traffic, no_limit, *ego);
+  ecosim::FakeTraffic fake(traffic.road(), traffic.vehicle_length_m(), traffic.lane_change_steps(),
+                           traffic.vehicle_width_m());
+  ecosim::EpisodeLoop loop_fake(fake, plan, *ego);
   // (g)'s calls: (c)'s episodes run once through a recording traffic, before any timing.
   std::vector<ecosim::bench::TrafficCall> calls;
   if (arm[5]) {
@@ -220,7 +233,7 @@ int run(const Options& o) {
     run_ecosim(recorded, episodes, false, unused);
   }
   // What (c)'s steps ask of libsumo, counted by SumoTraffic over one pass of the episodes.
-  {
+  if (arm[2]) {
     const ecosim::SumoCallCounts before = traffic.calls();
     EcosimTally unused;
     run_ecosim(loop, episodes, false, unused);
@@ -255,6 +268,8 @@ int run(const Options& o) {
     if (arm[3]) run_ecosim(loop, one, true, unused);
     if (arm[4]) run_ecosim(loop_ego_only, one, false, unused);
     if (arm[5]) run_calls(traffic, calls);
+    if (arm[6]) run_ecosim(loop_fake, one, false, unused);
+    if (arm[7]) run_ecosim(loop_no_limit, one, false, unused);
   }
 
   std::vector<Timing> times[kArms];
@@ -267,15 +282,20 @@ int run(const Options& o) {
     EcosimTally tally_f;
     if (arm[4]) times[4].push_back(run_ecosim(loop_ego_only, episodes, false, tally_f));
     if (arm[5]) times[5].push_back(run_calls(traffic, calls));
+    EcosimTally tally_h;
+    if (arm[6]) times[6].push_back(run_ecosim(loop_fake, episodes, false, tally_h));
+    EcosimTally tally_i;
+    if (arm[7]) times[7].push_back(run_ecosim(loop_no_limit, episodes, false, tally_i));
   }
 
   const char* names[kArms] = {
       "(a) bare libsumo, speeds set once",  "(b) bare libsumo, setSpeed x31/step",
       "(c) ecosim, record_steps none",      "(d) ecosim, record_steps all",
-      "(f) ecosim, none, fleet.energy off", "(g) (c)'s SUMO calls alone"};
+      "(f) ecosim, none, fleet.energy off", "(g) (c)'s SUMO calls alone",
+      "(h) ecosim on FakeTraffic, no SUMO", "(i) ecosim, none, no traction limit"};
   std::printf("%-37s %9s %10s %10s %15s  %s\n", "arm", "us/step", "steps/s", "steps", "veh upd/s",
               "us/step of each rep");
-  double med[kArms] = {0, 0, 0, 0, 0, 0};
+  double med[kArms] = {0, 0, 0, 0, 0, 0, 0, 0};
   for (std::size_t a = 0; a < kArms; ++a) {
     if (!arm[a]) continue;
     std::vector<Timing> v = times[a];
@@ -322,6 +342,12 @@ int run(const Options& o) {
         "differences)   target <= %.1f: %s\n",
         own, kTargetOwnUs, own <= kTargetOwnUs ? "PASS" : "FAIL");
   }
+  if (arm[2] && arm[7]) {
+    std::printf(
+        "(c)-(i) the traction limit           = %.2f us/step (median of per-repetition "
+        "differences)\n",
+        median_difference(times[2], times[7]));
+  }
   if (arm[0] && arm[5]) {
     std::printf("(g)-(a) the price of ecosim's calls  = %.2f us/step; (g)/(a) = %.3f\n",
                 median_difference(times[5], times[0]), median_ratio(times[5], times[0]));
@@ -355,10 +381,10 @@ int main(int argc, char** argv) {
   CLI::App app{"Cost of a co-simulation step against bare libsumo (docs/performance.md)",
                "cosim_step_bench"};
   ecosim::bench::add_repetition_options(app, o.episodes, o.reps);
-  app.add_option("--arms", o.arms, "Arms to run, among a, b, c, d, e, f, g (default abcdefg)")
+  app.add_option("--arms", o.arms, "Arms to run, among a to i (default abcdefg)")
       ->check([](const std::string& v) {
-        return v.empty() || v.find_first_not_of("abcdefg") != std::string::npos
-                   ? std::string("expected letters among a, b, c, d, e, f, g")
+        return v.empty() || v.find_first_not_of("abcdefghi") != std::string::npos
+                   ? std::string("expected letters among a to i")
                    : std::string();
       });
   app.add_option("--scenario", o.scenario, "SUMO configuration (default: the shipped highway3)");

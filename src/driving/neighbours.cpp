@@ -167,6 +167,7 @@ void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vec
   // then index.
   struct Entry {
     int lane, vehicle;
+    double s;  // the vehicle's, beside it so that sorting reads no state
   };
   // Scratch of every call, kept between calls: the loop scans every step (issue 31).
   thread_local std::vector<Entry> entries;
@@ -174,8 +175,10 @@ void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vec
   bool on_ring = true;
   for (std::size_t j = 0; j < states.size(); ++j) {
     if (!active[j]) continue;
-    entries.push_back({states[j].lane, static_cast<int>(j)});
-    if (changing_lane(states[j])) entries.push_back({other_lane(states[j]), static_cast<int>(j)});
+    entries.push_back({states[j].lane, static_cast<int>(j), states[j].s});
+    if (changing_lane(states[j])) {
+      entries.push_back({other_lane(states[j]), static_cast<int>(j), states[j].s});
+    }
     const double s = states[j].s;
     on_ring = on_ring && s >= 0 && s < C;  // false for NaN too
   }
@@ -191,9 +194,9 @@ void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vec
   const auto& at = [&](int j) -> const VehicleState& {
     return states[static_cast<std::size_t>(j)];
   };
-  std::sort(entries.begin(), entries.end(), [&](const Entry& a, const Entry& b) {
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
     if (a.lane != b.lane) return a.lane < b.lane;
-    if (at(a.vehicle).s != at(b.vehicle).s) return at(a.vehicle).s < at(b.vehicle).s;
+    if (a.s != b.s) return a.s < b.s;
     return a.vehicle < b.vehicle;
   });
   thread_local std::vector<int> order;

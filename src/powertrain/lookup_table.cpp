@@ -34,12 +34,34 @@ struct Cell {
   bool off;
 };
 
-Cell locate(const Eigen::VectorXd& axis, double q) {
+AxisIndex index_axis(const Eigen::VectorXd& axis) {
+  AxisIndex ix;
+  const Eigen::Index n = axis.size();
+  const double step = (axis[n - 1] - axis[0]) / static_cast<double>(n - 1);
+  for (Eigen::Index i = 1; i < n; ++i) {
+    if (std::abs(axis[i] - axis[i - 1] - step) > 1e-9 * std::abs(step)) return ix;
+  }
+  ix.first = axis[0];
+  ix.inv_step = 1.0 / step;
+  ix.uniform = std::isfinite(ix.inv_step);
+  return ix;
+}
+
+Cell locate(const Eigen::VectorXd& axis, const AxisIndex& ix, double q) {
   const Eigen::Index n = axis.size();
   const double* b = axis.data();
   if (q <= b[0]) return {0, 0.0, q < b[0]};
   if (q >= b[n - 1]) return {n - 2, 1.0, q > b[n - 1]};
-  const Eigen::Index hi = std::upper_bound(b, b + n, q) - b;  // first point > q, in [1, n-1]
+  if (std::isnan(q)) return {0, 0.0, true};  // no cell: the first edge, off the map
+  Eigen::Index hi;                           // the first point > q, in [1, n-1]
+  if (ix.uniform) {
+    hi = std::clamp<Eigen::Index>(static_cast<Eigen::Index>((q - ix.first) * ix.inv_step) + 1, 1,
+                                  n - 1);
+    while (hi > 1 && b[hi - 1] > q) --hi;
+    while (hi < n - 1 && b[hi] <= q) ++hi;
+  } else {
+    hi = std::upper_bound(b, b + n, q) - b;
+  }
   const Eigen::Index i = hi - 1;
   return {i, (q - b[i]) / (b[hi] - b[i]), false};
 }
@@ -54,10 +76,11 @@ Table1D::Table1D(Eigen::VectorXd x, Eigen::VectorXd y, std::string name)
                      std::to_string(y_.size()));
   }
   if (!y_.allFinite()) throw InputError(name_ + ": expected finite values");
+  ix_ = index_axis(x_);
 }
 
 Lookup Table1D::operator()(double q) const {
-  const Cell c = locate(x_, q);
+  const Cell c = locate(x_, ix_, q);
   return {y_[c.i] + c.f * (y_[c.i + 1] - y_[c.i]), c.off};
 }
 
@@ -71,11 +94,13 @@ Table2D::Table2D(Eigen::VectorXd x, Eigen::VectorXd y, Eigen::MatrixXd values, s
                      " x " + std::to_string(v_.cols()));
   }
   if (!v_.allFinite()) throw InputError(name_ + ": expected finite values");
+  ix_ = index_axis(x_);
+  iy_ = index_axis(y_);
 }
 
 Lookup Table2D::operator()(double qx, double qy) const {
-  const Cell cx = locate(x_, qx);
-  const Cell cy = locate(y_, qy);
+  const Cell cx = locate(x_, ix_, qx);
+  const Cell cy = locate(y_, iy_, qy);
   const double v00 = v_(cx.i, cy.i), v01 = v_(cx.i, cy.i + 1);
   const double v10 = v_(cx.i + 1, cy.i), v11 = v_(cx.i + 1, cy.i + 1);
   const double lo = v00 + cy.f * (v01 - v00);

@@ -12,6 +12,14 @@ struct Lookup {
   bool off_map;
 };
 
+// How to find a query's cell on an axis: on an axis of equal steps (the shipped maps: every 250
+// rpm, every 20 N m) a first guess from the step, moved to the right cell by comparisons, so that
+// the cell is the one a binary search finds; else the binary search (issue 31).
+struct AxisIndex {
+  double first = 0, inv_step = 0;
+  bool uniform = false;
+};
+
 class Table1D {
  public:
   Table1D() = default;
@@ -27,6 +35,7 @@ class Table1D {
 
  private:
   Eigen::VectorXd x_, y_;
+  AxisIndex ix_;
   std::string name_;
 };
 
@@ -45,6 +54,7 @@ class Table2D {
 
  private:
   Eigen::VectorXd x_, y_;
+  AxisIndex ix_, iy_;
   Eigen::MatrixXd v_;
   std::string name_;
 };
