@@ -20,7 +20,8 @@
 // and (e), apart: the ways of reading every vehicle's state after a step (state_reads.hpp).
 // Every arm's time includes the episode reset (SumoTraffic::reset: remove + add 31 vehicles + one
 // insertion step) once per episode; cost per step = arm time / decision steps actually run. Arms
-// alternate, each is repeated, and the median repetition is reported.
+// alternate episode by episode within each repetition, each is repeated, and the median repetition
+// is reported, with the medians of the per-repetition ratios and differences as headline figures.
 // Run (from the repository top): build/release/bench/cosim_step_bench
 //   options: --episodes N (default 50), --reps N (default 3), --arms LETTERS (default abcdefg;
 //   h and i on request; a subset for profiling), --scenario FILE.sumocfg (default
@@ -181,7 +182,10 @@ double median_difference(const std::vector<Timing>& x, const std::vector<Timing>
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-const Timing& median(std::vector<Timing>& v) {
+// The median repetition. By value: the repetitions stay in their order, which the per-repetition
+// ratios pair by (sorting them in place once paired a repetition of one arm with another of the
+// other).
+Timing median(std::vector<Timing> v) {
   std::sort(v.begin(), v.end(),
             [](const Timing& x, const Timing& y) { return x.us_per_step() < y.us_per_step(); });
   return v[v.size() / 2];
@@ -225,12 +229,15 @@ int run(const Options& o) {
                            traffic.vehicle_width_m());
   ecosim::EpisodeLoop loop_fake(fake, plan, *ego);
   // (g)'s calls: (c)'s episodes run once through a recording traffic, before any timing.
-  std::vector<ecosim::bench::TrafficCall> calls;
+  // Per episode, so that the arms can alternate episode by episode.
+  std::vector<std::vector<ecosim::bench::TrafficCall>> calls(episodes.size());
   if (arm[5]) {
-    ecosim::bench::RecordingTraffic recording(traffic, calls);
-    ecosim::EpisodeLoop recorded(recording, plan, *ego);
-    EcosimTally unused;
-    run_ecosim(recorded, episodes, false, unused);
+    for (std::size_t k = 0; k < episodes.size(); ++k) {
+      ecosim::bench::RecordingTraffic recording(traffic, calls[k]);
+      ecosim::EpisodeLoop recorded(recording, plan, *ego);
+      EcosimTally unused;
+      run_ecosim(recorded, {episodes[k]}, false, unused);
+    }
   }
   // What (c)'s steps ask of libsumo, counted by SumoTraffic over one pass of the episodes.
   if (arm[2]) {
@@ -267,25 +274,48 @@ int run(const Options& o) {
     if (arm[2]) run_ecosim(loop, one, false, unused);
     if (arm[3]) run_ecosim(loop, one, true, unused);
     if (arm[4]) run_ecosim(loop_ego_only, one, false, unused);
-    if (arm[5]) run_calls(traffic, calls);
+    if (arm[5]) run_calls(traffic, calls[0]);
     if (arm[6]) run_ecosim(loop_fake, one, false, unused);
     if (arm[7]) run_ecosim(loop_no_limit, one, false, unused);
   }
 
+  // The arms alternate episode by episode within each repetition: on a shared machine whose
+  // speed changes from one second to the next, every arm meets nearly the same machine, so that
+  // the per-repetition ratios and differences below compare like with like (issue 31).
   std::vector<Timing> times[kArms];
   EcosimTally tally_c, tally_d;
+  const auto add = [](Timing& sum, const Timing& t) {
+    sum.seconds += t.seconds;
+    sum.steps += t.steps;
+    sum.reset_seconds += t.reset_seconds;
+  };
+  const auto add_tally = [](EcosimTally& sum, const EcosimTally& t) {
+    sum.lane_changes += t.lane_changes;
+    sum.collisions += t.collisions;
+    sum.ego_collisions += t.ego_collisions;
+    sum.vehicle_rows += t.vehicle_rows;
+  };
   for (int r = 0; r < o.reps; ++r) {
-    if (arm[0]) times[0].push_back(run_bare(traffic, episodes, steps, bare_speed, false));
-    if (arm[1]) times[1].push_back(run_bare(traffic, episodes, steps, bare_speed, true));
-    if (arm[2]) times[2].push_back(run_ecosim(loop, episodes, false, tally_c));
-    if (arm[3]) times[3].push_back(run_ecosim(loop, episodes, true, tally_d));
-    EcosimTally tally_f;
-    if (arm[4]) times[4].push_back(run_ecosim(loop_ego_only, episodes, false, tally_f));
-    if (arm[5]) times[5].push_back(run_calls(traffic, calls));
-    EcosimTally tally_h;
-    if (arm[6]) times[6].push_back(run_ecosim(loop_fake, episodes, false, tally_h));
-    EcosimTally tally_i;
-    if (arm[7]) times[7].push_back(run_ecosim(loop_no_limit, episodes, false, tally_i));
+    Timing rep[kArms];
+    tally_c = {};
+    tally_d = {};
+    for (std::size_t k = 0; k < episodes.size(); ++k) {
+      const std::vector<Episode> one = {episodes[k]};
+      EcosimTally t;
+      if (arm[0]) add(rep[0], run_bare(traffic, one, steps, bare_speed, false));
+      if (arm[1]) add(rep[1], run_bare(traffic, one, steps, bare_speed, true));
+      if (arm[2]) add(rep[2], run_ecosim(loop, one, false, t));
+      add_tally(tally_c, t);
+      if (arm[3]) add(rep[3], run_ecosim(loop, one, true, t));
+      add_tally(tally_d, t);
+      if (arm[4]) add(rep[4], run_ecosim(loop_ego_only, one, false, t));
+      if (arm[5]) add(rep[5], run_calls(traffic, calls[k]));
+      if (arm[6]) add(rep[6], run_ecosim(loop_fake, one, false, t));
+      if (arm[7]) add(rep[7], run_ecosim(loop_no_limit, one, false, t));
+    }
+    for (std::size_t a = 0; a < kArms; ++a) {
+      if (arm[a]) times[a].push_back(rep[a]);
+    }
   }
 
   const char* names[kArms] = {
@@ -305,14 +335,14 @@ int run(const Options& o) {
       std::snprintf(buf, sizeof buf, "%s%.1f", reps.empty() ? "" : " ", t.us_per_step());
       reps += buf;
     }
-    const Timing& m = median(v);
+    const Timing m = median(v);
     med[a] = m.us_per_step();
     const double sps = 1e6 / med[a];
     std::printf("%-37s %9.1f %10.0f %10lld %15.0f  %s\n", names[a], med[a], sps, m.steps,
                 sps * kVehicles, reps.c_str());
   }
   if (arm[0] || arm[1]) {
-    const Timing& m = median(times[arm[0] ? 0 : 1]);
+    const Timing m = median(times[arm[0] ? 0 : 1]);
     std::printf("\nreset (in the bare arm's time): %.2f ms per episode = %.1f us per step\n",
                 1e3 * m.reset_seconds / o.episodes, 1e6 * m.reset_seconds / m.steps);
   }
