@@ -54,7 +54,8 @@ ecosim_layer_tests(plan LINKS ecosim_plan SOURCES
 ecosim_layer_tests(episode LINKS ecosim_episode SOURCES
   support/two_car_episode.cpp
   episode/episode_loop_test.cpp episode/problem_scenarios_episode_test.cpp
-  episode/return_to_lane_episode_test.cpp episode/ego_env_test.cpp episode/fleet_energy_test.cpp)
+  episode/return_to_lane_episode_test.cpp episode/ego_env_test.cpp episode/fleet_energy_test.cpp
+  episode/collision_anatomy_test.cpp)
 
 # The tables of a results database as text (results and every layer above).
 add_library(ecosim_test_db STATIC support/db_dump.cpp)

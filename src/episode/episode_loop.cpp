@@ -67,6 +67,7 @@ void EpisodeLoop::start(const EpisodeSpec& spec, EpisodeResult& out, bool record
   before_.assign(n, {});
   active_.assign(n, 1);
   command_.assign(n, {0.0, 0, Action::Maintain});
+  change_.assign(n, {});
   driver_.assign(n, nullptr);
   for (std::size_t i = 0; i < n; ++i) {
     driver_[i] = i == 0 ? &ego_ : level_[static_cast<std::size_t>(spec.levels[i])];
@@ -118,9 +119,56 @@ void EpisodeLoop::command_all(EpisodeResult& out, Rng& rng) {
     if (c.lane != me.lane && !changing) {  // a change starts; one taken back is not another
       ++out.lane_changes_total;
       if (i == 0) ++out.ego_lane_changes;
+      // Kept for the anatomy of a collision it may lead to: the target lane's room now.
+      const bool left = c.lane > me.lane;
+      LaneChangeStart& start = change_[i];
+      start.step = t_;
+      start.action = i == 0 ? static_cast<int>(c.action) : -1;
+      start.mode = i == 0 ? c.mode : -1;
+      start.target_front = scan[left ? Neighbour::FrontLeft : Neighbour::FrontRight];
+      start.target_rear = scan[left ? Neighbour::RearLeft : Neighbour::RearRight];
     }
     traffic_.command(static_cast<int>(i), c.speed_mps, c.lane);
   }
+}
+
+// The ego's collision `c` in step t, taken apart (collision_anatomy.hpp).
+CollisionAnatomy EpisodeLoop::anatomy_of(int t, const Collision& c) const {
+  const int steps = lane_change_steps(plan_.config.kinematics);
+  const double W = traffic_.road().lane_width_m;
+  const auto moving = [&](int v) {
+    const auto i = static_cast<std::size_t>(v);
+    const int started = change_[i].step;
+    return (started >= 0 && t - started < steps) ||
+           lateral_position_m(before_[i], W) != lateral_position_m(now_[i], W);
+  };
+  CollisionAnatomy a;
+  const bool ego = moving(0), other = moving(c.b);
+  a.mover = ego && other ? CollisionMover::Both
+            : ego        ? CollisionMover::Ego
+            : other      ? CollisionMover::Other
+                         : CollisionMover::Neither;
+  const LaneChangeStart& ego_change = change_[0];
+  const LaneChangeStart& other_change = change_[static_cast<std::size_t>(c.b)];
+  if (ego && other && ego_change.step >= 0 && other_change.step >= 0) {
+    a.change_steps_apart = other_change.step - ego_change.step;
+  }
+  if (c.kind == CollisionKind::RearEnd) {
+    a.struck_from_behind = ring_delta(before_[0].s, before_[static_cast<std::size_t>(c.b)].s,
+                                      traffic_.road().circumference_m) < 0;
+  }
+  a.other_level = out_.spec.levels[static_cast<std::size_t>(c.b)];
+  a.ego_action = static_cast<int>(command_[0].action);
+  a.ego_mode = command_[0].mode;
+  if (ego_change.step >= 0) a.ego_change = ego_change;
+  if (ego && ego_change.step >= 0) {
+    a.change_of = CollisionMover::Ego;
+    a.change = ego_change;
+  } else if (other && other_change.step >= 0) {
+    a.change_of = CollisionMover::Other;
+    a.change = other_change;
+  }
+  return a;
 }
 
 void EpisodeLoop::with_ego_view(const std::function<void(const DriverView&)>& fn) const {
@@ -150,11 +198,13 @@ bool EpisodeLoop::settle_collisions(int t, EpisodeResult& out) {
     const auto it = std::find(reported.begin(), reported.end(), std::pair{c.a, c.b});
     const bool by_sumo = it != reported.end();
     if (by_sumo) reported.erase(it);
-    out.collision_rows.push_back({t, c.a, c.b, c.kind, c.lane, by_sumo, std::nullopt});
+    out.collision_rows.push_back(
+        {t, c.a, c.b, c.kind, c.lane, by_sumo, std::nullopt, std::nullopt});
     if (c.a == 0) {
       out.collision_rows.back().scenario = classify_problem_scenario(
           before_, now_, active_, 0, c.b, traffic_.road(), traffic_.vehicle_length_m(),
           {.front_range_m = plan_.config.observation.horizon_m});
+      out.collision_rows.back().anatomy = anatomy_of(t, c);
       ego_hit = true;
       if (!out.ego_collision_step) {
         out.ego_collision_step = t;

@@ -57,6 +57,7 @@ class EpisodeLoop {
   double reachable(std::size_t i, double v0, double v1, EpisodeResult& out) const;
   const BevParams& car_vehicle(int level) const;
   bool settle_collisions(int t, EpisodeResult& out);  // true if the ego collided
+  CollisionAnatomy anatomy_of(int t, const Collision& c) const;
   const RewardComponents& ego_energy_and_reward(int t, bool ego_hit, EpisodeResult& out,
                                                 bool record);
   void count_fleet_energy();
@@ -74,8 +75,9 @@ class EpisodeLoop {
   std::vector<char> active_;
   std::vector<DriverCommand> command_;
   std::vector<Driver*> driver_;
-  std::vector<Rng> vehicle_rng_;      // with vehicle_streams: vehicle i's stream, this episode
-  std::vector<NeighbourScan> scans_;  // of every vehicle, this step
+  std::vector<Rng> vehicle_rng_;         // with vehicle_streams: vehicle i's stream, this episode
+  std::vector<LaneChangeStart> change_;  // vehicle i's last lane change this episode
+  std::vector<NeighbourScan> scans_;     // of every vehicle, this step
   std::vector<Collision> found_;
   std::vector<std::pair<int, int>> sumo_only_;  // pairs only SUMO reported, this episode
   // The traction limit of the ego (0) and of each level's cars (1 + level), where it applies.

@@ -10,6 +10,7 @@
 #include "driving/collisions.hpp"
 #include "driving/problem_scenarios.hpp"
 #include "driving/reward.hpp"
+#include "episode/collision_anatomy.hpp"
 #include "experiment/episode_setup.hpp"
 #include "policy/fsm_controller.hpp"
 #include "policy/policy.hpp"
@@ -46,8 +47,10 @@ struct CollisionRow {
   CollisionKind kind;
   int lane;
   bool sumo_reported;
-  // For ego collisions (a == 0): which of the paper's problem scenarios it is (spec section 7).
+  // For ego collisions (a == 0): which of the paper's problem scenarios it is (spec section 7),
+  // and its anatomy (issue 32).
   std::optional<ProblemScenario> scenario;
+  std::optional<CollisionAnatomy> anatomy;
 };
 
 // A car's battery energy over its episode (issue 23): from its commanded speed on its level's

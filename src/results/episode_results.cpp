@@ -188,11 +188,90 @@ void insert_ego_steps(SqliteDb& db, std::int64_t run_id, const EpisodeResult& e)
   }
 }
 
+// A mode index as its name (the FSM's), NULL for drivers without modes.
+void set_mode(InsertStatement& s, const char* column, int mode) {
+  if (mode >= 0) {
+    s.set(column, fsm_mode_name(static_cast<FsmMode>(mode)));
+  } else {
+    s.set_null(column);
+  }
+}
+
+// The rival's gap and closing speed (minus the range rate) in one of the change's target slots.
+void set_room(InsertStatement& s, const char* gap, const char* closing, const NeighbourInfo& n) {
+  if (n.present) {
+    s.set(gap, n.gap_m).set(closing, -n.rate_mps);
+  } else {
+    s.set_null(gap).set_null(closing);
+  }
+}
+
+// The anatomy columns of an ego collision (schema 9); NULL for the others.
+void set_anatomy(InsertStatement& s, const std::optional<CollisionAnatomy>& a) {
+  const char* columns[] = {"mover",
+                           "change_steps_apart",
+                           "rear_end",
+                           "other_level",
+                           "ego_action",
+                           "ego_mode",
+                           "ego_change_step",
+                           "ego_change_action",
+                           "ego_change_mode",
+                           "change_of",
+                           "change_step",
+                           "change_front_gap_m",
+                           "change_front_closing_mps",
+                           "change_rear_gap_m",
+                           "change_rear_closing_mps"};
+  for (const char* c : columns) s.set_null(c);
+  if (!a) return;
+  s.set("mover", collision_mover_name(a->mover));
+  if (a->change_steps_apart) s.set("change_steps_apart", *a->change_steps_apart);
+  if (a->struck_from_behind) {
+    s.set("rear_end",
+          std::string_view(*a->struck_from_behind ? "struck_from_behind" : "struck_ahead"));
+  }
+  s.set("other_level", a->other_level).set("ego_action", a->ego_action);
+  set_mode(s, "ego_mode", a->ego_mode);
+  if (a->ego_change) {
+    s.set("ego_change_step", a->ego_change->step).set("ego_change_action", a->ego_change->action);
+    set_mode(s, "ego_change_mode", a->ego_change->mode);
+  }
+  if (a->change_of && a->change) {
+    s.set("change_of", collision_mover_name(*a->change_of)).set("change_step", a->change->step);
+    set_room(s, "change_front_gap_m", "change_front_closing_mps", a->change->target_front);
+    set_room(s, "change_rear_gap_m", "change_rear_closing_mps", a->change->target_rear);
+  }
+}
+
 void insert_collisions(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c,
                        const EpisodeResult& e) {
   InsertStatement col(db, "collisions",
-                      {"run_id", "episode", "step", "time_s", "vehicle_a", "vehicle_b", "kind",
-                       "lane", "sumo_reported", "problem_scenario"});
+                      {"run_id",
+                       "episode",
+                       "step",
+                       "time_s",
+                       "vehicle_a",
+                       "vehicle_b",
+                       "kind",
+                       "lane",
+                       "sumo_reported",
+                       "problem_scenario",
+                       "mover",
+                       "change_steps_apart",
+                       "rear_end",
+                       "other_level",
+                       "ego_action",
+                       "ego_mode",
+                       "ego_change_step",
+                       "ego_change_action",
+                       "ego_change_mode",
+                       "change_of",
+                       "change_step",
+                       "change_front_gap_m",
+                       "change_front_closing_mps",
+                       "change_rear_gap_m",
+                       "change_rear_closing_mps"});
   for (const CollisionRow& r : e.collision_rows) {
     col.set("run_id", run_id).set("episode", e.spec.index).set("step", r.step);
     col.set("time_s", r.step * c.kinematics.dt_s).set("vehicle_a", r.a).set("vehicle_b", r.b);
@@ -203,6 +282,7 @@ void insert_collisions(SqliteDb& db, std::int64_t run_id, const ExperimentConfig
     } else {
       col.set_null("problem_scenario");
     }
+    set_anatomy(col, r.anatomy);
     col.insert();
   }
 }

@@ -253,6 +253,33 @@ ALTER TABLE ego_steps ADD COLUMN commanded_speed_mps REAL;
 ALTER TABLE ego_steps ADD COLUMN accel_mps2 REAL;
 )sql";
 
+// Version 9 (issue 32): the anatomy of every ego collision, on its collisions row (NULL for
+// collisions between two other cars and in rows written before): who was changing lane in the
+// fatal step ('ego', 'other', 'both', 'neither') and, for both, how many steps after the ego's the
+// other's change started; for a rear-end whether the ego ran into the car ahead ('struck_ahead')
+// or was run into from behind ('struck_from_behind'); the other car's level; the ego's action and
+// FSM mode at the fatal step; its last lane change (the step it started, its action and mode
+// then); and for the mover's change (the ego's if it moved, else the other car's) the gaps and
+// closing speeds to the front and rear cars of its target lane when it started (NULL: no car
+// within the observation horizon).
+constexpr const char* kSchemaV9 = R"sql(
+ALTER TABLE collisions ADD COLUMN mover TEXT;
+ALTER TABLE collisions ADD COLUMN change_steps_apart INTEGER;
+ALTER TABLE collisions ADD COLUMN rear_end TEXT;
+ALTER TABLE collisions ADD COLUMN other_level INTEGER;
+ALTER TABLE collisions ADD COLUMN ego_action INTEGER;
+ALTER TABLE collisions ADD COLUMN ego_mode TEXT;
+ALTER TABLE collisions ADD COLUMN ego_change_step INTEGER;
+ALTER TABLE collisions ADD COLUMN ego_change_action INTEGER;
+ALTER TABLE collisions ADD COLUMN ego_change_mode TEXT;
+ALTER TABLE collisions ADD COLUMN change_of TEXT;
+ALTER TABLE collisions ADD COLUMN change_step INTEGER;
+ALTER TABLE collisions ADD COLUMN change_front_gap_m REAL;
+ALTER TABLE collisions ADD COLUMN change_front_closing_mps REAL;
+ALTER TABLE collisions ADD COLUMN change_rear_gap_m REAL;
+ALTER TABLE collisions ADD COLUMN change_rear_closing_mps REAL;
+)sql";
+
 // The views over the campaigns, made anew after every upgrade (they hold no data, so the current
 // definition replaces whatever an older version made): per cell, the paper's four metrics with
 // their 95 % intervals (Wilson for the collision rates, normal for the means), and (version 5,
@@ -406,8 +433,8 @@ Columns table_columns(SqliteDb& db) {
 const Columns& expected_columns() {
   static const Columns c = [] {
     SqliteDb m = SqliteDb::open_memory("expected-results-schema");
-    for (const char* script :
-         {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4, kSchemaV5, kSchemaV6, kSchemaV7, kSchemaV8}) {
+    for (const char* script : {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4, kSchemaV5, kSchemaV6,
+                               kSchemaV7, kSchemaV8, kSchemaV9}) {
       m.exec(script);
     }
     return table_columns(m);
@@ -458,6 +485,7 @@ void ensure_results_schema(SqliteDb& db) {
   if (v < 6) db.exec(kSchemaV6);
   if (v < 7) db.exec(kSchemaV7);
   if (v < 8) db.exec(kSchemaV8);
+  if (v < 9) db.exec(kSchemaV9);
   // A new database has just been made by the scripts; one that existed may have been altered.
   if (v > 0) check_columns(db);
   // The views hold no data: made anew after an upgrade, or when one was dropped.

@@ -5,7 +5,7 @@
 
 namespace ecosim {
 
-inline constexpr int kResultsSchemaVersion = 8;
+inline constexpr int kResultsSchemaVersion = 9;
 
 // The tables whose rows belong to an episode (run_id, episode), beside `episodes` itself: what
 // copying an episode between databases copies (merge, MPI batches).

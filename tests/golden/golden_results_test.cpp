@@ -44,9 +44,10 @@ constexpr const char* kGoldenPolicy = "3bf877840e85d62b";
 // vehicle reaches, so every output of the default world is new. The hashes above are kept, as
 // those of the world before it: the same commands with powertrain_limit none, hashed without
 // results schema 8's new columns, must give them bit for bit (runs of that world keep their
-// identity and their episodes).
+// identity and their episodes). Steps again with results schema 9 (issue 32): the anatomy's
+// columns of the ego's collisions; nothing else moved.
 constexpr const char* kLimitedEpisodes = "a9834ad57103d141";
-constexpr const char* kLimitedSteps = "738a830587a78db6";
+constexpr const char* kLimitedSteps = "ce4fa040a6bdc1d1";
 constexpr const char* kLimitedRuns = "43a81537b75459d5";
 constexpr const char* kLimitedTraining = "82b8c26ffed3537b";
 constexpr const char* kLimitedPolicy = "ebd27cf96c65e97a";
@@ -61,7 +62,23 @@ constexpr const char* kDropSchema8Columns =
     "ALTER TABLE episodes DROP COLUMN balance_violations; "
     "ALTER TABLE episodes DROP COLUMN cars_balance_violations; "
     "ALTER TABLE ego_steps DROP COLUMN commanded_speed_mps; "
-    "ALTER TABLE ego_steps DROP COLUMN accel_mps2; ";
+    "ALTER TABLE ego_steps DROP COLUMN accel_mps2; "
+    // and schema 9's (issue 32: the anatomy of ego collisions)
+    "ALTER TABLE collisions DROP COLUMN mover; "
+    "ALTER TABLE collisions DROP COLUMN change_steps_apart; "
+    "ALTER TABLE collisions DROP COLUMN rear_end; "
+    "ALTER TABLE collisions DROP COLUMN other_level; "
+    "ALTER TABLE collisions DROP COLUMN ego_action; "
+    "ALTER TABLE collisions DROP COLUMN ego_mode; "
+    "ALTER TABLE collisions DROP COLUMN ego_change_step; "
+    "ALTER TABLE collisions DROP COLUMN ego_change_action; "
+    "ALTER TABLE collisions DROP COLUMN ego_change_mode; "
+    "ALTER TABLE collisions DROP COLUMN change_of; "
+    "ALTER TABLE collisions DROP COLUMN change_step; "
+    "ALTER TABLE collisions DROP COLUMN change_front_gap_m; "
+    "ALTER TABLE collisions DROP COLUMN change_front_closing_mps; "
+    "ALTER TABLE collisions DROP COLUMN change_rear_gap_m; "
+    "ALTER TABLE collisions DROP COLUMN change_rear_closing_mps; ";
 
 struct Hashes {
   std::string episodes, steps, runs, training, policy;

@@ -117,9 +117,28 @@ int user_version(SqliteDb& db) {
   return v.step() ? static_cast<int>(v.column_int(0)) : -1;
 }
 
+// What version 9 added (issue 32): the anatomy of ego collisions.
+const std::string kDropVersion9 =
+    "ALTER TABLE collisions DROP COLUMN mover; "
+    "ALTER TABLE collisions DROP COLUMN change_steps_apart; "
+    "ALTER TABLE collisions DROP COLUMN rear_end; "
+    "ALTER TABLE collisions DROP COLUMN other_level; "
+    "ALTER TABLE collisions DROP COLUMN ego_action; "
+    "ALTER TABLE collisions DROP COLUMN ego_mode; "
+    "ALTER TABLE collisions DROP COLUMN ego_change_step; "
+    "ALTER TABLE collisions DROP COLUMN ego_change_action; "
+    "ALTER TABLE collisions DROP COLUMN ego_change_mode; "
+    "ALTER TABLE collisions DROP COLUMN change_of; "
+    "ALTER TABLE collisions DROP COLUMN change_step; "
+    "ALTER TABLE collisions DROP COLUMN change_front_gap_m; "
+    "ALTER TABLE collisions DROP COLUMN change_front_closing_mps; "
+    "ALTER TABLE collisions DROP COLUMN change_rear_gap_m; "
+    "ALTER TABLE collisions DROP COLUMN change_rear_closing_mps; ";
+
 // What version 8 added (issue 30): the traction limit's and the energy balance's columns; the
 // campaign views read them, so they go first.
 const std::string kDropVersion8 =
+    kDropVersion9 +
     "DROP VIEW cell_metrics; DROP VIEW cell_sums; DROP VIEW cell_episodes; "
     "ALTER TABLE episodes DROP COLUMN limit_cut_steps; "
     "ALTER TABLE episodes DROP COLUMN limit_cut_mps; "
@@ -140,6 +159,22 @@ const std::string kDropVersion4 = kDropVersion7 +
                                   "DROP TABLE campaign_cells; DROP TABLE campaigns; "
                                   "ALTER TABLE episodes DROP COLUMN kinetic_energy_change_j; "
                                   "ALTER TABLE episodes DROP COLUMN ego_addon_aborts; ";
+
+// A version-8 database gains the anatomy's columns of the collisions (NULL in its rows).
+TEST(CycleResults, VersionEightIsUpgradedToTheCollisionAnatomy) {
+  test::TempDir dir;
+  auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
+  ensure_results_schema(db);
+  db.exec(kDropVersion9 + "PRAGMA user_version = 8");
+  EXPECT_THROW(db.exec("SELECT mover FROM collisions"), Error);
+  ensure_results_schema(db);
+  db.exec(
+      "SELECT mover, change_steps_apart, rear_end, other_level, ego_action, ego_mode, "
+      "ego_change_step, ego_change_action, ego_change_mode, change_of, change_step, "
+      "change_front_gap_m, change_front_closing_mps, change_rear_gap_m, "
+      "change_rear_closing_mps FROM collisions");
+  EXPECT_EQ(user_version(db), kResultsSchemaVersion);
+}
 
 // A version-7 database gains the columns of the traction limit and the energy balance (NULL in its
 // episodes) and the views that sum them.
