@@ -56,8 +56,13 @@ def main():
     if md.count("**Rule**") != 5:
         fail("every finding states its rule")
     html = open(os.path.join(a.dir, "report.html")).read()
-    if html.count("data:image/png;base64,") != 5:
-        fail("the HTML embeds the five figures (1.3-1.6 and the fleet's)")
+    if html.count("data:image/png;base64,") != 6:
+        fail("the HTML embeds the six figures (1.3-1.6, the fleet's and the collision anatomy's)")
+    why = md.split("## Why the ego collides")
+    if len(why) != 2 or "fig-collision-anatomy.png" not in why[1].split("\n## ")[0]:
+        fail("the section on why the ego collides, with its figure")
+    if ": mostly " not in why[1].split("\n## ")[0]:
+        fail("a sentence per policy naming its main cause of collisions")
     fleet = md.split("## The fleet's energy")
     if len(fleet) != 2 or "fig-fleet-mpge.png" not in fleet[1].split("\n## ")[0]:
         fail("the fleet's section with its figure")

@@ -20,6 +20,7 @@ except ImportError as e:
           "(Debian: apt install python3-matplotlib; tools/setup.sh installs it)", file=sys.stderr)
     sys.exit(1)
 import report_addon as addon  # noqa: E402
+import report_anatomy as anatomy  # noqa: E402
 import report_balance as balance  # noqa: E402
 import report_data as data  # noqa: E402
 import report_findings as findings  # noqa: E402
@@ -250,6 +251,8 @@ def main(argv):
 
     fig["fleet"] = os.path.join(a.out, "fig-fleet-mpge.png")
     outputs["fleet"] = fleet.section(doc, con, camp["id"], fig["fleet"])
+    fig["anatomy"] = os.path.join(a.out, "fig-collision-anatomy.png")
+    outputs["anatomy"] = anatomy.section(doc, con, camp["id"], fig["anatomy"])
 
     others = sorted({e for (_, e, _) in metrics} - {"mix", "level0"})
     for env in others:
