@@ -23,6 +23,23 @@ std::vector<std::string> with_rewards(std::vector<std::string> columns) {
   return columns;
 }
 
+// The anatomy of an ego collision (schema 9), in the collisions table.
+const char* const kAnatomyColumns[] = {"mover",
+                                       "change_steps_apart",
+                                       "rear_end",
+                                       "other_level",
+                                       "ego_action",
+                                       "ego_mode",
+                                       "ego_change_step",
+                                       "ego_change_action",
+                                       "ego_change_mode",
+                                       "change_of",
+                                       "change_step",
+                                       "change_front_gap_m",
+                                       "change_front_closing_mps",
+                                       "change_rear_gap_m",
+                                       "change_rear_closing_mps"};
+
 std::vector<std::string> diagnostic_columns() {
   std::vector<std::string> out;
   for (const auto& [name, value] : PowertrainDiagnostics{}.items()) {
@@ -208,22 +225,7 @@ void set_room(InsertStatement& s, const char* gap, const char* closing, const Ne
 
 // The anatomy columns of an ego collision (schema 9); NULL for the others.
 void set_anatomy(InsertStatement& s, const std::optional<CollisionAnatomy>& a) {
-  const char* columns[] = {"mover",
-                           "change_steps_apart",
-                           "rear_end",
-                           "other_level",
-                           "ego_action",
-                           "ego_mode",
-                           "ego_change_step",
-                           "ego_change_action",
-                           "ego_change_mode",
-                           "change_of",
-                           "change_step",
-                           "change_front_gap_m",
-                           "change_front_closing_mps",
-                           "change_rear_gap_m",
-                           "change_rear_closing_mps"};
-  for (const char* c : columns) s.set_null(c);
+  for (const char* c : kAnatomyColumns) s.set_null(c);
   if (!a) return;
   s.set("mover", collision_mover_name(a->mover));
   if (a->change_steps_apart) s.set("change_steps_apart", *a->change_steps_apart);
@@ -246,32 +248,11 @@ void set_anatomy(InsertStatement& s, const std::optional<CollisionAnatomy>& a) {
 
 void insert_collisions(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c,
                        const EpisodeResult& e) {
-  InsertStatement col(db, "collisions",
-                      {"run_id",
-                       "episode",
-                       "step",
-                       "time_s",
-                       "vehicle_a",
-                       "vehicle_b",
-                       "kind",
-                       "lane",
-                       "sumo_reported",
-                       "problem_scenario",
-                       "mover",
-                       "change_steps_apart",
-                       "rear_end",
-                       "other_level",
-                       "ego_action",
-                       "ego_mode",
-                       "ego_change_step",
-                       "ego_change_action",
-                       "ego_change_mode",
-                       "change_of",
-                       "change_step",
-                       "change_front_gap_m",
-                       "change_front_closing_mps",
-                       "change_rear_gap_m",
-                       "change_rear_closing_mps"});
+  std::vector<std::string> columns = {"run_id",        "episode",         "step", "time_s",
+                                      "vehicle_a",     "vehicle_b",       "kind", "lane",
+                                      "sumo_reported", "problem_scenario"};
+  columns.insert(columns.end(), std::begin(kAnatomyColumns), std::end(kAnatomyColumns));
+  InsertStatement col(db, "collisions", columns);
   for (const CollisionRow& r : e.collision_rows) {
     col.set("run_id", run_id).set("episode", e.spec.index).set("step", r.step);
     col.set("time_s", r.step * c.kinematics.dt_s).set("vehicle_a", r.a).set("vehicle_b", r.b);

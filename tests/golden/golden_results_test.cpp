@@ -18,6 +18,7 @@
 #include "support/cli_runner.hpp"
 #include "support/db_dump.hpp"
 #include "support/scenario_builder.hpp"
+#include "support/schema_drops.hpp"
 #include "support/temp_dir.hpp"
 #include "util/data_dir.hpp"
 
@@ -52,33 +53,8 @@ constexpr const char* kLimitedRuns = "43a81537b75459d5";
 constexpr const char* kLimitedTraining = "82b8c26ffed3537b";
 constexpr const char* kLimitedPolicy = "ebd27cf96c65e97a";
 
-// Results schema 8's columns (issue 30), dropped to hash the world without the limit as before.
-constexpr const char* kDropSchema8Columns =
-    "DROP VIEW cell_metrics; DROP VIEW cell_sums; DROP VIEW cell_episodes; "
-    "ALTER TABLE episodes DROP COLUMN limit_cut_steps; "
-    "ALTER TABLE episodes DROP COLUMN limit_cut_mps; "
-    "ALTER TABLE episodes DROP COLUMN cars_limit_cut_steps; "
-    "ALTER TABLE episodes DROP COLUMN cars_limit_cut_mps; "
-    "ALTER TABLE episodes DROP COLUMN balance_violations; "
-    "ALTER TABLE episodes DROP COLUMN cars_balance_violations; "
-    "ALTER TABLE ego_steps DROP COLUMN commanded_speed_mps; "
-    "ALTER TABLE ego_steps DROP COLUMN accel_mps2; "
-    // and schema 9's (issue 32: the anatomy of ego collisions)
-    "ALTER TABLE collisions DROP COLUMN mover; "
-    "ALTER TABLE collisions DROP COLUMN change_steps_apart; "
-    "ALTER TABLE collisions DROP COLUMN rear_end; "
-    "ALTER TABLE collisions DROP COLUMN other_level; "
-    "ALTER TABLE collisions DROP COLUMN ego_action; "
-    "ALTER TABLE collisions DROP COLUMN ego_mode; "
-    "ALTER TABLE collisions DROP COLUMN ego_change_step; "
-    "ALTER TABLE collisions DROP COLUMN ego_change_action; "
-    "ALTER TABLE collisions DROP COLUMN ego_change_mode; "
-    "ALTER TABLE collisions DROP COLUMN change_of; "
-    "ALTER TABLE collisions DROP COLUMN change_step; "
-    "ALTER TABLE collisions DROP COLUMN change_front_gap_m; "
-    "ALTER TABLE collisions DROP COLUMN change_front_closing_mps; "
-    "ALTER TABLE collisions DROP COLUMN change_rear_gap_m; "
-    "ALTER TABLE collisions DROP COLUMN change_rear_closing_mps; ";
+// Results schema 8's and 9's columns, dropped to hash the world without the limit as before.
+const std::string kDropSchema8Columns = test::kDropSchema9 + test::kDropSchema8;
 
 struct Hashes {
   std::string episodes, steps, runs, training, policy;

@@ -4,6 +4,7 @@
 
 #include "results/results_schema.hpp"
 #include "support/error_matchers.hpp"
+#include "support/schema_drops.hpp"
 #include "support/simple_vehicle.hpp"
 #include "support/temp_dir.hpp"
 #include "support/unprivileged.hpp"
@@ -117,37 +118,10 @@ int user_version(SqliteDb& db) {
   return v.step() ? static_cast<int>(v.column_int(0)) : -1;
 }
 
-// What version 9 added (issue 32): the anatomy of ego collisions.
-const std::string kDropVersion9 =
-    "ALTER TABLE collisions DROP COLUMN mover; "
-    "ALTER TABLE collisions DROP COLUMN change_steps_apart; "
-    "ALTER TABLE collisions DROP COLUMN rear_end; "
-    "ALTER TABLE collisions DROP COLUMN other_level; "
-    "ALTER TABLE collisions DROP COLUMN ego_action; "
-    "ALTER TABLE collisions DROP COLUMN ego_mode; "
-    "ALTER TABLE collisions DROP COLUMN ego_change_step; "
-    "ALTER TABLE collisions DROP COLUMN ego_change_action; "
-    "ALTER TABLE collisions DROP COLUMN ego_change_mode; "
-    "ALTER TABLE collisions DROP COLUMN change_of; "
-    "ALTER TABLE collisions DROP COLUMN change_step; "
-    "ALTER TABLE collisions DROP COLUMN change_front_gap_m; "
-    "ALTER TABLE collisions DROP COLUMN change_front_closing_mps; "
-    "ALTER TABLE collisions DROP COLUMN change_rear_gap_m; "
-    "ALTER TABLE collisions DROP COLUMN change_rear_closing_mps; ";
-
-// What version 8 added (issue 30): the traction limit's and the energy balance's columns; the
-// campaign views read them, so they go first.
-const std::string kDropVersion8 =
-    kDropVersion9 +
-    "DROP VIEW cell_metrics; DROP VIEW cell_sums; DROP VIEW cell_episodes; "
-    "ALTER TABLE episodes DROP COLUMN limit_cut_steps; "
-    "ALTER TABLE episodes DROP COLUMN limit_cut_mps; "
-    "ALTER TABLE episodes DROP COLUMN cars_limit_cut_steps; "
-    "ALTER TABLE episodes DROP COLUMN cars_limit_cut_mps; "
-    "ALTER TABLE episodes DROP COLUMN balance_violations; "
-    "ALTER TABLE episodes DROP COLUMN cars_balance_violations; "
-    "ALTER TABLE ego_steps DROP COLUMN commanded_speed_mps; "
-    "ALTER TABLE ego_steps DROP COLUMN accel_mps2; ";
+// What versions 8 and 9 added (9, issue 32: the anatomy of ego collisions; 8, issue 30: the
+// traction limit's and the energy balance's columns).
+const std::string kDropVersion9 = test::kDropSchema9;
+const std::string kDropVersion8 = test::kDropSchema9 + test::kDropSchema8;
 
 // What versions 7 and 8 added (7, issue 23: the fleet's tables and view).
 const std::string kDropVersion7 =
