@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <random>
 
 #include "config/vehicle_file.hpp"
@@ -79,6 +80,8 @@ class EnergyBalance : public ::testing::TestWithParam<const char*> {
 
 TEST_P(EnergyBalance, HoldsAtEveryStepWithTheTractionLimit) {
   const Outcome o = random_sequences(vehicle(), /*limited=*/true, 400, 2026);
+  std::printf("%s with the limit: %d of %d steps break the balance, %lld commands cut\n",
+              GetParam(), o.violations, o.steps, static_cast<long long>(o.cut.steps));
   EXPECT_EQ(o.steps, 80000);
   EXPECT_EQ(o.violations, 0);
   EXPECT_EQ(o.diag.motor_torque_saturated, 0);  // (1.5) never saturates
@@ -91,6 +94,9 @@ TEST_P(EnergyBalance, HoldsAtEveryStepWithTheTractionLimit) {
 // battery pays for the saturated torque, the car gains the full speed).
 TEST_P(EnergyBalance, FailsWithoutTheLimitAsThePapersBackwardModelDoes) {
   const Outcome o = random_sequences(vehicle(), /*limited=*/false, 400, 2026);
+  std::printf("%s without the limit: %d of %d steps break the balance, %lld saturate the motor\n",
+              GetParam(), o.violations, o.steps,
+              static_cast<long long>(o.diag.motor_torque_saturated));
   EXPECT_GT(o.violations, 1000);
   EXPECT_GT(o.diag.motor_torque_saturated, 1000);
 }
