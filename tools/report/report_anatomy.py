@@ -46,7 +46,7 @@ def counts(con, campaign_id):
 
 def figure(table, path):
     keys = sorted(table, key=lambda k: (k[1], k[0]))
-    fig, ax = plt.subplots(figsize=(9, 0.45 * len(keys) + 1.5))
+    fig, ax = plt.subplots(figsize=(12, 0.45 * len(keys) + 1.6))
     left = [0.0] * len(keys)
     for (cls, label, _), colour in zip(CLASSES, COLOURS):
         shares = [100.0 * table[k].get(cls, 0) / max(1, sum(table[k].values())) for k in keys]
@@ -60,7 +60,7 @@ def figure(table, path):
     ax.set_xlabel("share of ego collisions, %")
     ax.set_xlim(0, 100)
     ax.invert_yaxis()
-    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
