@@ -155,9 +155,9 @@ void SumoTraffic::reset(const std::vector<Placement>& vehicles) {
   }
 }
 
-double SumoTraffic::edge_offset(const std::string& edge) const {
+std::size_t SumoTraffic::edge_index(const std::string& edge) const {
   for (std::size_t e = 0; e < road_.edges.size(); ++e) {
-    if (road_.edges[e] == edge) return road_.edge_offset_m[e];
+    if (road_.edges[e] == edge) return e;
   }
   throw Error("SUMO: a vehicle is on edge '" + edge + "', which is not part of the ring");
 }
@@ -166,9 +166,9 @@ VehicleState SumoTraffic::state(int vehicle) {
   const std::string& id = vehicle_id(vehicle);
   try {
     VehicleState s;
-    s.s = wrap_ring(
-        edge_offset(libsumo::Vehicle::getRoadID(id)) + libsumo::Vehicle::getLanePosition(id),
-        road_.circumference_m);
+    s.s = wrap_ring(road_.edge_offset_m[edge_index(libsumo::Vehicle::getRoadID(id))] +
+                        libsumo::Vehicle::getLanePosition(id),
+                    road_.circumference_m);
     s.lane = libsumo::Vehicle::getLaneIndex(id);
     s.speed = libsumo::Vehicle::getSpeed(id);
     s.lateral_m = lateral_offset(vehicle);
@@ -185,34 +185,57 @@ void SumoTraffic::read_states(const std::vector<char>& active, std::vector<Vehic
     if (!active[i]) continue;
     const std::string& id = ids_[i];
     try {
-      // Each getter looks the vehicle up by its id, so a step reads as few as it can (issue 31):
-      // - the position on its lane, always;
-      // - the lane (getLaneID, and getRoadID and getLaneIndex when it is another than at the last
-      //   read) only where it can have changed: after a lane change was commanded or while one
-      //   runs (changing_), at the first read of an episode, and when the position on the lane
-      //   went down, which a car moving forward does only on entering the next edge (no car
-      //   crosses a whole edge in one step: the ring's edges are hundreds of metres);
-      // - not the speed: in speed mode 0 SUMO drives exactly the speed last set (probe note:
-      //   "setSpeed(v): v exactly, for any value"), which command() keeps.
+      // Each getter looks the vehicle up by its id, so a step reads as little as it can (issue 31).
+      // - The position on its lane is computed where SUMO's own arithmetic gives it: the vehicle
+      //   was read after the step before, is not changing lane, and stays on its lane. In speed
+      //   mode 0 SUMO drives exactly the speed last set (probe note: "setSpeed(v): v exactly, for
+      //   any value"), and its ballistic update with 1-s steps (MSVehicle::updateState and
+      //   getDeltaPos; ecosim always runs --step-length 1, where SPEED2DIST, ACCEL2SPEED and
+      //   SPEED2ACCEL multiply or divide by 1.0 exactly) adds v + 0.5 * (v' - v). The same
+      //   operations in the same order give the same bits (check_computed_positions, tested).
+      // - Else it is read, and the lane with it (getLaneID, and getRoadID and getLaneIndex when
+      //   it is another than at the last read): after a lane change was commanded or while one
+      //   runs (changing_), at the first read of an episode, and near or past the lane's end.
+      // - Never the speed: it is the one last commanded, which command() keeps.
       LaneSeen& seen = lane_seen_[i];
-      const double pos = libsumo::Vehicle::getLanePosition(id);
-      ++calls_.getters;
-      if (changing_[i] || seen.lane_id.empty() || pos < seen.lane_pos_m) {
+      const double speed = last_speed_[i];
+      double pos = 0;
+      bool computed = false;
+      if (!changing_[i] && !seen.lane_id.empty() && seen.after_step + 1 == steps_) {
+        pos = seen.lane_pos_m + (seen.speed_mps + 0.5 * (speed - seen.speed_mps));
+        // SUMO moves a car to the next lane once it is past its lane's end: a millimetre's margin
+        // reads every car that might be.
+        computed = speed >= 0 && seen.speed_mps >= 0 && pos < seen.lane_length_m - 1e-3;
+      }
+      if (!computed || check_positions_) {
+        const double read = libsumo::Vehicle::getLanePosition(id);
+        ++calls_.getters;
+        if (computed && read != pos) {
+          throw Error("SUMO: vehicle '" + id + "' is at " + number_text(read) +
+                      " m on its lane, where ecosim computed " + number_text(pos) + " m");
+        }
+        pos = read;
+      }
+      if (!computed) {
         std::string lane_id = libsumo::Vehicle::getLaneID(id);
         ++calls_.lane_reads;
         ++calls_.getters;
         if (lane_id != seen.lane_id || lane_id.empty()) {
-          seen.edge_offset_m = edge_offset(libsumo::Vehicle::getRoadID(id));
+          const std::size_t edge = edge_index(libsumo::Vehicle::getRoadID(id));
+          seen.edge_offset_m = road_.edge_offset_m[edge];
+          seen.lane_length_m = road_.edge_length_m[edge];
           seen.index = libsumo::Vehicle::getLaneIndex(id);
           calls_.getters += 2;
           seen.lane_id = std::move(lane_id);
         }
       }
       seen.lane_pos_m = pos;
+      seen.speed_mps = speed;
+      seen.after_step = steps_;
       VehicleState& s = out[i];
       s.s = wrap_ring(seen.edge_offset_m + pos, road_.circumference_m);
       s.lane = seen.index;
-      s.speed = last_speed_[i];
+      s.speed = speed;
       s.lateral_m = lateral_offset(static_cast<int>(i));
       last_lane_[i] = s.lane;
     } catch (const libsumo::TraCIException& e) {
@@ -278,6 +301,7 @@ void SumoTraffic::command(int vehicle, double speed, int lane) {
         }
         const std::string origin_id = libsumo::Vehicle::getRoadID(id) + "_" + std::to_string(lane);
         libsumo::Vehicle::moveTo(id, origin_id, libsumo::Vehicle::getLanePosition(id));
+        lane_seen_[i].lane_id.clear();  // moved: read it again
       }
       // 1 step: lands within the step; 2: on the line after one, centred after two (probe).
       libsumo::Vehicle::changeLane(id, lane, options_.lane_change_steps);
@@ -292,6 +316,7 @@ void SumoTraffic::command(int vehicle, double speed, int lane) {
 void SumoTraffic::step() {
   try {
     ++calls_.steps;
+    ++steps_;
     libsumo::Simulation::step();
   } catch (const libsumo::TraCIException& e) {
     sumo_failed("step", e);

@@ -51,9 +51,13 @@ class SumoTraffic final : public Traffic {
   int lane_change_steps() const override { return options_.lane_change_steps; }
   void reset(const std::vector<Placement>& vehicles) override;
   VehicleState state(int vehicle) override;
-  // The same values as state(i), with one libsumo getter a vehicle (getLanePosition) at most steps:
-  // the lane only where it can have changed, the speed the one last commanded (sumo_traffic.cpp).
+  // The same values as state(i), with no libsumo getter for a vehicle at most steps: the position
+  // computed as SUMO's ballistic update moves it, and read (with the lane) only where it can
+  // differ; the speed the one last commanded (sumo_traffic.cpp).
   void read_states(const std::vector<char>& active, std::vector<VehicleState>& out) override;
+  // On: read_states also reads every computed position and throws Error if SUMO's differs in any
+  // bit (for tests; the arithmetic is SUMO's, so it never should).
+  void check_computed_positions(bool on) { check_positions_ = on; }
   VehiclePose pose(int vehicle) override;
   void command(int vehicle, double speed, int lane) override;
   void step() override;
@@ -67,7 +71,7 @@ class SumoTraffic final : public Traffic {
   }
 
  private:
-  double edge_offset(const std::string& edge) const;
+  std::size_t edge_index(const std::string& edge) const;
   double lateral_offset(int vehicle);  // of a car changing lane, else 0
   int index_of(const std::string& id) const;
 
@@ -83,15 +87,20 @@ class SumoTraffic final : public Traffic {
   // read (the others are at their lane's centre: reading only these keeps the step's cost).
   std::vector<char> changing_;
   std::vector<double> last_lateral_;  // the offset at the last read
-  // Per vehicle: the lane it was last read on, that lane's ring offset and index, and the position
-  // on it at the last read (read_states).
+  // Per vehicle: the lane it was last read on, that lane's ring offset, length and index, and the
+  // position on it and the speed at the last read, with the step it was made after (read_states).
   struct LaneSeen {
     std::string lane_id;
     double edge_offset_m = 0;
+    double lane_length_m = 0;
     int index = 0;
     double lane_pos_m = 0;
+    double speed_mps = 0;
+    long long after_step = -1;
   };
   std::vector<LaneSeen> lane_seen_;
+  long long steps_ = 0;  // Simulation::step calls outside resets
+  bool check_positions_ = false;
   SumoCallCounts calls_;
 };
 

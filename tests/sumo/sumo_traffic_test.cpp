@@ -2,6 +2,9 @@
 // changes, the four collision kinds against SUMO's own report, and scenario checks.
 #include "sumo/sumo_traffic.hpp"
 
+#include <algorithm>
+#include <random>
+
 #include "driving/collisions.hpp"
 #include "support/error_matchers.hpp"
 #include "support/scenario_builder.hpp"
@@ -183,6 +186,71 @@ TEST(SumoTraffic, TwoCarsMovingIntoTheMiddleOverTwoSecondsCollideInTheSecond) {
   ASSERT_EQ(ours.size(), 1u);
   EXPECT_EQ(ours[0].kind, CollisionKind::Merge);
   EXPECT_FALSE(t.reported_collisions().empty());  // SUMO agrees, a step later than with 1 s
+}
+
+// read_states computes most positions instead of reading them (issue 31). With the check on, it
+// also reads each computed one and throws if SUMO's differs in any bit; random traffic (speeds
+// that jump and repeat, 2-s lane changes, some taken back from the line, cars crossing
+// every edge end) must never make it throw, and every state must be what state(i) reads.
+TEST(SumoTraffic, ComputedPositionsAreSumosToTheBit) {
+  SumoTraffic t(shipped());
+  t.check_computed_positions(true);
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int n = 31;
+  const std::vector<double> steps = {0.0, 0.0, 0.0, 2.5, -2.5, 5.0, -5.0, 1.37, -0.61};
+  for (int episode = 0; episode < 3; ++episode) {
+    std::vector<Placement> p;
+    for (int i = 0; i < n; ++i) {
+      p.push_back({i == 0, i % 3, 1800.0 * i / n + 3.0 * u(rng), 15.0 + 15.0 * u(rng)});
+    }
+    t.reset(p);
+    std::vector<double> speed(n);
+    std::vector<int> target(n);
+    for (int i = 0; i < n; ++i) speed[i] = p[i].speed, target[i] = p[i].lane;
+    std::vector<VehicleState> read;
+    for (int k = 0; k < 150; ++k) {
+      ASSERT_NO_THROW(t.read_states(std::vector<char>(n, 1), read)) << "step " << k;
+      for (int i = 0; i < n; ++i) {
+        const VehicleState& s = read[static_cast<std::size_t>(i)];
+        if (s.lateral_m == 0 && s.lane == target[i] && u(rng) < 0.05) {
+          target[i] = s.lane == 0 ? 1 : s.lane == 2 ? 1 : s.lane + (u(rng) < 0.5 ? 1 : -1);
+        } else if (s.lateral_m != 0 && u(rng) < 0.2) {
+          target[i] = s.lane + (s.lateral_m > 0 ? 1 : -1);  // back to the lane it came from
+        }
+        const double dv = steps[static_cast<std::size_t>(u(rng) * steps.size())];
+        speed[i] = std::clamp(speed[i] + dv, 5.0, 40.0);
+        t.command(i, speed[i], target[i]);
+      }
+      t.step();
+    }
+    ASSERT_NO_THROW(t.read_states(std::vector<char>(n, 1), read));
+    for (int i = 0; i < n; ++i) {
+      const VehicleState direct = t.state(i);
+      EXPECT_EQ(read[static_cast<std::size_t>(i)].s, direct.s) << "vehicle " << i;
+      EXPECT_EQ(read[static_cast<std::size_t>(i)].lane, direct.lane) << "vehicle " << i;
+    }
+  }
+}
+
+// And it reads little: cars keeping their lane at steady speeds cost no getter at most steps.
+TEST(SumoTraffic, CarsKeepingTheirLaneAreMostlyNotRead) {
+  SumoTraffic t(shipped());
+  const int n = 30;
+  std::vector<Placement> p;
+  for (int i = 0; i < n; ++i) p.push_back({i == 0, i % 3, 60.0 * i, 20.0 + 0.1 * i});
+  t.reset(p);
+  std::vector<VehicleState> read;
+  t.read_states(std::vector<char>(n, 1), read);
+  const long long before = t.calls().getters;
+  for (int k = 0; k < 100; ++k) {
+    for (int i = 0; i < n; ++i) t.command(i, 20.0 + 0.1 * i, i % 3);
+    t.step();
+    t.read_states(std::vector<char>(n, 1), read);
+  }
+  // Each car reaches an edge's end about once in 20 steps (4 reads: position and lane).
+  EXPECT_LT(t.calls().getters - before, n * 100 / 4);
+  EXPECT_GT(t.calls().getters - before, 0);
 }
 
 TEST(SumoTraffic, ATwoLaneRingIsRefusedWithWhatWasFound) {
