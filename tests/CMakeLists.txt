@@ -31,7 +31,8 @@ ecosim_layer_tests(util LINKS ecosim_util SOURCES
   util/file_kind_test.cpp)
 ecosim_layer_tests(powertrain LINKS ecosim_powertrain SOURCES
   powertrain/lookup_table_test.cpp powertrain/map_loading_test.cpp
-  powertrain/bev_powertrain_test.cpp powertrain/drive_cycle_test.cpp powertrain/traction_limit_test.cpp)
+  powertrain/bev_powertrain_test.cpp powertrain/drive_cycle_test.cpp powertrain/traction_limit_test.cpp
+  powertrain/motor_step_cache_test.cpp)
 ecosim_layer_tests(config LINKS ecosim_config SOURCES
   config/yaml_reader_test.cpp config/key_table_test.cpp config/vehicle_file_test.cpp
   config/bev_properties_test.cpp config/cycle_validation_test.cpp config/energy_balance_test.cpp)

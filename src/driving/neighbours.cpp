@@ -64,6 +64,23 @@ LaneNearest nearest_in_lane(std::span<const int> lane, const std::vector<Vehicle
   LaneNearest r;
   const std::size_t n = lane.size();
   if (n == 0) return r;
+  // The usual case in four distances (issue 31): the two entries from p on and the two before it,
+  // none of them `self`, with no tie and nothing at distance 0. Then the loops below would stop
+  // after exactly these, with the first entry in front and the last behind.
+  if (n >= 4) {
+    const std::size_t f = p < n ? p : p - n, g = f + 1 < n ? f + 1 : 0;
+    const std::size_t l = f > 0 ? f - 1 : n - 1, m = l > 0 ? l - 1 : n - 1;
+    const int jf = lane[f], jg = lane[g], jl = lane[l], jm = lane[m];
+    if (jf != self && jg != self && jl != self && jm != self) {
+      const auto ahead_of = [&](int j) {
+        return wrap_ring(states[static_cast<std::size_t>(j)].s - me_s, C);
+      };
+      const double df = ahead_of(jf), dg = ahead_of(jg), dl = ahead_of(jl), dm = ahead_of(jm);
+      if (dg != df && dl != 0 && dm != 0 && C - dm != C - dl) {
+        return {df, jf, C - dl, jl};
+      }
+    }
+  }
   const auto cyclic = [&](std::size_t k) {  // k < n, so one subtraction wraps it
     const std::size_t q = p + k;
     return lane[q < n ? q : q - n];

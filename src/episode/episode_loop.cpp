@@ -78,6 +78,7 @@ void EpisodeLoop::start(const EpisodeSpec& spec, EpisodeResult& out, bool record
   battery_.soc_pct = spec.soc_start_pct;
   if (plan_.fleet_energy) {
     car_battery_.assign(n, BevState{});
+    car_motor_.assign(n, MotorStepCache{});
     for (BevState& b : car_battery_) b.soc_pct = plan_.config.fleet_soc_pct;
     removed_step_.assign(n, -1);
   }
@@ -266,8 +267,9 @@ void EpisodeLoop::count_fleet_energy() {
     if (!active_[i]) continue;
     const BevParams& vehicle = car_vehicle(levels[i]);
     const double v0 = before_[i].speed, v1 = command_[i].speed_mps;
-    const BevStepSignals pt = bev_step(vehicle, car_battery_[i], v0, v1, dt, fleet_diagnostics_);
-    if (!energy_balance_holds(pt.battery_power_w * dt, wheel_work_j(vehicle, v0, v1, dt))) {
+    MotorStepCache& motor = car_motor_[i];
+    const BevStepSignals pt = motor.step(vehicle, car_battery_[i], v0, v1, dt, fleet_diagnostics_);
+    if (!energy_balance_holds(pt.battery_power_w * dt, motor.wheel_work_j())) {
       ++out_.cars_balance_violations;
     }
   }

@@ -12,6 +12,7 @@
 #include "episode/episode_sink.hpp"
 #include "plan/plan.hpp"
 #include "policy/driver.hpp"
+#include "powertrain/motor_step_cache.hpp"
 #include "powertrain/traction_limit.hpp"
 #include "traffic/traffic.hpp"
 
@@ -85,8 +86,9 @@ class EpisodeLoop {
   bool limit_ego_ = false, limit_cars_ = false;
   double ego_wanted_mps_ = 0;  // the ego's driver's command this step, before the limit
   BevState battery_;
-  std::vector<BevState> car_battery_;  // vehicle i's, with the plan's fleet_energy (0: unused)
-  std::vector<int> removed_step_;      // vehicle i's removal step, or -1
+  std::vector<BevState> car_battery_;      // vehicle i's, with the plan's fleet_energy (0: unused)
+  std::vector<MotorStepCache> car_motor_;  // and the motor side of its last step
+  std::vector<int> removed_step_;          // vehicle i's removal step, or -1
   PowertrainDiagnostics fleet_diagnostics_;  // bev_step counts into it; not stored (yet)
   RewardComponents reward_;
   // The episode under way (begin .. finish).

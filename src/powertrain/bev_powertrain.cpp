@@ -36,8 +36,8 @@ double regen_factor(const BevParams& p, double speed, double soc_pct, Powertrain
 
 }  // namespace
 
-BevStepSignals bev_step(const BevParams& p, BevState& s, double v0, double v1, double dt,
-                        PowertrainDiagnostics& diag) {
+BevMotorStep bev_motor_step(const BevParams& p, const BevState& s, double v0, double v1, double dt,
+                            PowertrainDiagnostics& diag) {
   if (!std::isfinite(v0) || !std::isfinite(v1) || !std::isfinite(dt) || v0 < 0 || v1 < 0 ||
       !(dt > 0)) {
     fail(s, "expected finite speeds >= 0 and a time step > 0", v0, v1, dt, "v0, v1, dt");
@@ -51,7 +51,6 @@ BevStepSignals bev_step(const BevParams& p, BevState& s, double v0, double v1, d
   // (1.1)-(1.4) with EPA forces, hence the factor r; no rolling resistance at rest [chosen].
   const StepMotion m = step_motion(p, v0, v1, dt);
   const double V = m.mean_speed_mps;
-  const double accel = m.accel_mps2;
   const double w = m.mg_speed_radps;
   const double rpm = m.mg_speed_rpm;
   const double T_whl = m.wheel_torque_nm;
@@ -101,7 +100,12 @@ BevStepSignals bev_step(const BevParams& p, BevState& s, double v0, double v1, d
     diag.off_map_efficiency += eta.off_map;
     P_mg = P_mech > 0 ? P_mech / eta.value : P_mech * eta.value;
   }
+  return {m, T_mg, friction, P_mg, T_whl_brk > 0};
+}
 
+BevStepSignals bev_battery_step(const BevParams& p, BevState& s, const BevMotorStep& motor,
+                                double dt, PowertrainDiagnostics& diag) {
+  const double P_mg = motor.mg_power_w;
   // (1.11)-(1.13) pack current: (Ns/Np) R I^2 - Ns Voc I + P_mg = 0, root of smaller magnitude,
   // written as 2P / (B + sqrt(D)) so that it stays exact as P -> 0 and for R = 0.
   const Lookup ocv = p.cell_ocv_v(s.soc_pct / 100.0);
@@ -118,12 +122,29 @@ BevStepSignals bev_step(const BevParams& p, BevState& s, double v0, double v1, d
   const double I = 2.0 * P_mg / (B + std::sqrt(D));
   const double P_batt = Ns * I * ocv.value;  // (1.15)
 
+  const StepMotion& m = motor.motion;
   s.soc_pct -= I * dt / (p.cell_capacity_ah * Np * 3600.0) * 100.0;  // (1.14)
   s.energy_j += P_batt * dt;
-  s.distance_m += V * dt;
+  s.distance_m += m.mean_speed_mps * dt;
   ++s.step;
 
-  return {V, accel, w, T_whl, T_mg, friction, P_mg, I, P_batt, s.soc_pct, s.energy_j, s.distance_m};
+  return {m.mean_speed_mps,
+          m.accel_mps2,
+          m.mg_speed_radps,
+          m.wheel_torque_nm,
+          motor.mg_torque_nm,
+          motor.friction_brake_torque_nm,
+          P_mg,
+          I,
+          P_batt,
+          s.soc_pct,
+          s.energy_j,
+          s.distance_m};
+}
+
+BevStepSignals bev_step(const BevParams& p, BevState& s, double v0, double v1, double dt,
+                        PowertrainDiagnostics& diag) {
+  return bev_battery_step(p, s, bev_motor_step(p, s, v0, v1, dt, diag), dt, diag);
 }
 
 std::optional<double> mpge(double distance_m, double energy_j) {

@@ -6,6 +6,7 @@
 
 #include "powertrain/bev_params.hpp"
 #include "powertrain/diagnostics.hpp"
+#include "powertrain/step_motion.hpp"
 #include "util/mpge.hpp"
 
 namespace ecosim {
@@ -39,6 +40,23 @@ struct BevStepSignals {
 // or negative input, or a negative discriminant in eq 1.13.
 BevStepSignals bev_step(const BevParams& p, BevState& state, double v0, double v1, double dt,
                         PowertrainDiagnostics& diag);
+
+// bev_step in its two halves, for a caller that reuses the first (MotorStepCache):
+// - the motor side, eqs 1.1-1.10: the motion, the torques and the MG's electric power. It reads the
+//   state only for the regeneration's SOC derate, so a step that does not brake (uses_soc false)
+//   gives the same result for the same vehicle, speeds and dt at any SOC;
+// - the battery side, eqs 1.11-1.15, which advances the state.
+struct BevMotorStep {
+  StepMotion motion;
+  double mg_torque_nm;
+  double friction_brake_torque_nm;
+  double mg_power_w;
+  bool uses_soc;  // braking: the regeneration depends on the SOC
+};
+BevMotorStep bev_motor_step(const BevParams& p, const BevState& state, double v0, double v1,
+                            double dt, PowertrainDiagnostics& diag);
+BevStepSignals bev_battery_step(const BevParams& p, BevState& state, const BevMotorStep& motor,
+                                double dt, PowertrainDiagnostics& diag);
 
 // MPGe = x / E_batt * gamma (eq 1.16); empty when E_batt <= 0 (net regeneration or no motion).
 std::optional<double> mpge(double distance_m, double energy_j);

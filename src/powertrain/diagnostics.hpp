@@ -20,6 +20,18 @@ struct PowertrainDiagnostics {
   static constexpr std::size_t kCount = 8;
   // (name, value) pairs in a fixed order, for printing and storage.
   std::array<std::pair<std::string_view, std::int64_t>, kCount> items() const;
+
+  PowertrainDiagnostics& operator+=(const PowertrainDiagnostics& o) {
+    steps += o.steps;
+    motor_torque_saturated += o.motor_torque_saturated;
+    brake_torque_saturated += o.brake_torque_saturated;
+    regen_torque_limited += o.regen_torque_limited;
+    off_map_motor_envelope += o.off_map_motor_envelope;
+    off_map_efficiency += o.off_map_efficiency;
+    off_map_regen_fraction += o.off_map_regen_fraction;
+    off_map_ocv += o.off_map_ocv;
+    return *this;
+  }
 };
 
 }  // namespace ecosim
