@@ -252,7 +252,7 @@ const RewardComponents& EpisodeLoop::ego_energy_and_reward(int t, bool ego_hit, 
   if (record) {
     record_vehicles(out, t);
     out.ego_steps.push_back({t, static_cast<int>(c.action), c.speed_mps, ego_wanted_mps_,
-                             c.observed, c.source, c.probability, pt, reward_});
+                             c.observed, c.source, c.probability, pt, reward_, c.fsm});
   }
   return reward_;
 }

@@ -39,6 +39,7 @@ struct EgoStepRow {
   double probability;        // of the action; NaN if not known
   BevStepSignals powertrain;
   RewardComponents reward;
+  std::optional<FsmTrace> fsm;  // what the FSM ego evaluated (FsmDriver only)
 };
 
 struct CollisionRow {

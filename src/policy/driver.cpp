@@ -37,8 +37,11 @@ DriverCommand FsmDriver::decide(const DriverView& v, Rng&) {
   const Kinematics& k = v.kinematics;
   const FsmDecision d =
       fsm_.decide(v.scan, v.self.speed, v.self.lane, v.lanes, k, other_lane(v.self));
-  return {std::clamp(v.self.speed + d.accel_mps2 * k.dt_s, k.speed_min_mps, k.speed_max_mps),
-          v.self.lane + d.lane_change, d.nearest, static_cast<int>(d.mode), -1};
+  DriverCommand c{
+      std::clamp(v.self.speed + d.accel_mps2 * k.dt_s, k.speed_min_mps, k.speed_max_mps),
+      v.self.lane + d.lane_change, d.nearest, static_cast<int>(d.mode), -1};
+  c.fsm = d.trace;
+  return c;
 }
 
 }  // namespace ecosim

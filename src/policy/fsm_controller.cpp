@@ -70,6 +70,7 @@ FsmDecision FsmController::decide(const NeighbourScan& s, double v, int lane, in
   const bool p6l = moving > 0 ? !s.own_overlap : lane < lanes - 1 && !s.left_overlap;
   const bool p6r = moving < 0 ? !s.own_overlap : lane > 0 && !s.right_overlap;
 
+  const FsmMode before = mode_;
   switch (mode_) {  // transitions at the start of the step
     case FsmMode::A:
       if (p2) {
@@ -117,8 +118,10 @@ FsmDecision FsmController::decide(const NeighbourScan& s, double v, int lane, in
     const bool origin_room = moving > 0 ? p6r : p6l;
     change = origin_room ? -moving : 0;
   }
+  const FsmTrace trace{before, mode_, p1,  p2,   p3l, p3r, p4l, p4c,  p4r,
+                       p5,     p6l,   p6r, d_fc, a,   a_l, a_r, accel};
   accel = std::clamp(accel, -k.hard_accel_mps2, k.hard_accel_mps2);
-  return {accel, change, mode_, nearest_action(accel, change, k)};
+  return {accel, change, mode_, nearest_action(accel, change, k), trace};
 }
 
 }  // namespace ecosim

@@ -33,12 +33,28 @@ struct FsmParams {  // [FSM17]
   double a_max = 4.0;
 };
 
+// What the controller evaluated at one decision, for tracing its collisions against FSM17
+// (results table fsm_steps, docs/fsm.md): the mode before the transition, every condition, and
+// the accelerations it compared and asked for.
+struct FsmTrace {
+  FsmMode mode_before = FsmMode::A;
+  FsmMode mode = FsmMode::A;  // after the transition: the mode that acts in the step
+  bool p1 = false, p2 = false, p3l = false, p3r = false, p4l = false, p4c = false, p4r = false,
+       p5 = false, p6l = false, p6r = false;
+  double d_fc_m = 0;      // the front-centre gap the conditions used (infinity: none)
+  double a_acc_mps2 = 0;  // the adaptive cruise's acceleration towards that car (a_max: none)
+  double a_l_mps2 = 0;    // a_l, a_r (-infinity for a lane that does not exist)
+  double a_r_mps2 = 0;
+  double a_wanted_mps2 = 0;  // the mode's acceleration, before any bound
+};
+
 struct FsmDecision {
   double accel_mps2;
   int lane_change;  // the lane to head for, relative to the lane index: +1 left, -1 right, 0 none
                     // (in the middle of a change: 0 goes on, towards the origin takes it back)
   FsmMode mode;     // the mode that produced this step
   Action nearest;   // the closest of the seven actions, for the reward's effort term and records
+  FsmTrace trace;
 };
 
 class FsmController {

@@ -154,6 +154,38 @@ void insert_vehicle_steps(SqliteDb& db, std::int64_t run_id, const EpisodeResult
   }
 }
 
+// What the FSM ego evaluated at each recorded step (schema 10).
+void insert_fsm_steps(SqliteDb& db, std::int64_t run_id, const EpisodeResult& e) {
+  InsertStatement fs(
+      db, "fsm_steps",
+      {"run_id", "episode", "step",       "mode_before", "mode",     "p1",           "p2",
+       "p3l",    "p3r",     "p4l",        "p4c",         "p4r",      "p5",           "p6l",
+       "p6r",    "d_fc_m",  "a_acc_mps2", "a_l_mps2",    "a_r_mps2", "a_wanted_mps2"});
+  const auto finite_or_null = [&fs](const char* column, double v) {
+    if (std::isfinite(v)) {
+      fs.set(column, v);
+    } else {
+      fs.set_null(column);
+    }
+  };
+  for (const EgoStepRow& r : e.ego_steps) {
+    if (!r.fsm) continue;
+    const FsmTrace& t = *r.fsm;
+    fs.set("run_id", run_id).set("episode", e.spec.index).set("step", r.step);
+    fs.set("mode_before", std::string(fsm_mode_name(t.mode_before)));
+    fs.set("mode", std::string(fsm_mode_name(t.mode)));
+    fs.set("p1", int{t.p1}).set("p2", int{t.p2}).set("p3l", int{t.p3l}).set("p3r", int{t.p3r});
+    fs.set("p4l", int{t.p4l}).set("p4c", int{t.p4c}).set("p4r", int{t.p4r}).set("p5", int{t.p5});
+    fs.set("p6l", int{t.p6l}).set("p6r", int{t.p6r});
+    finite_or_null("d_fc_m", t.d_fc_m);
+    fs.set("a_acc_mps2", t.a_acc_mps2);
+    finite_or_null("a_l_mps2", t.a_l_mps2);
+    finite_or_null("a_r_mps2", t.a_r_mps2);
+    fs.set("a_wanted_mps2", t.a_wanted_mps2);
+    fs.insert();
+  }
+}
+
 void insert_ego_steps(SqliteDb& db, std::int64_t run_id, const EpisodeResult& e) {
   InsertStatement es(db, "ego_steps",
                      with_rewards({"run_id",
@@ -304,6 +336,7 @@ void write_episode(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c,
   if (steps_recorded) {
     insert_vehicle_steps(db, run_id, e);
     insert_ego_steps(db, run_id, e);
+    insert_fsm_steps(db, run_id, e);
   }
   insert_collisions(db, run_id, c, e);
   insert_fleet_energy(db, run_id, e, steps_recorded);

@@ -280,6 +280,31 @@ ALTER TABLE collisions ADD COLUMN change_rear_gap_m REAL;
 ALTER TABLE collisions ADD COLUMN change_rear_closing_mps REAL;
 )sql";
 
+// Version 10 (issue 32): what the FSM ego evaluated at every recorded step, for tracing its
+// collisions against FSM17 (docs/fsm.md): the mode before and after the step's transition, the
+// conditions p1-p6 (0 or 1), the front-centre gap they used (NULL: no car within the horizon), the
+// adaptive cruise's accelerations towards the front-centre, front-left and front-right cars (NULL
+// for a lane that does not exist), and the mode's acceleration before any bound. Rows only for
+// recorded episodes with the FSM ego.
+constexpr const char* kSchemaV10 = R"sql(
+CREATE TABLE fsm_steps (
+  run_id INTEGER NOT NULL REFERENCES runs(run_id),
+  episode INTEGER NOT NULL,
+  step INTEGER NOT NULL,
+  mode_before TEXT NOT NULL,
+  mode TEXT NOT NULL,
+  p1 INTEGER NOT NULL, p2 INTEGER NOT NULL, p3l INTEGER NOT NULL, p3r INTEGER NOT NULL,
+  p4l INTEGER NOT NULL, p4c INTEGER NOT NULL, p4r INTEGER NOT NULL, p5 INTEGER NOT NULL,
+  p6l INTEGER NOT NULL, p6r INTEGER NOT NULL,
+  d_fc_m REAL,
+  a_acc_mps2 REAL NOT NULL,
+  a_l_mps2 REAL,
+  a_r_mps2 REAL,
+  a_wanted_mps2 REAL NOT NULL,
+  PRIMARY KEY (run_id, episode, step)
+);
+)sql";
+
 // The views over the campaigns, made anew after every upgrade (they hold no data, so the current
 // definition replaces whatever an older version made): per cell, the paper's four metrics with
 // their 95 % intervals (Wilson for the collision rates, normal for the means), and (version 5,
@@ -434,7 +459,7 @@ const Columns& expected_columns() {
   static const Columns c = [] {
     SqliteDb m = SqliteDb::open_memory("expected-results-schema");
     for (const char* script : {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4, kSchemaV5, kSchemaV6,
-                               kSchemaV7, kSchemaV8, kSchemaV9}) {
+                               kSchemaV7, kSchemaV8, kSchemaV9, kSchemaV10}) {
       m.exec(script);
     }
     return table_columns(m);
@@ -486,6 +511,7 @@ void ensure_results_schema(SqliteDb& db) {
   if (v < 7) db.exec(kSchemaV7);
   if (v < 8) db.exec(kSchemaV8);
   if (v < 9) db.exec(kSchemaV9);
+  if (v < 10) db.exec(kSchemaV10);
   // A new database has just been made by the scripts; one that existed may have been altered.
   if (v > 0) check_columns(db);
   // The views hold no data: made anew after an upgrade, or when one was dropped.

@@ -5,12 +5,12 @@
 
 namespace ecosim {
 
-inline constexpr int kResultsSchemaVersion = 9;
+inline constexpr int kResultsSchemaVersion = 10;
 
 // The tables whose rows belong to an episode (run_id, episode), beside `episodes` itself: what
 // copying an episode between databases copies (merge, MPI batches).
-inline constexpr const char* kEpisodeRowTables[] = {"vehicle_steps", "ego_steps", "collisions",
-                                                    "fleet_energy", "fleet_cars"};
+inline constexpr const char* kEpisodeRowTables[] = {"vehicle_steps", "ego_steps",    "fsm_steps",
+                                                    "collisions",    "fleet_energy", "fleet_cars"};
 
 // Creates or upgrades the schema inside one transaction.
 void ensure_results_schema(SqliteDb& db);

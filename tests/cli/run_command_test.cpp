@@ -156,6 +156,23 @@ TEST(RunCommand, EgoStepsRecordTheObservationItsSourceAndTheActionsProbability) 
                        "WHERE e.policy = 'fsm' AND (s.observation IS NOT NULL OR s.policy_source "
                        "IS NOT NULL OR s.action_probability IS NOT NULL)"),
             0);
+  // Its trace (fsm_steps): one row per FSM step, none for other egos, and its modes are the
+  // episodes' mode counts.
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM fsm_steps f JOIN episodes e USING (run_id, episode) "
+                       "WHERE e.policy = 'fsm'"),
+            count_rows(db,
+                       "SELECT count(*) FROM ego_steps s JOIN episodes e USING (run_id, episode) "
+                       "WHERE e.policy = 'fsm'"));
+  EXPECT_GT(count_rows(db, "SELECT count(*) FROM fsm_steps"), 0);
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM fsm_steps f JOIN episodes e USING (run_id, episode) "
+                       "WHERE e.policy <> 'fsm'"),
+            0);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM fsm_steps WHERE mode = 'A'"),
+            count_rows(db, "SELECT sum(fsm_steps_a) FROM episodes WHERE policy = 'fsm'"));
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM fsm_steps WHERE mode = 'C'"),
+            count_rows(db, "SELECT sum(fsm_steps_c) FROM episodes WHERE policy = 'fsm'"));
 }
 
 TEST(RunCommand, RerunAddsNothingAndMoreEpisodesContinueTheRun) {

@@ -97,6 +97,27 @@ TEST(FsmController, NoLaneChangeIntoAMissingLaneOrBesideACar) {
   EXPECT_EQ(f.decide(s, 20.0, 2, 3, kK).mode, FsmMode::A);
 }
 
+TEST(FsmController, TheTraceHoldsWhatTheDecisionEvaluated) {
+  FsmController f;
+  // v = 20: t_cc v = 70, so d_fc = 30 gives p1 (30 < 67) and not p2; a = 0.1 (30 - 40) - 0.1 =
+  // -1.1; the left lane is empty (a_l = a_max = 4, p3l, p4l) and free (p6l); p4c: 30 > 20.
+  const auto d = f.decide(with(Neighbour::Front, 30.0, -1.0), 20.0, 1, 3, kK);
+  const FsmTrace& t = d.trace;
+  EXPECT_EQ(t.mode_before, FsmMode::A);
+  EXPECT_EQ(t.mode, FsmMode::L);
+  EXPECT_TRUE(t.p1);
+  EXPECT_FALSE(t.p2);
+  EXPECT_TRUE(t.p3l && t.p4l && t.p4c && t.p5 && t.p6l && t.p6r);
+  EXPECT_FALSE(t.p3r);  // a_r = a_l: the right is not better than the left
+  EXPECT_DOUBLE_EQ(t.d_fc_m, 30.0);
+  EXPECT_NEAR(t.a_acc_mps2, -1.1, 1e-12);
+  EXPECT_DOUBLE_EQ(t.a_l_mps2, 4.0);
+  EXPECT_DOUBLE_EQ(t.a_r_mps2, 4.0);
+  EXPECT_NEAR(t.a_wanted_mps2, -1.1, 1e-12);
+  // The next decision, mid-change, starts from L.
+  EXPECT_EQ(f.decide(NeighbourScan{}, 20.0, 2, 3, kK, 1).trace.mode_before, FsmMode::L);
+}
+
 TEST(FsmController, AccelerationIsClamped) {
   FsmController f;
   const auto d = f.decide(with(Neighbour::Front, 2.0, -8.0), 25.0, 0, 3, kK);

@@ -118,10 +118,11 @@ int user_version(SqliteDb& db) {
   return v.step() ? static_cast<int>(v.column_int(0)) : -1;
 }
 
-// What versions 8 and 9 added (9, issue 32: the anatomy of ego collisions; 8, issue 30: the
-// traction limit's and the energy balance's columns).
-const std::string kDropVersion9 = test::kDropSchema9;
-const std::string kDropVersion8 = test::kDropSchema9 + test::kDropSchema8;
+// What versions 8 to 10 added (10 and 9, issue 32: the FSM's trace, the anatomy of ego
+// collisions; 8, issue 30: the traction limit's and the energy balance's columns).
+const std::string kDropVersion10 = test::kDropSchema10;
+const std::string kDropVersion9 = kDropVersion10 + test::kDropSchema9;
+const std::string kDropVersion8 = kDropVersion9 + test::kDropSchema8;
 
 // What versions 7 and 8 added (7, issue 23: the fleet's tables and view).
 const std::string kDropVersion7 =
@@ -133,6 +134,20 @@ const std::string kDropVersion4 = kDropVersion7 +
                                   "DROP TABLE campaign_cells; DROP TABLE campaigns; "
                                   "ALTER TABLE episodes DROP COLUMN kinetic_energy_change_j; "
                                   "ALTER TABLE episodes DROP COLUMN ego_addon_aborts; ";
+
+// A version-9 database gains the FSM's trace table (no rows for its episodes).
+TEST(CycleResults, VersionNineIsUpgradedToTheFsmTrace) {
+  test::TempDir dir;
+  auto db = SqliteDb::open_for_writing(dir.path() / "r.db");
+  ensure_results_schema(db);
+  db.exec(kDropVersion10 + "PRAGMA user_version = 9");
+  EXPECT_THROW(db.exec("SELECT mode FROM fsm_steps"), Error);
+  ensure_results_schema(db);
+  db.exec(
+      "SELECT mode_before, mode, p1, p2, p3l, p3r, p4l, p4c, p4r, p5, p6l, p6r, d_fc_m, "
+      "a_acc_mps2, a_l_mps2, a_r_mps2, a_wanted_mps2 FROM fsm_steps");
+  EXPECT_EQ(user_version(db), kResultsSchemaVersion);
+}
 
 // A version-8 database gains the anatomy's columns of the collisions (NULL in its rows).
 TEST(CycleResults, VersionEightIsUpgradedToTheCollisionAnatomy) {

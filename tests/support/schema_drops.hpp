@@ -5,6 +5,9 @@
 
 namespace ecosim::test {
 
+// Version 10's (issue 32): the FSM's trace.
+inline const std::string kDropSchema10 = "DROP TABLE fsm_steps; ";
+
 // Version 9's (issue 32): the anatomy of ego collisions.
 inline const std::string kDropSchema9 =
     "ALTER TABLE collisions DROP COLUMN mover; "
