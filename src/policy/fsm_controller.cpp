@@ -120,7 +120,14 @@ FsmDecision FsmController::decide(const NeighbourScan& s, double v, int lane, in
   }
   const FsmTrace trace{before, mode_, p1,  p2,   p3l, p3r, p4l, p4c,  p4r,
                        p5,     p6l,   p6r, d_fc, a,   a_l, a_r, accel};
-  accel = std::clamp(accel, -k.hard_accel_mps2, k.hard_accel_mps2);
+  // FSM17's acceleration is applied directly (spec section 4). With the traction limit on the ego
+  // (kinematics.powertrain_limit all or ego, the default), ecosim adds no bound of its own: the
+  // motor and the brakes bound it (issue 32; the -5 m/s^2 of the action set had cut the ACC's
+  // braking when a car cut in). Without the limit, the world before issue 30, it stays clamped to
+  // +-hard_accel_mps2 as it was, so that that world's runs keep their identity.
+  if (k.powertrain_limit == PowertrainLimit::None) {
+    accel = std::clamp(accel, -k.hard_accel_mps2, k.hard_accel_mps2);
+  }
   return {accel, change, mode_, nearest_action(accel, change, k), trace};
 }
 

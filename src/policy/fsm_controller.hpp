@@ -13,8 +13,10 @@
 // back to its origin if there is room there (FSM17's P -> R after a left change) and else goes
 // on, since SUMO cannot hold a car on the line; P ends at the lane centre it reaches next step
 // (P -> A on p5). A missing front car is at infinite distance; a missing lane has a_l (a_r) =
-// -infinity, so that it never makes the other side look worse; the acceleration is clamped to
-// +-hard_accel_mps2, and L, R and P keep the adaptive-cruise acceleration [FSM17].
+// -infinity, so that it never makes the other side look worse; the acceleration is applied as
+// FSM17 computes it, bounded only by the vehicle (the traction limit; clamped to
+// +-hard_accel_mps2 in the world without it), and L, R and P keep the adaptive-cruise
+// acceleration [FSM17].
 #include <array>
 #include <string_view>
 

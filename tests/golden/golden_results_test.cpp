@@ -46,9 +46,12 @@ constexpr const char* kGoldenPolicy = "3bf877840e85d62b";
 // those of the world before it: the same commands with powertrain_limit none, hashed without
 // results schema 8's new columns, must give them bit for bit (runs of that world keep their
 // identity and their episodes). Steps again with results schema 9 (issue 32): the anatomy's
-// columns of the ego's collisions; nothing else moved.
-constexpr const char* kLimitedEpisodes = "a9834ad57103d141";
-constexpr const char* kLimitedSteps = "ce4fa040a6bdc1d1";
+// columns of the ego's collisions; nothing else moved. Episodes and steps again with issue 32's
+// FSM reading: with the traction limit, ecosim no longer clamps the FSM's acceleration to +-5 m/s^2
+// (the vehicle bounds it), so the fixture's FSM episodes move; the runs, training and policy hashes
+// did not, and the world without the limit keeps the clamp and its hashes above.
+constexpr const char* kLimitedEpisodes = "d00ceeb548803618";
+constexpr const char* kLimitedSteps = "8c8c15b3b937837f";
 constexpr const char* kLimitedRuns = "43a81537b75459d5";
 constexpr const char* kLimitedTraining = "82b8c26ffed3537b";
 constexpr const char* kLimitedPolicy = "ebd27cf96c65e97a";

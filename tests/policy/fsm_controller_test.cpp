@@ -118,11 +118,20 @@ TEST(FsmController, TheTraceHoldsWhatTheDecisionEvaluated) {
   EXPECT_EQ(f.decide(NeighbourScan{}, 20.0, 2, 3, kK, 1).trace.mode_before, FsmMode::L);
 }
 
-TEST(FsmController, AccelerationIsClamped) {
+// FSM17's acceleration is applied directly: with the traction limit (the default) ecosim adds no
+// bound of its own; without it (the world before issue 30) it is clamped to +-5 m/s^2 as it was.
+TEST(FsmController, AccelerationIsUnboundedWithTheTractionLimitAndClampedWithout) {
   FsmController f;
+  // a = 0.1 (2 - 2 * 25) + 0.1 * (-8) = -5.6.
   const auto d = f.decide(with(Neighbour::Front, 2.0, -8.0), 25.0, 0, 3, kK);
-  EXPECT_DOUBLE_EQ(d.accel_mps2, -5.0);
+  EXPECT_NEAR(d.accel_mps2, -5.6, 1e-12);
   EXPECT_EQ(d.nearest, Action::HardDecelerate);
+  Kinematics none = kK;
+  none.powertrain_limit = PowertrainLimit::None;
+  f.reset();
+  const auto c = f.decide(with(Neighbour::Front, 2.0, -8.0), 25.0, 0, 3, none);
+  EXPECT_DOUBLE_EQ(c.accel_mps2, -5.0);
+  EXPECT_NEAR(c.trace.a_wanted_mps2, -5.6, 1e-12);
 }
 
 }  // namespace
