@@ -18,6 +18,8 @@ import collections
 import sqlite3
 import sys
 
+ACTIONS = ["maintain", "accelerate", "decelerate", "hard accelerate", "hard decelerate",
+           "move left", "move right"]
 FLAGS = ["p1", "p2", "p3l", "p3r", "p4l", "p4c", "p4r", "p5", "p6l", "p6r"]
 
 
@@ -58,6 +60,38 @@ def mechanism(c, fatal, other_change_steps_ago, clamp, ego_changed, other_change
     return f"other ({mover}, {kind})"
 
 
+def spec_transition(r):
+    """The mode after a decision by spec section 4's transitions, read from its text (not from
+    fsm_controller.cpp), for --check; with [chosen] P -> A at a lane centre (docs/fsm.md)."""
+    m = r["mode_before"]
+    to_l = not r["p2"] and r["p3l"] and r["p4l"] and r["p4c"] and r["p6l"]
+    to_r = not r["p2"] and r["p3r"] and r["p4r"] and r["p4c"] and r["p6r"]
+    if m == "A":
+        return "C" if r["p2"] else "L" if to_l else "R" if to_r else "A"
+    if m == "C":
+        return "A" if r["p1"] else "C"
+    if m in ("L", "R"):
+        room = r["p6l"] if m == "L" else r["p6r"]
+        return "A" if r["p5"] else m if room else "P"
+    if r["p5"]:
+        return "A"
+    return "R" if r["p6r"] else "L" if r["p6l"] else "P"
+
+
+def check(con, run):
+    """Every recorded decision against spec_transition, and how often its choices were open."""
+    rows = con.execute("SELECT * FROM fsm_steps WHERE run_id = ?", (run,)).fetchall()
+    bad = [r for r in rows if spec_transition(r) != r["mode"]]
+    both = sum(1 for r in rows if r["mode_before"] == "A" and not r["p2"] and r["p3l"] and
+               r["p4l"] and r["p4c"] and r["p6l"] and r["p3r"] and r["p4r"] and r["p6r"])
+    print(f"--check: {len(rows)} decisions, {len(bad)} whose mode differs from spec section 4's "
+          f"transitions; {both} in A where both A->L and A->R held (the controller takes L)")
+    for r in bad[:10]:
+        print(f"  episode {r['episode']} step {r['step']}: {r['mode_before']} -> {r['mode']}, "
+              f"the spec gives {spec_transition(r)}")
+    return not bad
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("db")
@@ -68,6 +102,9 @@ def main():
     ap.add_argument("--clamp", type=float, default=5.0,
                     help="the bound on the FSM's acceleration, m/s^2 (kinematics.hard_accel)")
     ap.add_argument("--markdown", action="store_true", help="a table per collision, for docs")
+    ap.add_argument("--check", action="store_true",
+                    help="also check every decision's transition against spec section 4 "
+                    "(exit status 1 if any differs)")
     a = ap.parse_args()
     con = sqlite3.connect(f"file:{a.db}?mode=ro", uri=True)
     con.row_factory = sqlite3.Row
@@ -124,20 +161,25 @@ def main():
         print(("### " if a.markdown else "") + head)
         print(f"mechanism: {why}\n")
         if a.markdown:
-            print("| step | ego lane, speed (m/s) | other: lane, bumper gap (m; - behind) | mode | "
-                  "conditions true | d_fc (m) | a_acc | a_wanted | commanded -> reached |")
-            print("|---|---|---|---|---|---|---|---|---|")
+            print("| step | ego lane, speed (m/s) | other: lane, bumper gap (m; - behind), speed | "
+                  "other's action | mode | conditions true | d_fc (m) | a_acc | a_wanted | "
+                  "commanded -> reached |")
+            print("|---|---|---|---|---|---|---|---|---|---|")
         for k in range(t - a.steps + 1, t + 1):
             f, e = fsm.get(k), ego.get(k)
             s0 = states.get(k - 1, {})
+            s1 = states.get(k, {})
             if f is None or e is None or 0 not in s0 or other not in s0:
                 continue
             me, o = s0[0], s0[other]
+            acted = s1.get(other)
+            act = "-" if acted is None or acted["action"] is None else ACTIONS[acted["action"]]
             gap = ring_gap(o["ring_pos_m"], me["ring_pos_m"], a.circumference, a.length)
             true = " ".join(x for x in FLAGS if f[x]) or "-"
             d_fc = "-" if f["d_fc_m"] is None else f"{f['d_fc_m']:.1f}"
             cells = [str(k), f"{me['lane']}, {me['speed_mps']:.2f}",
-                     f"{o['lane']}, {gap:+.1f}", f"{f['mode_before']}->{f['mode']}", true, d_fc,
+                     f"{o['lane']}, {gap:+.1f}, {o['speed_mps']:.2f}", act,
+                     f"{f['mode_before']}->{f['mode']}", true, d_fc,
                      f"{f['a_acc_mps2']:+.2f}", f"{f['a_wanted_mps2']:+.2f}",
                      f"{e['commanded_speed_mps']:.2f} -> {e['speed_mps']:.2f}"]
             print("| " + " | ".join(cells) + " |" if a.markdown else "  " + "  ".join(cells))
@@ -145,6 +187,8 @@ def main():
     print("## Mechanisms" if a.markdown else "mechanisms:")
     for why, n in counts.most_common():
         print(f"- {n} of {len(collisions)}: {why}")
+    if a.check and not check(con, run):
+        sys.exit(1)
 
 
 if __name__ == "__main__":

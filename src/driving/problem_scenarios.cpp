@@ -57,7 +57,8 @@ ProblemScenario classify_problem_scenario(const std::vector<VehicleState>& befor
                                           const std::vector<VehicleState>& after,
                                           const std::vector<char>& active, int ego, int other,
                                           const RingRoad& road, double vehicle_length_m,
-                                          const ProblemScenarioThresholds& t) {
+                                          const ProblemScenarioThresholds& t,
+                                          const std::vector<VehicleState>& at_ego_change_start) {
   const VehicleState& e0 = before[static_cast<std::size_t>(ego)];
   const VehicleState& e1 = after[static_cast<std::size_t>(ego)];
   const VehicleState& o0 = before[static_cast<std::size_t>(other)];
@@ -73,7 +74,9 @@ ProblemScenario classify_problem_scenario(const std::vector<VehicleState>& befor
     const bool into_middle = ego_move == (middle > e_from ? 1 : -1) &&
                              other_move == (middle > o_from ? 1 : -1) &&
                              overlaps_lane(e1, middle) && overlaps_lane(o1, middle);
-    const double apart = std::abs(ring_delta(e0.s, o0.s, road.circumference_m));
+    const double apart = std::abs(ring_delta(at_ego_change_start[static_cast<std::size_t>(ego)].s,
+                                             at_ego_change_start[static_cast<std::size_t>(other)].s,
+                                             road.circumference_m));
     if (outer_pair && into_middle && apart <= t.same_position_m) {
       return ProblemScenario::OuterLanesIntoMiddle;
     }

@@ -5,8 +5,11 @@
 // started from, so that manoeuvres overlapping in time are recognised (with changes of 2 s, two
 // cars rarely start in the same step):
 // (1) OuterLanesIntoMiddle: the ego and the other car started from the two outer lanes (right-most
-//     and left-most), their front bumpers at most `same_position_m` apart along the ring at the
-//     start of the step, and both move towards the middle lane in the step and overlap it at its
+//     and left-most), their front bumpers at most `same_position_m` apart along the ring when the
+//     ego's change started (the paper's "in an almost parallel longitudinal position ...
+//     simultaneously start to perform lane changes to the middle": with changes of 2 s the fatal
+//     step can be the change's second, and the cars may have drawn apart or together by its
+//     start; issue 32), and both move towards the middle lane in the step and overlap it at its
 //     end;
 // (2) OvertakeCut: the other car is the ego's car in front in the lane the ego's change started
 //     from (the nearest vehicle ahead overlapping that lane at the start of the step, at most
@@ -31,12 +34,25 @@ struct ProblemScenarioThresholds {
 };
 
 // `before`/`after`: every vehicle's state at the start and end of the step; `active`: vehicles in
-// the simulation at the start. `ego` and `other` index them.
+// the simulation at the start. `ego` and `other` index them. `at_ego_change_start`: the states at
+// the start of the step in which the ego's change under way began (`before` when it began in this
+// step or none is under way).
 ProblemScenario classify_problem_scenario(const std::vector<VehicleState>& before,
                                           const std::vector<VehicleState>& after,
                                           const std::vector<char>& active, int ego, int other,
                                           const RingRoad& road, double vehicle_length_m,
-                                          const ProblemScenarioThresholds& t);
+                                          const ProblemScenarioThresholds& t,
+                                          const std::vector<VehicleState>& at_ego_change_start);
+// The same with the change begun in this step (changes of one step).
+inline ProblemScenario classify_problem_scenario(const std::vector<VehicleState>& before,
+                                                 const std::vector<VehicleState>& after,
+                                                 const std::vector<char>& active, int ego,
+                                                 int other, const RingRoad& road,
+                                                 double vehicle_length_m,
+                                                 const ProblemScenarioThresholds& t) {
+  return classify_problem_scenario(before, after, active, ego, other, road, vehicle_length_m, t,
+                                   before);
+}
 
 // What the paper's safety add-on sees (section 1.5.2.2, issue 20): whether one of the two scenarios
 // is starting for vehicle `self`, which makes (or is about to start) a lane change from lane

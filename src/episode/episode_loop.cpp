@@ -65,6 +65,7 @@ void EpisodeLoop::start(const EpisodeSpec& spec, EpisodeResult& out, bool record
   traffic_.reset(spec.placements);
   now_.assign(n, {});
   before_.assign(n, {});
+  prev_before_.assign(n, {});
   active_.assign(n, 1);
   command_.assign(n, {0.0, 0, Action::Maintain});
   change_.assign(n, {});
@@ -202,9 +203,12 @@ bool EpisodeLoop::settle_collisions(int t, EpisodeResult& out) {
     out.collision_rows.push_back(
         {t, c.a, c.b, c.kind, c.lane, by_sumo, std::nullopt, std::nullopt});
     if (c.a == 0) {
+      // The states when the ego's change under way began: this step's start, or the one before.
+      const bool began_before = change_[0].step == t - 1 && t > 1;
       out.collision_rows.back().scenario = classify_problem_scenario(
           before_, now_, active_, 0, c.b, traffic_.road(), traffic_.vehicle_length_m(),
-          {.front_range_m = plan_.config.observation.horizon_m});
+          {.front_range_m = plan_.config.observation.horizon_m},
+          began_before ? prev_before_ : before_);
       out.collision_rows.back().anatomy = anatomy_of(t, c);
       ego_hit = true;
       if (!out.ego_collision_step) {
@@ -328,6 +332,7 @@ bool EpisodeLoop::step() {
   EpisodeResult& out = out_;
   command_all(out, *rng_);
   traffic_.step();
+  prev_before_ = before_;  // the start of the step before, for the problem scenarios
   std::swap(before_, now_);
   traffic_.read_states(active_, now_);
   const bool ego_hit = settle_collisions(t, out);

@@ -72,7 +72,7 @@ class EpisodeLoop {
   std::array<std::unique_ptr<Driver>, 3> own_level_;  // the plan's policies' drivers
   std::array<Driver*, 3> level_{};                    // who drives each level
   // Per-vehicle working state, reused across steps and episodes.
-  std::vector<VehicleState> now_, before_;
+  std::vector<VehicleState> now_, before_, prev_before_;
   std::vector<char> active_;
   std::vector<DriverCommand> command_;
   std::vector<Driver*> driver_;

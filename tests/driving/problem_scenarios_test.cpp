@@ -57,6 +57,30 @@ TEST(ProblemScenarios, OuterLanesIntoTheMiddleStartedOneStepApart) {
   EXPECT_EQ(classify(b3, a3, 1), ProblemScenario::None);
 }
 
+// "In an almost parallel longitudinal position ... simultaneously start": the distance is the one
+// when the ego's change began. In the second step of a 2-s change the cars may be more than a car
+// length apart at the step's start, or may have come level only then.
+TEST(ProblemScenarios, OuterLanesIntoTheMiddleJudgedWhereTheChangesBegan) {
+  test::Snapshot start, b, a;
+  start.add(80, 0, 20);  // a step before: both centred in the outer lanes, 4 m apart
+  start.add(84, 2, 24);
+  b.add(100, 1, 20, -test::kHalfLane);  // both on their lines; the other has drawn 8 m ahead
+  b.add(108, 1, 24, +test::kHalfLane);
+  a.add(120, 1, 20);
+  a.add(131, 1, 22);
+  const auto classify_from = [&](const test::Snapshot& began) {
+    return classify_problem_scenario(b.states, a.states, b.active, 0, 1, test::ring3(), kCar,
+                                     {.front_range_m = 100}, began.states);
+  };
+  EXPECT_EQ(classify_from(start), ProblemScenario::OuterLanesIntoMiddle);
+  EXPECT_EQ(classify_from(b), ProblemScenario::None);  // judged at the fatal step's start
+  // Far apart when they began, level only at the fatal step's start: not the scenario.
+  test::Snapshot far;
+  far.add(80, 0, 20);
+  far.add(95, 2, 10);
+  EXPECT_EQ(classify_from(far), ProblemScenario::None);
+}
+
 TEST(ProblemScenarios, OvertakeCutWhileTheEgoIsHalfWayOver) {
   // The ego started to overtake to the left a step ago (on the line 1|2, index 2); the car that
   // was in front of it in lane 1 now moves left too.
