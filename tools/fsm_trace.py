@@ -97,7 +97,8 @@ def main():
     ap.add_argument("db")
     ap.add_argument("--run", type=int, help="run id (default: the run with the most FSM episodes)")
     ap.add_argument("--steps", type=int, default=3, help="decisions shown before each collision")
-    ap.add_argument("--circumference", type=float, default=1800.0)
+    ap.add_argument("--circumference", type=float, default=2100.0,
+                    help="the ring's, m (default: the shipped highway3)")
     ap.add_argument("--length", type=float, default=6.0, help="vehicle length, m")
     ap.add_argument("--clamp", type=float, default=5.0,
                     help="the bound on the FSM's acceleration, m/s^2 (kinematics.hard_accel)")

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- highway3: closed one-way ring, circumference 1800.0 m, radius 1800/(2*pi) = 286.4789 m, centre (200, 200).
-     Counter-clockwise; source for tools/make-network.sh. The circumference is calibrated (issue 18,
-     docs/world.md); tools/make_ring.py 1800 writes the same geometry. -->
+<!-- highway3: closed one-way ring, circumference 2100.0 m, radius 2100/(2*pi) = 334.2254 m, centre (200, 200).
+     Counter-clockwise; source for tools/make-network.sh. The circumference is calibrated (issue 18;
+     adjusted once, issue 30: docs/world.md); tools/make_ring.py 2100 writes the same geometry. -->
 <!-- Lane i of each edge continues on lane i of the next edge (i = 0, 1, 2); nothing else. -->
 <connections xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/connections_file.xsd">
     <connection from="e0" to="e1" fromLane="0" toLane="0"/>

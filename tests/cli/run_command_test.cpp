@@ -105,7 +105,7 @@ TEST(RunCommand, SummaryShowsMpgeOverCollisionFreeEpisodes) {
   args.pop_back();  // with the summary
   args.insert(args.end(), {"--ego-policy", "random"});
   // Episodes of 40 s, so that a random ego both collides (after its MPGe is defined) and survives
-  // among them on the calibrated 1800 m ring.
+  // among them on the calibrated 2100 m ring.
   const auto r = test::run_ecosim(args);
   ASSERT_EQ(r.code, 0) << r.err;
 
@@ -374,8 +374,8 @@ TEST(RunCommand, AChangedNetworkIsAnotherRunHoweverTheConfigurationNamesIt) {
     args[1] = scenario.string();
     ASSERT_EQ(test::run_ecosim(args).code, 0);
     std::string net = read_text_file(dir.path() / "ring.net.xml");
-    for (std::size_t p = net.find("length=\"450.00\""); p != std::string::npos;
-         p = net.find("length=\"450.00\"", p)) {
+    for (std::size_t p = net.find("length=\"525.00\""); p != std::string::npos;
+         p = net.find("length=\"525.00\"", p)) {
       net.replace(p, 15, "length=\"500.00\"");
     }
     dir.write("ring.net.xml", net);

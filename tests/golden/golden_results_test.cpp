@@ -32,7 +32,8 @@ namespace {
 // its level-0 ego collided only once in 4 and the fixture must hold several ego collisions.
 // And again with part 2: lane changes take 2 s (kinematics.lane_change_s), a car mid-change is
 // seen in both lanes, and collisions use lateral positions; the runs hash holds the new key.
-// And with part 3: the shipped ring's circumference is 1800 m (calibrated, docs/world.md).
+// And with part 3: the shipped ring's circumference is 1800 m (calibrated, docs/world.md; since
+// issue 30, tests/data/highway3-1800).
 // Episodes again with results schema 5: the new column kinetic_energy_change_j; nothing else moved.
 // And with schema 6 (issue 20): the new column ego_addon_aborts (0 here: no add-on); the steps,
 // runs, training and policy hashes did not move, so runs without the add-on are as before.
@@ -49,12 +50,14 @@ constexpr const char* kGoldenPolicy = "3bf877840e85d62b";
 // columns of the ego's collisions; nothing else moved. Episodes and steps again with issue 32's
 // FSM reading: with the traction limit, ecosim no longer clamps the FSM's acceleration to +-5 m/s^2
 // (the vehicle bounds it), so the fixture's FSM episodes move; the runs, training and policy hashes
-// did not, and the world without the limit keeps the clamp and its hashes above.
-constexpr const char* kLimitedEpisodes = "d00ceeb548803618";
-constexpr const char* kLimitedSteps = "8c8c15b3b937837f";
-constexpr const char* kLimitedRuns = "43a81537b75459d5";
-constexpr const char* kLimitedTraining = "82b8c26ffed3537b";
-constexpr const char* kLimitedPolicy = "ebd27cf96c65e97a";
+// did not, and the world without the limit keeps the clamp and its hashes above. Every hash again
+// with issue 30's one adjustment of the calibrated ring, 1800 -> 2100 m (docs/world.md): the world
+// before issue 30 keeps its hashes on a copy of the 1800-m ring (tests/data/highway3-1800).
+constexpr const char* kLimitedEpisodes = "21e0e44cf4f51a14";
+constexpr const char* kLimitedSteps = "4f4d6ef47efaac7c";
+constexpr const char* kLimitedRuns = "b3cd2ec38bbf887b";
+constexpr const char* kLimitedTraining = "369dc42033bea682";
+constexpr const char* kLimitedPolicy = "eacc8ce1c779061d";
 
 // Results schema 8's and 9's columns, dropped to hash the world without the limit as before.
 const std::string kDropSchema8Columns = test::kDropSchema9 + test::kDropSchema8;
@@ -86,14 +89,18 @@ class GoldenResults : public ::testing::Test {
  protected:
   // Paths that differ between checkouts and temp dirs become placeholders.
   std::string normalise(const std::string& s) const {
-    return replace_all(replace_all(s, dir_.path().string(), "<tmp>"), source_root().string(),
+    // The old world's copy of the ring reads as the shipped scenario it was
+    // (tests/data/highway3-1800).
+    const std::string shipped = replace_all(s, scenario_.parent_path().string(),
+                                            test::shipped_scenario().parent_path().string());
+    return replace_all(replace_all(shipped, dir_.path().string(), "<tmp>"), source_root().string(),
                        "<src>");
   }
   static std::filesystem::path source_root() {
     return test::shipped_scenario().parent_path().parent_path().parent_path();
   }
   std::string experiment_head(int seed, int episodes, int steps) const {
-    return "scenario: " + test::shipped_scenario().string() + "\nseed: " + std::to_string(seed) +
+    return "scenario: " + scenario_.string() + "\nseed: " + std::to_string(seed) +
            "\nepisodes: " + std::to_string(episodes) + "\nepisode_steps: " + std::to_string(steps) +
            "\nego: {vehicle: " + (data_dir() / "vehicles/leaf40/vehicle.yaml").string() + "}\n";
   }
@@ -150,7 +157,7 @@ class GoldenResults : public ::testing::Test {
             "{level0: level0, level1: random, level2: 'constant:move_left'}}\n"
             "record: {steps: all, out: " +
             name + ".db}\n");
-    const std::string scenario = test::shipped_scenario().string();
+    const std::string scenario = scenario_.string();
     const auto with = [&](std::vector<std::string> args) {
       args.insert(args.end(), extra.begin(), extra.end());
       return test::run_ecosim(args).code;
@@ -213,6 +220,7 @@ class GoldenResults : public ::testing::Test {
   }
 
   test::TempDir dir_;
+  std::filesystem::path scenario_ = test::shipped_scenario();
 };
 
 TEST_F(GoldenResults, RunTrainAndTrainedPolicyHashToTheStoredValues) {
@@ -226,6 +234,8 @@ TEST_F(GoldenResults, RunTrainAndTrainedPolicyHashToTheStoredValues) {
 
 TEST_F(GoldenResults, WithoutTheTractionLimitTheWorldBeforeIssue30IsUnchanged) {
   const std::vector<std::string> none = {"--set", "kinematics.powertrain_limit=none"};
+  // That world's ring: 1800 m (issue 30 adjusted the shipped one to 2100 m).
+  scenario_ = source_root() / "tests/data/highway3-1800/scenario.sumocfg";
   const Hashes h = run_fixture("golden", none, true);  // the same names: they are hashed
   EXPECT_EQ(h.episodes, kGoldenEpisodes);
   EXPECT_EQ(h.steps, kGoldenSteps);

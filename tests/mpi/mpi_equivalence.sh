@@ -44,7 +44,7 @@ for n in 2 3; do
   /usr/bin/python3 "$compare" "$tmp/run1.db" "$tmp/run$n.db"
 done
 
-# Issue 19 B under MPI: a campaign whose densest cell does not fit on the ring (93 cars, 47 fit
+# Issue 19 B under MPI: a campaign whose densest cell does not fit on the ring (93 cars, 56 fit
 # with 100-m gaps) is refused by rank 0 before any run row, and the other ranks do not hang.
 sed -e "s|\.\./\.\./|$src/|g" -e 's/^  min_gap_m: 10 /  min_gap_m: 100 /' \
   "$src/sumo_scenarios/highway3/experiment.yaml" > "$tmp/wide.yaml"
@@ -64,7 +64,7 @@ timeout 120 "${mpirun[@]}" -np 2 "$ecosim" eval "$tmp/over.yaml" --out "$tmp/ove
 rc=$?
 set -e
 [ "$rc" -eq 2 ] || { cat "$tmp/over.log"; echo "mpi_equivalence: FAIL: over capacity exited $rc, not 2"; exit 1; }
-grep -q "over.yaml: cars: expected at most 47 cars" "$tmp/over.log" ||
+grep -q "over.yaml: cars: expected at most 56 cars" "$tmp/over.log" ||
   { cat "$tmp/over.log"; echo "mpi_equivalence: FAIL: no capacity message"; exit 1; }
 [ ! -e "$tmp/over.db" ] || { echo "mpi_equivalence: FAIL: over.db was written"; exit 1; }
 

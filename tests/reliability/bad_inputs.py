@@ -355,7 +355,7 @@ CASES = [
     # Issue 19 B: the capacity was checked after episodes ran, blaming the experiment's key.
     dict(name="eval_cars_over_capacity", issue19="B", setup=campaign_over_capacity,
          argv=["eval", "{dir}/c.yaml", "--quiet"], code=2,
-         err="c.yaml: cars: expected at most 47 cars", dbs=BASE, unchanged="rows",
+         err="c.yaml: cars: expected at most 56 cars", dbs=BASE, unchanged="rows",
          runs_same=True),
     # Issue 19 E: it passed the ring check and failed after an episode with an unfinished run.
     dict(name="network_with_internal_lanes", issue19="E", setup=network_with_internal_lanes,
@@ -444,11 +444,11 @@ CASES = [
     dict(name="cars_50_72", issue12="5",
          argv=RUN + ["--episodes", "30", "--episode-steps", "2", "--record", "none", "--quiet",
                      "--cars", "50-72"], code=0, dbs=BASE, unchanged="integrity"),
-    # The 1800 m ring holds 335 cars at 10 m gaps, beyond --cars' 200: at 100 m, 3 x 16 - 1 = 47.
+    # The 2100 m ring holds 392 cars at 10 m gaps, beyond --cars' 200: at 100 m, 3 x 19 - 1 = 56.
     dict(name="cars_over_capacity", issue12="5",
          setup=write_experiment(replace=[(r"^  min_gap_m: 10 ", "  min_gap_m: 100 ")]),
-         argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL + ["--cars", "48"], code=2,
-         err="traffic.cars: expected at most 47 cars", dbs=BASE),
+         argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL + ["--cars", "57"], code=2,
+         err="traffic.cars: expected at most 56 cars", dbs=BASE),
     dict(name="replay_begin_past_end", issue12="10",
          argv=["replay", "{db}", "--episode", "0", "--begin", "500", "--headless", "--delay", "0"],
          code=2, err="--begin", dbs={"db": "rec60"}),

@@ -25,7 +25,7 @@ SumoOptions one_step_changes() {
 
 TEST(SumoTraffic, OpensTheShippedRing) {
   SumoTraffic t(shipped());
-  EXPECT_DOUBLE_EQ(t.road().circumference_m, 1800.0);  // calibrated (docs/world.md)
+  EXPECT_DOUBLE_EQ(t.road().circumference_m, 2100.0);  // calibrated (docs/world.md)
   EXPECT_EQ(t.road().lanes, 3);
   EXPECT_EQ(t.road().edges.size(), 4u);
   EXPECT_DOUBLE_EQ(t.vehicle_length_m(), 6.0);
@@ -34,13 +34,13 @@ TEST(SumoTraffic, OpensTheShippedRing) {
 
 TEST(SumoTraffic, InsertsWhereAndAsFastAsAsked) {
   SumoTraffic t(shipped());
-  t.reset({{true, 2, 10.0, 22.0}, {false, 0, 480.0, 18.5}, {false, 1, 1799.0, 25.0}});
+  t.reset({{true, 2, 10.0, 22.0}, {false, 0, 600.0, 18.5}, {false, 1, 2099.0, 25.0}});
   const auto a = t.state(0), b = t.state(1), c = t.state(2);
   EXPECT_NEAR(a.s, 10.0, 1e-9);
   EXPECT_EQ(a.lane, 2);
   EXPECT_DOUBLE_EQ(a.speed, 22.0);
-  EXPECT_NEAR(b.s, 480.0, 1e-9);
-  EXPECT_NEAR(c.s, 1799.0, 1e-9);
+  EXPECT_NEAR(b.s, 600.0, 1e-9);
+  EXPECT_NEAR(c.s, 2099.0, 1e-9);
   EXPECT_EQ(t.pose(1).edge, "e1");
 }
 
@@ -52,7 +52,7 @@ TEST(SumoTraffic, SetSpeedReachesTheCommandedSpeedWithBallisticMotion) {
     t.command(0, cmd, 1);
     t.step();
     const auto st = t.state(0);
-    s = wrap_ring(s + 0.5 * (v + cmd), 1800.0);
+    s = wrap_ring(s + 0.5 * (v + cmd), 2100.0);
     v = cmd;
     EXPECT_DOUBLE_EQ(st.speed, cmd);
     EXPECT_NEAR(st.s, s, 1e-6);
@@ -202,7 +202,7 @@ TEST(SumoTraffic, ComputedPositionsAreSumosToTheBit) {
   for (int episode = 0; episode < 3; ++episode) {
     std::vector<Placement> p;
     for (int i = 0; i < n; ++i) {
-      p.push_back({i == 0, i % 3, 1800.0 * i / n + 3.0 * u(rng), 15.0 + 15.0 * u(rng)});
+      p.push_back({i == 0, i % 3, 2100.0 * i / n + 3.0 * u(rng), 15.0 + 15.0 * u(rng)});
     }
     t.reset(p);
     std::vector<double> speed(n);
