@@ -64,12 +64,16 @@ LaneNearest nearest_in_lane(std::span<const int> lane, const std::vector<Vehicle
   LaneNearest r;
   const std::size_t n = lane.size();
   if (n == 0) return r;
-  // The usual case in four distances (issue 31): the two entries from p on and the two before it,
-  // none of them `self`, with no tie and nothing at distance 0. Then the loops below would stop
-  // after exactly these, with the first entry in front and the last behind.
+  // The usual case in four distances (issue 31): the two entries from p on (past `self` when it
+  // is the entry at p) and the two before p, none of them `self`, with no tie and nothing behind
+  // at distance 0. Then the loops below would stop after exactly these, with the first entry in
+  // front and the last behind.
   if (n >= 4) {
-    const std::size_t f = p < n ? p : p - n, g = f + 1 < n ? f + 1 : 0;
+    std::size_t f = p < n ? p : p - n;
     const std::size_t l = f > 0 ? f - 1 : n - 1, m = l > 0 ? l - 1 : n - 1;
+    // In its own lane the vehicle is usually the entry at p: the loops skip it, and so does this.
+    if (lane[f] == self && n >= 5) f = f + 1 < n ? f + 1 : 0;
+    const std::size_t g = f + 1 < n ? f + 1 : 0;
     const int jf = lane[f], jg = lane[g], jl = lane[l], jm = lane[m];
     if (jf != self && jg != self && jl != self && jm != self) {
       const auto ahead_of = [&](int j) {
