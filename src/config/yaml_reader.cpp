@@ -12,18 +12,32 @@
 namespace ecosim {
 namespace {
 
-std::string mark_text(const std::filesystem::path& file, const YAML::Mark& m) {
-  if (m.is_null()) return file.string();
-  return file.string() + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+std::string mark_text(const std::string& source, const YAML::Mark& m) {
+  if (m.is_null()) return source;
+  return source + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
 }
+
+// The most values a YAML text may hold once its aliases are followed: ecosim's files hold hundreds.
+// An alias (*name) stands for a whole copy of its anchor (&name), so nested aliases multiply:
+// 460 bytes of them (the "billion laughs" shape) stood for 10^8 values, and every walk over the
+// tree took minutes (issue 33 D). The first walk, the check below, counts and stops.
+constexpr std::size_t kMaxYamlValues = 100000;
 
 // yaml-cpp keeps every pair of a map with a repeated key and finds the first: a value written
 // twice would be read silently from its first spelling. Any repetition, at any depth, is an error.
-void expect_unique_keys(const YAML::Node& node, const std::filesystem::path& file,
-                        const std::string& where) {
+// `budget` counts the values visited, aliases followed.
+void expect_unique_keys(const YAML::Node& node, const std::string& source, const std::string& where,
+                        std::size_t& budget) {
+  if (budget == 0) {
+    throw InputError(mark_text(source, node.Mark()) + ": expected at most " +
+                     std::to_string(kMaxYamlValues) +
+                     " values, found more once its aliases are followed (each *alias stands for a "
+                     "copy of its &anchor; ecosim's files need none)");
+  }
+  --budget;
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
-      expect_unique_keys(node[i], file, where + "[" + std::to_string(i) + "]");
+      expect_unique_keys(node[i], source, where + "[" + std::to_string(i) + "]", budget);
     }
     return;
   }
@@ -34,12 +48,18 @@ void expect_unique_keys(const YAML::Node& node, const std::filesystem::path& fil
     const std::string dotted = where.empty() ? key : where + "." + key;
     const auto [first, fresh] = seen.emplace(key, kv.first.Mark());
     if (!fresh) {
-      throw InputError(mark_text(file, kv.first.Mark()) + ": " + dotted +
+      throw InputError(mark_text(source, kv.first.Mark()) + ": " + dotted +
                        ": expected each key once, found it again (first at line " +
                        std::to_string(first->second.line + 1) + ")");
     }
-    expect_unique_keys(kv.second, file, dotted);
+    expect_unique_keys(kv.second, source, dotted, budget);
   }
+}
+
+void expect_unique_keys(const YAML::Node& node, const std::string& source,
+                        const std::string& where) {
+  std::size_t budget = kMaxYamlValues;
+  expect_unique_keys(node, source, where, budget);
 }
 
 }  // namespace
@@ -70,16 +90,16 @@ YamlReader YamlReader::load_text(const std::string& text, const std::string& sou
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(mark_text(*file, e.mark) +
+    throw InputError(mark_text(file->string(), e.mark) +
                      ": expected valid YAML, found a syntax error: " + e.msg);
   }
   YamlReader r(root, file, "");
   if (!root.IsMap()) {
-    throw InputError(mark_text(*file, root.Mark()) +
+    throw InputError(mark_text(file->string(), root.Mark()) +
                      ": expected a map of settings at the top level, found " +
                      describe_yaml_node(root));
   }
-  expect_unique_keys(root, *file, "");
+  expect_unique_keys(root, file->string(), "");
   return r;
 }
 
@@ -106,6 +126,8 @@ YamlReader YamlReader::load_file(const std::filesystem::path& path,
     } catch (const YAML::ParserException& e) {
       throw InputError("--set " + set + ": expected a YAML value, found a syntax error: " + e.msg);
     }
+    // The file's rules for the value too: each key once, and a bounded size (issue 33 E, D).
+    expect_unique_keys(value, "--set " + set, key);
     // Walks down the dotted key through handles (YAML::Node is one), making missing maps.
     const std::vector<std::string> parts = split_path(key);
     YAML::Node at = r.node_;
@@ -137,7 +159,7 @@ std::string YamlReader::position(const YAML::Mark& m, const std::string& dotted_
       if (m.is_null() && key.rfind(dotted_key + ".", 0) == 0) return "--set " + text;
     }
   }
-  return mark_text(*file_, m);
+  return mark_text(file_->string(), m);
 }
 
 std::string YamlReader::dotted(std::string_view key) const {

@@ -1,5 +1,7 @@
 #include "config/yaml_reader.hpp"
 
+#include <chrono>
+
 #include "support/error_matchers.hpp"
 #include "support/temp_dir.hpp"
 #include "util/errors.hpp"
@@ -92,6 +94,45 @@ TEST(YamlReader, SettingsFromTheCommandLineReplaceOrAddKeys) {
                    HasSubstr("--set m..x=1: expected KEY=VALUE"));
   EXPECT_THROW_MSG(YamlReader::load_file(file, {"seed=[1"}), InputError,
                    HasSubstr("--set seed=[1: expected a YAML value, found a syntax error"));
+}
+
+// Issue 33 D: nested aliases (the "billion laughs" shape) stood for 10^8 values and stalled every
+// reader for minutes. Ten levels of ten now stop at the first walk, at once, and say why.
+std::string alias_bomb(int levels) {
+  std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i <= levels; ++i) {
+    const std::string me = "a" + std::to_string(i), below = "*a" + std::to_string(i - 1);
+    text += me + ": &" + me + " [";
+    for (int k = 0; k < 10; ++k) text += (k ? ", " : "") + below;
+    text += "]\n";
+  }
+  return text;
+}
+
+TEST(YamlReader, AliasesThatExpandBeyondABoundAreRefusedAtOnce) {
+  const auto started = std::chrono::steady_clock::now();
+  EXPECT_THROW_MSG(YamlReader::load_text(alias_bomb(10), "bomb.yaml"), InputError,
+                   HasSubstr("bomb.yaml:1:"));
+  EXPECT_THROW_MSG(YamlReader::load_text(alias_bomb(10), "bomb.yaml"), InputError,
+                   HasSubstr("expected at most 100000 values, found more once its aliases are "
+                             "followed"));
+  // Within a second, where the bomb took 18 s at 8 levels before (a generous bound, not a timing
+  // target: the bound stops the walk after 10^5 values).
+  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(10));
+  // A few aliases within the bound are still read.
+  const auto y = YamlReader::load_text("base: &b {x: 1}\ncopy: *b\n", "ok.yaml");
+  EXPECT_EQ(y.child("copy").number("x"), 1);
+}
+
+// Issue 33 E: the same key twice in a --set value was accepted (the first won).
+TEST(YamlReader, ASetValueWithAKeyTwiceIsRefusedLikeAFile) {
+  test::TempDir dir;
+  const auto file = dir.write("c.yaml", "seed: 1\ntraffic: {cars: 3}\n");
+  EXPECT_THROW_MSG(YamlReader::load_file(file, {"traffic={cars: 5, cars: 6}"}), InputError,
+                   HasSubstr("--set traffic={cars: 5, cars: 6}:1:11: traffic.cars: expected each "
+                             "key once, found it again"));
+  EXPECT_THROW_MSG(YamlReader::load_file(file, {"seed=" + alias_bomb(6)}), InputError,
+                   HasSubstr("expected at most 100000 values"));
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ command the suite checks:
     (mode "bytes", the default) the file is byte-identical: input errors are found before the
     database is opened for writing.
 
-Rows with an `issue12` or `issue19` field are the defects issue 12 or 19 lists (its item numbers or
+Rows with an `issue12`, `issue19` or `issue33` field are the defects issue 12, 19 or 33 lists (its item numbers or
 letters), fixed since; they are printed in a section of their own and count like the others. A row with `known` is a defect
 still open: it is expected to fail, and fails the suite once it passes, until the row is updated.
 
@@ -323,6 +323,16 @@ CASES = [
     dict(name="yaml_duplicate_key", issue12="10", setup=write_experiment("seed: 2\n"),
          argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2, err="expected each key once",
          dbs=BASE),
+    # Issue 33 D and E: an alias bomb in a configuration (10 levels of 10) stops at once, and a
+    # --set value with a key twice is refused as in a file.
+    dict(name="yaml_alias_bomb", issue33="D",
+         setup=write_experiment("bomb: &a0 [x, x, x, x, x, x, x, x, x, x]\n" + "".join(
+             f"bomb{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 10) + "]\n" for i in range(1, 11))),
+         argv=RUN + ["--config", "{dir}/exp.yaml"] + SMALL, code=2,
+         err="expected at most 100000 values, found more once its aliases are followed", dbs=BASE),
+    dict(name="set_duplicate_key", issue33="E",
+         argv=RUN + SMALL + ["--set", "traffic={cars: 5, cars: 6}"], code=2,
+         err="traffic.cars: expected each key once", dbs=BASE),
     dict(name="cycle_soc_nan", issue12="10", argv=["cycle", "udds", "--soc", "nan"], code=2,
          err="--soc: expected a number"),
     dict(name="cycle_speed_1e30", issue12="10", setup=cycle_with_huge_speed,
@@ -685,8 +695,11 @@ def report(case, result, problems):
 
 
 def issue_of(case):
-    """12 or 19 for a row of the defects that issue lists (field issue12 / issue19), else None."""
-    return next((n for n in (12, 19) if case.get(f"issue{n}")), None)
+    """12, 19 or 33 for a row of the defects that issue lists (field issue12 / 19 / 33), else None."""
+    return next((n for n in ISSUES if case.get(f"issue{n}")), None)
+
+
+ISSUES = (12, 19, 33)
 
 
 def main():
@@ -707,7 +720,8 @@ def main():
         results = {}
         for section, issue in (("existing behaviour", None),
                                ("issue 12 (the defects it lists, by item)", 12),
-                               ("issue 19 (the defects it lists, by item)", 19)):
+                               ("issue 19 (the defects it lists, by item)", 19),
+                               ("issue 33 (the defects it lists, by item)", 33)):
             part = [c for c in cases if issue_of(c) == issue]
             if part:
                 print(f"-- {section}")
@@ -715,7 +729,7 @@ def main():
                 results[case["name"]] = report(case, *run_case(case, ecosim, root, templates))
         passed = sum(results.values())
         counts = []
-        for number in (12, 19):
+        for number in ISSUES:
             rows = [c["name"] for c in cases if issue_of(c) == number]
             counts.append(f"issue {number} rows: {sum(results[n] for n in rows)} of {len(rows)} passed")
         print(f"{len(results)} cases, {passed} passed ({'; '.join(counts)}; "
