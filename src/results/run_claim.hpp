@@ -3,8 +3,9 @@
 // the missing episodes, and the second died at its first insert with a raw UNIQUE-constraint
 // error after doing its work. The claim is an exclusive lock (flock) on a small file beside the
 // database, taken before any episode is chosen and released when the process ends, however it
-// ends: a killed run leaves no stale claim. Different shards of one run (several machines on one
-// shared database) take different claims.
+// ends: a killed run leaves no stale claim. The file is removed when the claim ends normally (a
+// killed process leaves it behind, unlocked, and the next claim takes it). Different shards of one
+// run (several machines on one shared database) take different claims.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -22,6 +23,7 @@ class RunClaim {
 
  private:
   int fd_ = -1;
+  std::string name_;  // the lock file's path
 };
 
 }  // namespace ecosim

@@ -185,6 +185,10 @@ TEST(RunCommand, RerunAddsNothingAndMoreEpisodesContinueTheRun) {
   EXPECT_EQ(count_rows(db, "SELECT count(*) FROM runs"), 1);
   ASSERT_EQ(test::run_ecosim(run_args(db, 3)).code, 0);
   EXPECT_EQ(count_rows(db, "SELECT count(*) FROM runs"), 1);
+  // The run's claim is gone with it: no lock file is left beside the database (issue 33).
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
+    EXPECT_EQ(e.path().filename().string().find(".lock-"), std::string::npos) << e.path();
+  }
   EXPECT_EQ(count_rows(db, "SELECT count(*) FROM episodes"), 3);
   // The first two episodes are untouched, and the third equals a fresh three-episode run's.
   const auto fresh = dir.path() / "fresh.db";
