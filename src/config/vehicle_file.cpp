@@ -1,7 +1,12 @@
 #include "config/vehicle_file.hpp"
 
+#include <algorithm>
+#include <limits>
+#include <vector>
+
 #include "config/yaml_reader.hpp"
 #include "powertrain/map_loading.hpp"
+#include "powertrain/step_motion.hpp"
 #include "util/csv_table.hpp"
 #include "util/data_dir.hpp"
 #include "util/errors.hpp"
@@ -11,6 +16,27 @@
 
 namespace ecosim {
 namespace {
+
+// The most electric power the motor can ask for: T w / eta over the envelope, at the maps' grid
+// points (every MG speed of either map, every torque of the efficiency map up to T_mgMax, and
+// T_mgMax itself).
+double peak_motor_power_w(const BevParams& p) {
+  std::vector<double> rpms(p.motor_max_torque_nm.x().begin(), p.motor_max_torque_nm.x().end());
+  rpms.insert(rpms.end(), p.motor_efficiency.x().begin(), p.motor_efficiency.x().end());
+  double peak = 0;
+  for (const double rpm : rpms) {
+    const double t_max = p.motor_max_torque_nm(rpm).value;
+    const double w = rpm / kRadPerSecToRpm;
+    std::vector<double> torques = {t_max};
+    for (const double t : p.motor_efficiency.y()) {
+      if (t > 0 && t < t_max) torques.push_back(t);
+    }
+    for (const double t : torques) {
+      peak = std::max(peak, t * w / p.motor_efficiency(rpm, t).value);
+    }
+  }
+  return peak;
+}
 
 // Reads the CSV named by `key`, recording it among the vehicle's input files.
 CsvTable read_map(const YamlReader& y, std::string_view key, VehicleFile& out) {
@@ -130,6 +156,26 @@ VehicleFile load_vehicle_file(const std::filesystem::path& path) {
     Eigen::VectorXd ocv = raw.y();
     out.ocv_points_made_monotone = make_non_decreasing(ocv);
     p.cell_ocv_v = Table1D(raw.x(), ocv, raw.name());
+  }
+  // A pack that cannot deliver the motor's peak power leaves eq 1.13 without a solution: the run
+  // stopped mid-episode with "negative discriminant" and no file named (issue 33 L). The pack's
+  // most power, (Ns V_oc)^2 / (4 Ns/Np R), at its lowest OCV, must cover it before any work.
+  const double v_oc = p.cell_ocv_v.y().minCoeff();
+  const double pack_r =
+      p.cells_series / static_cast<double>(p.cells_parallel) * p.cell_resistance_ohm;
+  const double pack_max_w = pack_r > 0
+                                ? (p.cells_series * v_oc) * (p.cells_series * v_oc) / (4 * pack_r)
+                                : std::numeric_limits<double>::infinity();
+  const double motor_peak_w = peak_motor_power_w(p);
+  if (pack_max_w < motor_peak_w) {
+    batt.fail("cells_series",
+              "a pack that can deliver the motor's peak electric power, " +
+                  number_text(motor_peak_w / 1000) + " kW (eq 1.13 at the lowest OCV of " +
+                  number_text(v_oc) + " V per cell)",
+              "at most " + number_text(pack_max_w / 1000) + " kW with cells_series " +
+                  std::to_string(p.cells_series) + ", cells_parallel " +
+                  std::to_string(p.cells_parallel) + " and cell_resistance_ohm " +
+                  number_text(p.cell_resistance_ohm));
   }
   return out;
 }

@@ -92,5 +92,15 @@ TEST_F(VehicleCopy, OcvMapInPercentIsRejected) {
                    HasSubstr(ocv + ":3: soc: expected a value in [0, 1], found 50"));
 }
 
+// Issue 33 L: a pack too small for the motor ran until eq 1.13 had no solution, then stopped
+// mid-episode naming no file. It is refused at load, naming the key and both powers.
+TEST_F(VehicleCopy, APackThatCannotFeedTheMotorIsRefusedAtLoad) {
+  EXPECT_THROW_MSG(load_vehicle_file(with("cells_series: 96", "cells_series: 1")), InputError,
+                   HasSubstr("battery.cells_series: expected a pack that can deliver the motor's "
+                             "peak electric power, 118.28"));
+  EXPECT_THROW_MSG(load_vehicle_file(dir.path() / "vehicle.yaml"), InputError,
+                   HasSubstr("found at most 2.45 kW with cells_series 1, cells_parallel 2"));
+}
+
 }  // namespace
 }  // namespace ecosim

@@ -60,6 +60,22 @@ def absolute_experiment_text(extra="", replace=()):
     return text + extra
 
 
+def pack_of_one_cell(case_dir):
+    """The shipped vehicle with a pack of one cell in series: far too little for its motor."""
+    out = case_dir / "vehicle"
+    shutil.copytree(REPO / "data/vehicles/leaf40", out)
+    text = (out / "vehicle.yaml").read_text()
+    (out / "vehicle.yaml").write_text(text.replace("cells_series: 96", "cells_series: 1"))
+
+
+def vehicle_of_negative_mass(case_dir):
+    """The shipped vehicle with a mass of -5 kg."""
+    out = case_dir / "vehicle"
+    shutil.copytree(REPO / "data/vehicles/leaf40", out)
+    text = (out / "vehicle.yaml").read_text()
+    (out / "vehicle.yaml").write_text(re.sub(r"(?m)^mass_kg: .*$", "mass_kg: -5", text))
+
+
 def write_experiment(extra="", replace=()):
     def setup(d):
         (d / "exp.yaml").write_text(absolute_experiment_text(extra, replace))
@@ -333,6 +349,17 @@ CASES = [
     dict(name="set_duplicate_key", issue33="E",
          argv=RUN + SMALL + ["--set", "traffic={cars: 5, cars: 6}"], code=2,
          err="traffic.cars: expected each key once", dbs=BASE),
+    # Issue 33 L: a car's vehicle file whose pack cannot feed its motor stops the run before work.
+    dict(name="fleet_vehicle_pack_too_small", issue33="L", setup=pack_of_one_cell,
+         argv=RUN + SMALL + ["--set", "fleet.vehicles.level1={dir}/vehicle/vehicle.yaml"], code=2,
+         err="fleet.vehicles.level1: ", dbs=BASE, unchanged="rows"),
+    # Issue 33 M: a broken car vehicle file in a training (the cars' vehicles are its inputs since
+    # issue 30) is refused before work, as in a run.
+    dict(name="train_fleet_vehicle_negative_mass", issue33="M", setup=vehicle_of_negative_mass,
+         argv=["train", str(REPO / "policies/level1.train.yaml"), "--episodes", "2", "--quiet",
+               "--set", "record.out={dir}/t.db", "--set", "training.policy={dir}/t.policy",
+               "--set", "fleet.vehicles.level0={dir}/vehicle/vehicle.yaml"], code=2,
+         err="fleet.vehicles.level0: "),
     dict(name="cycle_soc_nan", issue12="10", argv=["cycle", "udds", "--soc", "nan"], code=2,
          err="--soc: expected a number"),
     dict(name="cycle_speed_1e30", issue12="10", setup=cycle_with_huge_speed,
