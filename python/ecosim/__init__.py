@@ -28,7 +28,8 @@ import os
 import numpy as np
 
 from ._build import SOURCE_DIR
-from ._ecosim import ACTIONS, InputError, _Env, _Policy, cell_seed
+from ._ecosim import ACTIONS, InputError, _Env, _Policy
+from ._ecosim import cell_seed as _cell_seed
 
 try:  # optional (not a Debian 12 package): with it, Env is a gymnasium.Env with its spaces
     import gymnasium as _gym
@@ -84,13 +85,60 @@ def _box(low, high, shape, dtype):
 
 def _setting(key, value):
     """KEY=VALUE as `--set` takes it: strings as written, everything else as JSON (YAML reads it)."""
+    if isinstance(value, np.generic):  # numpy scalars (np.int64(5)) as the Python numbers they hold
+        value = value.item()
     if isinstance(value, str):
         text = value
     elif isinstance(value, bool):
         text = "true" if value else "false"
     else:
-        text = json.dumps(value)
+        try:
+            text = json.dumps(value, default=lambda v: v.tolist() if isinstance(v, np.ndarray) else str(v))
+        except (TypeError, ValueError) as e:
+            raise InputError(f"{key}: expected a number, a string, a list or a map, found {value!r} ({e})")
     return f"{key}={text}"
+
+
+# Python arguments are checked here, at the boundary, with ecosim's messages (issue 33 F-K): a
+# float, a string or a bool is not a whole number, and every range is the CLI's.
+_MAX_SEED = 2 ** 53          # --seed's range
+_MAX_EPISODE = 2 ** 31 - 1   # episode indices are C++ ints
+
+
+def _whole(name, value, lo, hi):
+    """`value` as an int in [lo, hi]: ints and numpy integers only (not bool, float or str)."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise InputError(f"{name}: expected a whole number in [{lo}, {hi}], found {value!r}")
+    v = int(value)
+    if not lo <= v <= hi:
+        raise InputError(f"{name}: expected a whole number in [{lo}, {hi}], found {v}")
+    return v
+
+
+def cell_seed(campaign_seed, cars):
+    """The seed of the cell at n_c = `cars` of a campaign with seed `campaign_seed` (`ecosim
+    eval`'s), for Env(..., vehicle_streams=True): its episode k is the cell's episode k."""
+    return _cell_seed(_whole("campaign_seed", campaign_seed, 0, _MAX_SEED),
+                      _whole("cars", cars, 0, 200))
+
+
+def _action(value, strict=True):
+    """An action index. strict=False (Env.step) leaves a whole number within a C++ int to the
+    core, whose message lists the actions; VecEnv checks all of it before any worker moves."""
+    if not strict and isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_)):
+        if -2 ** 31 <= int(value) < 2 ** 31:
+            return int(value)
+    return _whole("action", value, 0, len(ACTIONS) - 1)
+
+
+def _probability(value):
+    """NaN (not known) or a probability in [0, 1]."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise InputError(f"probability: expected a number in [0, 1] or nan, found {value!r}")
+    p = float(value)
+    if not (math.isnan(p) or 0.0 <= p <= 1.0):
+        raise InputError(f"probability: expected a number in [0, 1] or nan, found {p!r}")
+    return p
 
 
 class Env(_gym.Env if _gym else object):
@@ -154,17 +202,19 @@ class Env(_gym.Env if _gym else object):
         if _gym:  # seeds gymnasium's np_random, which wrappers may use; the episode is ecosim's
             super().reset(seed=seed)
         if seed is not None:
-            self._seed, self._episode = int(seed), -1
-        episode = (options or {}).get("episode", self._episode + 1)
-        self._core.reset(int(episode), self._seed)
-        self._episode = int(episode)
+            self._seed, self._episode = _whole("seed", seed, 0, _MAX_SEED), -1
+        episode = _whole("options['episode']", (options or {}).get("episode", self._episode + 1),
+                         0, _MAX_EPISODE)
+        self._core.reset(episode, self._seed)
+        self._episode = episode
         return self._obs(), self._info()
 
     def step(self, action, probability=math.nan, source=0):
         """Carries out `action` (maintain if it is not allowed now; info["carried_out"] says)."""
-        if isinstance(action, (bool, float)) or not isinstance(action, (int, np.integer)):
-            raise InputError(f"action: expected a whole number 0..{len(ACTIONS) - 1}, found {action!r}")
-        reward, carried_out, terminated, truncated = self._core.step(int(action), probability, source)
+        action = _action(action, strict=False)
+        probability = _probability(probability)
+        source = _whole("source", source, 0, 2)
+        reward, carried_out, terminated, truncated = self._core.step(action, probability, source)
         return self._obs(), reward["r"], terminated, truncated, self._info(reward, carried_out)
 
     def step_with(self, policy):
@@ -220,28 +270,35 @@ class Policy:
 
 def _vec_worker(conn, index, n, args, kwargs):
     """One Env in a process of its own: episodes index, index + n, index + 2n, ... of the seed."""
-    env = Env(*args, **kwargs)
+    try:
+        env = Env(*args, **kwargs)
+    except Exception as e:  # the parent re-raises it with the worker's message
+        conn.send(e)
+        conn.close()
+        return
+    conn.send(None)  # ready
     episode = index - n
     try:
         while True:
             cmd, arg = conn.recv()
-            if cmd == "reset":
-                if arg is not None:
-                    env._seed = int(arg)
-                    episode = index - n
-                episode += n
-                conn.send(env.reset(options={"episode": episode}))
-            elif cmd == "step":
-                obs, reward, terminated, truncated, info = env.step(arg)
-                if terminated or truncated:  # the next episode of this worker starts at once
-                    info["final_observation"] = obs
+            try:  # a refused command is answered with its error; the worker stays (issue 33 G)
+                if cmd == "reset":
+                    if arg is not None:
+                        env._seed = int(arg)
+                        episode = index - n
+                    conn.send(env.reset(options={"episode": episode + n}))
                     episode += n
-                    obs, _ = env.reset(options={"episode": episode})
-                conn.send((obs, reward, terminated, truncated, info))
-            else:
-                break
-    except Exception as e:  # the parent re-raises it with the worker's message
-        conn.send(e)
+                elif cmd == "step":
+                    obs, reward, terminated, truncated, info = env.step(arg)
+                    if terminated or truncated:  # the next episode of this worker starts at once
+                        info["final_observation"] = obs
+                        episode += n
+                        obs, _ = env.reset(options={"episode": episode})
+                    conn.send((obs, reward, terminated, truncated, info))
+                else:
+                    break
+            except Exception as e:
+                conn.send(e)
     finally:
         env.close()
         conn.close()
@@ -255,9 +312,11 @@ class VecEnv:
     (info["final_observation"] holds the last observation), as Gymnasium's vector environments do.
     """
 
+    # One process each: more than the machine has cores only queues them, and each holds a SUMO.
+    MAX_ENVS = 256
+
     def __init__(self, n, scenario, **kwargs):
-        if not isinstance(n, int) or n < 1:
-            raise InputError(f"n: expected a whole number >= 1, found {n!r}")
+        n = _whole("n", n, 1, VecEnv.MAX_ENVS)
         ctx = multiprocessing.get_context("spawn")
         self._conns, self._procs = [], []
         for i in range(n):
@@ -268,15 +327,28 @@ class VecEnv:
             self._procs.append(p)
         self.num_envs = n
         self.action_space = _discrete(len(ACTIONS))
+        try:
+            self._gather()  # every worker made its Env, or the first error is raised here
+        except BaseException:
+            self.close()
+            raise
 
     def _gather(self):
-        out = [c.recv() for c in self._conns]
+        out = []
+        for i, c in enumerate(self._conns):
+            try:
+                out.append(c.recv())
+            except (EOFError, OSError) as e:
+                raise InputError(f"VecEnv: worker {i} ended without an answer ({e!r}); "
+                                 "its Env cannot go on, close this VecEnv") from e
         for x in out:
             if isinstance(x, Exception):
                 raise x
         return out
 
     def reset(self, seed=None):
+        if seed is not None:
+            seed = _whole("seed", seed, 0, _MAX_SEED)
         for c in self._conns:
             c.send(("reset", seed))
         out = self._gather()
@@ -285,8 +357,9 @@ class VecEnv:
     def step(self, actions):
         if len(actions) != self.num_envs:
             raise InputError(f"actions: expected {self.num_envs}, found {len(actions)}")
-        for c, a in zip(self._conns, actions):
-            c.send(("step", int(a)))
+        checked = [_action(a) for a in actions]  # Env.step's rule, before any worker moves
+        for c, a in zip(self._conns, checked):
+            c.send(("step", a))
         out = self._gather()
         obs, rewards, terminated, truncated, infos = zip(*out)
         return (np.stack(obs), np.asarray(rewards), np.asarray(terminated), np.asarray(truncated),

@@ -3,9 +3,11 @@ resets, the command line's error messages, one Env per process. Run by CTest (py
 ECOSIM set to the binary and PYTHONPATH to the build's python/ folder."""
 import importlib.util
 import os
+import math
 import sqlite3
 import subprocess
 
+import numpy as np
 import pytest
 
 import ecosim
@@ -276,3 +278,43 @@ def test_with_vehicle_streams_and_the_cell_seed_env_gives_the_campaigns_episodes
                 seen.append(play(env, k)[0])
         differs += seen[0] != seen[1]
     assert differs > 0
+
+
+# Issue 33 F-K: Python arguments are checked at the boundary with ecosim's messages.
+def test_env_arguments_are_checked_at_the_boundary():
+    with ecosim.Env(SCENARIO, cars=np.int64(5), episode_steps=5) as env:  # K: numpy scalars
+        for bad in (1.5, "3", True):  # J: a seed is a whole number
+            with pytest.raises(ValueError, match="seed: expected a whole number in"):
+                env.reset(seed=bad)
+        with pytest.raises(ValueError, match=r"seed: expected a whole number in \[0, 9007199254740992\]"):
+            env.reset(seed=2 ** 63)
+        with pytest.raises(ValueError, match="options\\['episode'\\]: expected a whole number"):
+            env.reset(options={"episode": 1.5})
+        with pytest.raises(ValueError, match="options\\['episode'\\]: expected a whole number"):
+            env.reset(options={"episode": 2 ** 31})
+        env.reset(seed=1)
+        for p in (math.inf, -1, 2, 1e308):  # I: a probability is in [0, 1] or nan
+            with pytest.raises(ValueError, match="probability: expected a number in \\[0, 1\\] or nan"):
+                env.step(0, p, 1)
+        with pytest.raises(ValueError, match="action: expected a whole number in \\[0, 6\\]"):
+            env.step(2 ** 31)  # K: not pybind11's dump
+        env.step(0, 0.5, 1)  # and the Env goes on
+    for args in ((-1, 5), (1, -1), (1, 10 ** 6), (1.5, 5)):  # K
+        with pytest.raises(ValueError, match="(campaign_seed|cars): expected a whole number"):
+            ecosim.cell_seed(*args)
+
+
+def test_a_vec_env_checks_its_actions_and_survives_a_refused_step():
+    with ecosim.VecEnv(2, SCENARIO, episode_steps=10) as venv:
+        with pytest.raises(RuntimeError, match="no episode under way"):
+            venv.step([0, 0])  # G: the worker's error reaches the caller
+        venv.reset(seed=3)
+        for bad in ([0.5, 1.7], ["1", "2"], [1, True], [0, 9]):  # F and G
+            with pytest.raises(ValueError, match="action: expected a whole number in \\[0, 6\\]"):
+                venv.step(bad)
+        obs, rewards, _, _, _ = venv.step([0, 1])  # and it goes on
+        assert obs.shape == (2, 13) and rewards.shape == (2,)
+    with pytest.raises(ValueError, match="n: expected a whole number in \\[1, 256\\]"):
+        ecosim.VecEnv(10 ** 6, SCENARIO)  # H: n is bounded
+    with pytest.raises(ValueError, match="traffic.cars"):  # H: the worker's message, not a reset pipe
+        ecosim.VecEnv(2, SCENARIO, cars=5000)
