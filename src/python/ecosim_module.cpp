@@ -8,6 +8,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <exception>
 #include <memory>
 #include <optional>
 #include <set>
@@ -22,6 +23,7 @@
 #include "plan/plan.hpp"
 #include "powertrain/bev_powertrain.hpp"
 #include "results/episode_results.hpp"
+#include "results/run_claim.hpp"
 #include "results/sqlite_db.hpp"
 #include "sumo/sumo_traffic.hpp"
 #include "training/training_config.hpp"
@@ -85,9 +87,11 @@ class PyEnv {
     r.vehicle_streams = vehicle_streams;  // true: every vehicle its own stream, as eval's cells
     if (!record.empty()) r.overrides.out = record;
     plan_ = std::make_unique<Plan>(make_plan(std::move(r)));
-    if (!record.empty()) open_record(driver);
+    // Every input is checked before anything is written, as `ecosim run` does (issue 33 C: a
+    // refused network or capacity left an empty unfinished run row).
     traffic_ = make_sumo_traffic(traffic_request(*plan_));
     check_ring_capacity(plan_->config, traffic_->road(), traffic_->vehicle_length_m());
+    if (!record.empty()) open_record(driver);
     env_ = std::make_unique<EgoEnv>(*traffic_, *plan_, observation_count);
     g_env_open = true;
   }
@@ -98,14 +102,25 @@ class PyEnv {
     }
   }
 
+  // Closes whatever happens while the last episode is stored: an error is raised once, and the
+  // Env is closed all the same, so a second close() does nothing and a new Env can be made
+  // (issue 33 B).
   void close() {
     if (!env_) return;
-    store_ended();
-    if (db_) finish_run(*db_, run_id_, utc_now_iso8601());
+    std::exception_ptr error;
+    try {
+      store_ended();
+      if (db_) finish_run(*db_, run_id_, utc_now_iso8601());
+    } catch (...) {
+      error = std::current_exception();
+    }
+    ended_ = false;
     db_.reset();
+    claim_.reset();
     env_.reset();
     traffic_.reset();
     g_env_open = false;
+    if (error) std::rethrow_exception(error);
   }
   EgoEnv& env() {
     if (!env_) throw Error("ecosim.Env: closed");
@@ -201,6 +216,10 @@ class PyEnv {
     db_ = std::make_unique<SqliteDb>(SqliteDb::open_for_writing(plan_->config.out));
     const RunHandle h = open_run(*db_, plan_->run);
     run_id_ = h.run_id;
+    // The claim `ecosim run` takes: a second writer of this run (another Env with the same
+    // driver, or `ecosim run` of it) is refused here, before any work (issue 33 A).
+    claim_ = std::make_unique<RunClaim>(plan_->config.out, "run " + std::to_string(run_id_),
+                                        std::pair{0, 1});
     stored_ = h.episodes_done;
     if (h.resumed) mark_run_unfinished(*db_, run_id_);
     recorded_ = plan_->config;
@@ -219,6 +238,7 @@ class PyEnv {
   std::unique_ptr<Traffic> traffic_;
   std::unique_ptr<EgoEnv> env_;
   std::unique_ptr<SqliteDb> db_;
+  std::unique_ptr<RunClaim> claim_;  // held while the Env records
   std::int64_t run_id_ = 0;
   std::set<int> stored_;
   ExperimentConfig recorded_;

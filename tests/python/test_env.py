@@ -6,6 +6,7 @@ import os
 import math
 import sqlite3
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -318,3 +319,56 @@ def test_a_vec_env_checks_its_actions_and_survives_a_refused_step():
         ecosim.VecEnv(10 ** 6, SCENARIO)  # H: n is bounded
     with pytest.raises(ValueError, match="traffic.cars"):  # H: the worker's message, not a reset pipe
         ecosim.VecEnv(2, SCENARIO, cars=5000)
+
+
+# Issue 33 A-C: the Python recorder writes like `ecosim run`.
+def test_a_second_writer_of_a_recorded_run_is_refused_before_work(tmp_path):
+    db = tmp_path / "r.db"
+    with ecosim.Env(SCENARIO, episode_steps=5, record=db, driver="same") as env:
+        env.reset(seed=env._seed)
+        # A: another process recording the same run (the same configuration and driver) is refused
+        # at once, naming the run, and loses nothing (it did no work).
+        code = ("import ecosim, sys\n"
+                "try:\n"
+                f"    ecosim.Env({SCENARIO!r}, episode_steps=5, record={str(db)!r}, driver='same')\n"
+                "except ValueError as e:\n"
+                "    print(e); sys.exit(3)\n")
+        other = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                               env={**os.environ}, timeout=120)
+        assert other.returncode == 3, other.stderr
+        assert "is being written by another ecosim process" in other.stdout
+        while True:
+            _, _, term, trunc, _ = env.step(0)
+            if term or trunc:
+                break
+    with sqlite3.connect(db) as con:
+        assert con.execute("SELECT count(*) FROM episodes").fetchone()[0] == 1
+        assert con.execute("SELECT count(*) FROM runs WHERE finished_at IS NULL").fetchone()[0] == 0
+
+
+def test_a_failed_close_still_closes_and_a_refused_env_writes_nothing(tmp_path):
+    db = tmp_path / "r.db"
+    env = ecosim.Env(SCENARIO, episode_steps=3, record=db, driver="d")
+    env.reset()
+    while True:
+        _, _, term, trunc, _ = env.step(0)
+        if term or trunc:
+            break
+    # B: storing the episode fails (a trigger refuses it, as a full disk or another writer would).
+    with sqlite3.connect(db) as con:
+        con.execute("CREATE TRIGGER refuse BEFORE INSERT ON episodes "
+                    "BEGIN SELECT RAISE(ABORT, 'refused by the test'); END")
+    with pytest.raises(Exception, match="refused by the test"):
+        env.close()
+    env.close()  # does nothing now
+    with pytest.raises(RuntimeError, match="closed"):
+        env.reset()
+    ecosim.Env(SCENARIO, episode_steps=3).close()  # and a new Env can be made
+    # C: settings refused at construction write nothing to the database.
+    fresh = tmp_path / "fresh.db"
+    with pytest.raises(ValueError, match="min_gap_m"):
+        ecosim.Env(SCENARIO, record=fresh, initial_state__min_gap_m=1000)
+    if fresh.exists():
+        with sqlite3.connect(fresh) as con:
+            tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master")}
+            assert "runs" not in tables or con.execute("SELECT count(*) FROM runs").fetchone()[0] == 0
