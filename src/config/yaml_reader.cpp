@@ -2,12 +2,14 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "config/key_sections.hpp"
 #include "util/canonical_path.hpp"
 #include "util/errors.hpp"
 #include "util/number_text.hpp"
 #include "util/text_file.hpp"
+#include "util/whole_numbers.hpp"
 
 namespace ecosim {
 namespace {
@@ -61,6 +63,10 @@ void expect_unique_keys(const YAML::Node& node, const std::string& source,
   std::size_t budget = kMaxYamlValues;
   expect_unique_keys(node, source, where, budget);
 }
+
+// A whole number in decimal, as `--seed 010` reads it and YAML 1.2 does: yaml-cpp's conversion
+// reads "010" as octal 8 and "0x10" as 16 (issue 33 O).
+std::optional<std::int64_t> decimal(const std::string& text) { return parse_whole_number(text); }
 
 }  // namespace
 
@@ -158,6 +164,13 @@ std::string YamlReader::position(const YAML::Mark& m, const std::string& dotted_
       // A section the setting made (it has no place in the file).
       if (m.is_null() && key.rfind(dotted_key + ".", 0) == 0) return "--set " + text;
     }
+    // A section of the file that a setting changed part of: both are named (issue 33 O:
+    // `--set traffic.mix.level0=1` made the mix sum to 1.85, and the file's line took the blame).
+    std::string changed;
+    for (const auto& [key, text] : *sets_) {
+      if (key.rfind(dotted_key + ".", 0) == 0) changed += (changed.empty() ? "" : ", ") + text;
+    }
+    if (!changed.empty()) return mark_text(file_->string(), m) + " with --set " + changed;
   }
   return mark_text(file_->string(), m);
 }
@@ -246,11 +259,9 @@ double YamlReader::number_in_or(std::string_view key, double lo, double hi, doub
 
 std::int64_t YamlReader::positive_integer(std::string_view key) const {
   const YAML::Node v = value(key, "a positive integer");
-  std::int64_t i = 0;
-  if (!v.IsScalar() || !YAML::convert<std::int64_t>::decode(v, i) || i <= 0) {
-    fail(key, "a positive integer", describe_yaml_node(v));
-  }
-  return i;
+  const std::optional<std::int64_t> i = v.IsScalar() ? decimal(v.Scalar()) : std::nullopt;
+  if (!i || *i <= 0) fail(key, "a positive integer", describe_yaml_node(v));
+  return *i;
 }
 
 std::int64_t YamlReader::whole_number_in(std::string_view key, std::int64_t lo,
@@ -260,7 +271,8 @@ std::int64_t YamlReader::whole_number_in(std::string_view key, std::int64_t lo,
   const YAML::Node v = value(key, expected.c_str());
   std::int64_t i = 0;
   double d = 0;
-  if (v.IsScalar() && YAML::convert<std::int64_t>::decode(v, i)) {
+  if (const auto parsed = v.IsScalar() ? decimal(v.Scalar()) : std::nullopt) {
+    i = *parsed;
   } else if (v.IsScalar() && YAML::convert<double>::decode(v, d) && std::isfinite(d) &&
              d == std::floor(d) && std::abs(d) < 9.2e18) {
     // Whole numbers written as decimals ("25.0", "1e3") were accepted when keys were read as

@@ -135,5 +135,24 @@ TEST(YamlReader, ASetValueWithAKeyTwiceIsRefusedLikeAFile) {
                    HasSubstr("expected at most 100000 values"));
 }
 
+// Issue 33 O: "010" is ten, as `--seed 010` and YAML 1.2 read it (yaml-cpp read it as octal 8).
+TEST(YamlReader, WholeNumbersAreDecimal) {
+  const auto y = YamlReader::load_text("a: 010\nb: 0x10\nc: 25.0\n", "w.yaml");
+  EXPECT_EQ(y.whole_number_in("a", 0, 100), 10);
+  EXPECT_EQ(y.positive_integer("a"), 10);
+  EXPECT_THROW_MSG(y.whole_number_in("b", 0, 100), InputError,
+                   HasSubstr("b: expected a whole number in [0, 100], found '0x10'"));
+  EXPECT_EQ(y.whole_number_in("c", 0, 100), 25);  // decimals that are whole, as before
+}
+
+// Issue 33 O: a check of a whole section that a --set changed part of names the setting too.
+TEST(YamlReader, ASectionChangedByASetNamesTheSet) {
+  test::TempDir dir;
+  const auto file = dir.write("c.yaml", "seed: 1\nm: {a: 1, b: 2}\n");
+  const auto y = YamlReader::load_file(file, {"m.a=5"});
+  EXPECT_THROW_MSG(y.fail("m", "shares that sum to 1", "7"), InputError,
+                   HasSubstr("c.yaml:2:4 with --set m.a=5: m: expected shares that sum to 1"));
+}
+
 }  // namespace
 }  // namespace ecosim
