@@ -145,7 +145,7 @@ class Env(_gym.Env if _gym else object):
     """The ego's environment: `ecosim run`'s episodes, one decision per step.
 
     record="results.db": every episode that ends goes to that results database, as a run of kind
-    `python` named after `driver` (stored when the next episode starts, or at close), so that
+    `python` named after `driver` (stored the moment it ends, as `ecosim run` stores each), so that
     `ecosim episodes` and `ecosim replay` read it; the seed is then the configuration's.
     observation="paper": the paper's discrete observation (13 values in 0..2 for the AV, or 11
     with observations=11), its index in info["observation_index"]; "continuous": float32 gaps (m)

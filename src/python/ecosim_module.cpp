@@ -148,6 +148,7 @@ class PyEnv {
     }
     env().reset(episode, seed);
     ended_ = false;
+    finished_.reset();
   }
   std::vector<int> observation() {
     const Observation o = env().observation();
@@ -174,7 +175,7 @@ class PyEnv {
   // One step in which `driver` decides for the ego inside the loop (EgoEnv::step_with).
   py::tuple step_with(Driver& driver) { return result(env().step_with(driver)); }
   py::dict progress() {
-    const EpisodeResult& e = env().episode();
+    const EpisodeResult& e = current();
     py::dict d;
     d["episode"] = env().episode_index();
     d["step"] = e.steps;
@@ -196,7 +197,7 @@ class PyEnv {
   // action's probability after them.
   std::vector<py::tuple> ego_steps() {
     std::vector<py::tuple> out;
-    for (const EgoStepRow& s : env().episode().ego_steps) {
+    for (const EgoStepRow& s : current().ego_steps) {
       out.push_back(py::make_tuple(s.step, s.action, s.speed_mps, s.powertrain.soc_pct,
                                    s.powertrain.energy_j, s.powertrain.distance_m, s.reward.total,
                                    s.observation, s.probability));
@@ -207,9 +208,15 @@ class PyEnv {
  private:
   py::tuple result(const EgoStepResult& s) {
     ended_ = s.terminated || s.truncated;
+    // A recorded episode is stored the moment it ends, as `ecosim run` stores each: a process
+    // killed after it (SIGTERM, which Python does not turn into cleanup) keeps it (issue 33 O).
+    // Its result stays readable (progress, ego_steps) until the next reset.
+    store_ended();
     return py::make_tuple(reward_dict(s.reward), static_cast<int>(s.carried_out), s.terminated,
                           s.truncated);
   }
+  // The episode under way, or the recorded one that ended and was stored.
+  const EpisodeResult& current() { return finished_ ? *finished_ : env().episode(); }
   void open_record(const std::string& driver) {
     driver_ = driver;
     *plan_->run.run_key += "# driven from Python by " + driver + "\n";
@@ -228,10 +235,11 @@ class PyEnv {
   // An episode that ended (ego collision or its last step) into the database, once.
   void store_ended() {
     if (!db_ || !ended_ || !env_) return;
-    const EpisodeResult r = env_->finish();
-    write_episode(*db_, run_id_, recorded_, r, plan_->config.record_steps == RecordSteps::All);
-    stored_.insert(env_->episode_index());
     ended_ = false;
+    finished_ = env_->finish();
+    write_episode(*db_, run_id_, recorded_, *finished_,
+                  plan_->config.record_steps == RecordSteps::All);
+    stored_.insert(env_->episode_index());
   }
 
   std::unique_ptr<Plan> plan_;
@@ -241,6 +249,7 @@ class PyEnv {
   std::unique_ptr<RunClaim> claim_;  // held while the Env records
   std::int64_t run_id_ = 0;
   std::set<int> stored_;
+  std::optional<EpisodeResult> finished_;  // the recorded episode that ended, until the next reset
   ExperimentConfig recorded_;
   std::string driver_;
   bool ended_ = false;

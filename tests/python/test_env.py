@@ -354,9 +354,10 @@ def test_a_failed_close_still_closes_and_a_refused_env_writes_nothing(tmp_path):
         _, _, term, trunc, _ = env.step(0)
         if term or trunc:
             break
-    # B: storing the episode fails (a trigger refuses it, as a full disk or another writer would).
+    # B: closing the run fails (a trigger refuses its update, as a full disk would).
     with sqlite3.connect(db) as con:
-        con.execute("CREATE TRIGGER refuse BEFORE INSERT ON episodes "
+        assert con.execute("SELECT count(*) FROM episodes").fetchone()[0] == 1  # stored at its end
+        con.execute("CREATE TRIGGER refuse BEFORE UPDATE ON runs "
                     "BEGIN SELECT RAISE(ABORT, 'refused by the test'); END")
     with pytest.raises(Exception, match="refused by the test"):
         env.close()
@@ -372,3 +373,22 @@ def test_a_failed_close_still_closes_and_a_refused_env_writes_nothing(tmp_path):
         with sqlite3.connect(fresh) as con:
             tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master")}
             assert "runs" not in tables or con.execute("SELECT count(*) FROM runs").fetchone()[0] == 0
+
+
+def test_an_ended_episode_is_stored_at_once_and_survives_sigterm(tmp_path):
+    """Issue 33 O: a process killed by SIGTERM after an episode ended kept nothing of it."""
+    db = tmp_path / "r.db"
+    code = ("import ecosim, os, signal\n"
+            f"env = ecosim.Env({SCENARIO!r}, episode_steps=4, record={str(db)!r}, driver='t')\n"
+            "env.reset()\n"
+            "while True:\n"
+            "    _, _, term, trunc, _ = env.step(0)\n"
+            "    if term or trunc:\n"
+            "        break\n"
+            "assert len(env.ego_steps()) > 0  # still readable after it was stored\n"
+            "os.kill(os.getpid(), signal.SIGTERM)\n")
+    killed = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            env={**os.environ}, timeout=120)
+    assert killed.returncode == -15, killed.stderr
+    with sqlite3.connect(db) as con:
+        assert con.execute("SELECT count(*) FROM episodes").fetchone()[0] == 1
