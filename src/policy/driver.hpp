@@ -47,7 +47,7 @@ struct DriverCommand {
   // Of the action; NaN: none (the FSM, and level-k traffic, whose choices are not recorded).
   double probability = std::numeric_limits<double>::quiet_NaN();
   PolicySource source = PolicySource::None;
-  bool addon_abort = false;     // the safety add-on cancelled or took back a lane change
+  bool addon_abort = false;       // the safety add-on cancelled or took back a lane change
   std::optional<FsmTrace> fsm{};  // the FSM's conditions and accelerations (FsmDriver only)
 };
 
