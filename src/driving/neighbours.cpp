@@ -45,6 +45,19 @@ void keep_nearest(double& best, int& who, double d, int j) {
   }
 }
 
+// A vehicle in one lane its footprint overlaps, with its ring position beside it so that sorting
+// and scanning read no state.
+struct Entry {
+  int lane, vehicle;
+  double s;
+};
+
+bool entry_before(const Entry& a, const Entry& b) {
+  if (a.lane != b.lane) return a.lane < b.lane;
+  if (a.s != b.s) return a.s < b.s;
+  return a.vehicle < b.vehicle;
+}
+
 struct LaneNearest {
   double ahead = kNone;  // as in scan_neighbours: wrap_ring(o.s - me.s), in [0, C)
   int front = -1;
@@ -59,8 +72,8 @@ struct LaneNearest {
 // the entries equal to it), or one of those wrapped to 0 at the end; the nearest behind is the
 // last entry with ahead > 0 (with the entries before it that give the same C - ahead).
 // `p` is the index of the first entry at or after me_s (a lower bound; LaneCursor keeps it).
-LaneNearest nearest_in_lane(std::span<const int> lane, const std::vector<VehicleState>& states,
-                            int self, double me_s, double C, std::size_t p) {
+LaneNearest nearest_in_lane(std::span<const Entry> lane, int self, double me_s, double C,
+                            std::size_t p) {
   LaneNearest r;
   const std::size_t n = lane.size();
   if (n == 0) return r;
@@ -72,47 +85,47 @@ LaneNearest nearest_in_lane(std::span<const int> lane, const std::vector<Vehicle
     std::size_t f = p < n ? p : p - n;
     const std::size_t l = f > 0 ? f - 1 : n - 1, m = l > 0 ? l - 1 : n - 1;
     // In its own lane the vehicle is usually the entry at p: the loops skip it, and so does this.
-    if (lane[f] == self && n >= 5) f = f + 1 < n ? f + 1 : 0;
+    if (lane[f].vehicle == self && n >= 5) f = f + 1 < n ? f + 1 : 0;
     const std::size_t g = f + 1 < n ? f + 1 : 0;
-    const int jf = lane[f], jg = lane[g], jl = lane[l], jm = lane[m];
+    const int jf = lane[f].vehicle, jg = lane[g].vehicle, jl = lane[l].vehicle,
+              jm = lane[m].vehicle;
     if (jf != self && jg != self && jl != self && jm != self) {
-      const auto ahead_of = [&](int j) {
-        return wrap_ring(states[static_cast<std::size_t>(j)].s - me_s, C);
-      };
-      const double df = ahead_of(jf), dg = ahead_of(jg), dl = ahead_of(jl), dm = ahead_of(jm);
+      const auto ahead_of = [&](std::size_t k) { return wrap_ring(lane[k].s - me_s, C); };
+      const double df = ahead_of(f), dg = ahead_of(g), dl = ahead_of(l), dm = ahead_of(m);
       if (dg != df && dl != 0 && dm != 0 && C - dm != C - dl) {
         return {df, jf, C - dl, jl};
       }
     }
   }
-  const auto cyclic = [&](std::size_t k) {  // k < n, so one subtraction wraps it
+  const auto cyclic = [&](std::size_t k) -> const Entry& {  // k < n: one subtraction wraps it
     const std::size_t q = p + k;
     return lane[q < n ? q : q - n];
   };
-  const auto ahead_of = [&](int j) {
-    return wrap_ring(states[static_cast<std::size_t>(j)].s - me_s, C);
-  };
+  const auto ahead_of = [&](const Entry& e) { return wrap_ring(e.s - me_s, C); };
   // In front: the run of entries equal to the first, from the start.
   for (std::size_t k = 0; k < n; ++k) {
-    const int j = cyclic(k);
+    const Entry& e = cyclic(k);
+    const int j = e.vehicle;
     if (j == self) continue;
-    const double d = ahead_of(j);
+    const double d = ahead_of(e);
     if (r.front >= 0 && d != r.ahead) break;
     keep_nearest(r.ahead, r.front, d, j);
   }
   // ... or an entry that wrapped to 0, from the end.
   for (std::size_t k = n; k-- > 0;) {
-    const int j = cyclic(k);
+    const Entry& e = cyclic(k);
+    const int j = e.vehicle;
     if (j == self) continue;
-    const double d = ahead_of(j);
+    const double d = ahead_of(e);
     if (d != 0) break;
     keep_nearest(r.ahead, r.front, d, j);
   }
   // Behind: from the end, past the entries at ahead 0 (which are never behind).
   for (std::size_t k = n; k-- > 0;) {
-    const int j = cyclic(k);
+    const Entry& e = cyclic(k);
+    const int j = e.vehicle;
     if (j == self) continue;
-    const double d = ahead_of(j);
+    const double d = ahead_of(e);
     if (d == 0) {
       if (r.rear >= 0) break;
       continue;
@@ -128,13 +141,29 @@ LaneNearest nearest_in_lane(std::span<const int> lane, const std::vector<Vehicle
 // vehicles of a lane, in their sorted order): the lower bound moves forward only, so a whole lane's
 // bounds cost one pass instead of a binary search each (issue 31).
 struct LaneCursor {
-  std::span<const int> lane;
+  std::span<const Entry> lane;
   std::size_t p = 0;
-  std::size_t at_or_after(const std::vector<VehicleState>& states, double s) {
-    while (p < lane.size() && states[static_cast<std::size_t>(lane[p])].s < s) ++p;
+  std::size_t at_or_after(double s) {
+    while (p < lane.size() && lane[p].s < s) ++p;
     return p;
   }
 };
+
+// Sorts by entry_before, fast when the entries are nearly in order: the loop scans every step and
+// the vehicles' order changes little from one step to the next (issue 31). Any correct sort gives
+// the same order, since no two entries compare equal.
+void insertion_sort(std::vector<Entry>& v) {
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    if (!entry_before(v[i], v[i - 1])) continue;
+    const Entry e = v[i];
+    std::size_t k = i;
+    do {
+      v[k] = v[k - 1];
+      --k;
+    } while (k > 0 && entry_before(e, v[k - 1]));
+    v[k] = e;
+  }
+}
 
 }  // namespace
 
@@ -185,23 +214,33 @@ void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vec
   const double C = road.circumference_m;
   out.assign(states.size(), NeighbourScan{});
   // Active vehicles in every lane their footprint overlaps, sorted by lane, then ring position,
-  // then index.
-  struct Entry {
-    int lane, vehicle;
-    double s;  // the vehicle's, beside it so that sorting reads no state
-  };
-  // Scratch of every call, kept between calls: the loop scans every step (issue 31).
+  // then index. Scratch kept between calls, and built in the last call's order, so that the sort
+  // has little to do (issue 31): the entries still valid first, then the new ones.
   thread_local std::vector<Entry> entries;
-  entries.clear();
+  thread_local std::vector<unsigned char> listed;  // per vehicle: 1 own lane, 2 the other lane
+  listed.assign(states.size(), 0);
+  std::size_t kept = 0;
+  for (const Entry& e : entries) {
+    const auto j = static_cast<std::size_t>(e.vehicle);
+    if (j >= states.size() || !active[j]) continue;
+    const VehicleState& v = states[j];
+    const unsigned char bit = e.lane == v.lane                              ? 1
+                              : changing_lane(v) && e.lane == other_lane(v) ? 2
+                                                                            : 0;
+    if (bit == 0 || (listed[j] & bit) != 0) continue;
+    listed[j] |= bit;
+    entries[kept++] = {e.lane, e.vehicle, v.s};
+  }
+  entries.resize(kept);
   bool on_ring = true;
   for (std::size_t j = 0; j < states.size(); ++j) {
     if (!active[j]) continue;
-    entries.push_back({states[j].lane, static_cast<int>(j), states[j].s});
-    if (changing_lane(states[j])) {
-      entries.push_back({other_lane(states[j]), static_cast<int>(j), states[j].s});
+    const VehicleState& v = states[j];
+    if ((listed[j] & 1) == 0) entries.push_back({v.lane, static_cast<int>(j), v.s});
+    if (changing_lane(v) && (listed[j] & 2) == 0) {
+      entries.push_back({other_lane(v), static_cast<int>(j), v.s});
     }
-    const double s = states[j].s;
-    on_ring = on_ring && s >= 0 && s < C;  // false for NaN too
+    on_ring = on_ring && v.s >= 0 && v.s < C;  // false for NaN too
   }
   if (!on_ring) {
     // The cyclic order of nearest_in_lane holds only for positions in [0, C).
@@ -210,20 +249,14 @@ void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vec
       out[static_cast<std::size_t>(e.vehicle)] =
           scan_neighbours(states, active, e.vehicle, road, L, horizon_m);
     }
+    entries.clear();  // unsorted: the next call starts afresh
     return;
   }
   const auto& at = [&](int j) -> const VehicleState& {
     return states[static_cast<std::size_t>(j)];
   };
-  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-    if (a.lane != b.lane) return a.lane < b.lane;
-    if (a.s != b.s) return a.s < b.s;
-    return a.vehicle < b.vehicle;
-  });
-  thread_local std::vector<int> order;
-  order.resize(entries.size());
-  for (std::size_t k = 0; k < entries.size(); ++k) order[k] = entries[k].vehicle;
-  // Each lane's run in `order`; few lanes, so a linear list.
+  insertion_sort(entries);
+  // Each lane's run in `entries`; few lanes, so a linear list.
   struct LaneRun {
     int lane;
     std::size_t begin, end;
@@ -237,9 +270,9 @@ void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vec
   }
   const auto lane_vehicles = [&](int lane) {
     for (const LaneRun& r : runs) {
-      if (r.lane == lane) return std::span<const int>(order.data() + r.begin, r.end - r.begin);
+      if (r.lane == lane) return std::span<const Entry>(entries.data() + r.begin, r.end - r.begin);
     }
-    return std::span<const int>();
+    return std::span<const Entry>();
   };
   // Cursors into the scanning vehicle's lane and its two neighbours, renewed with each lane.
   int cursor_lane = 0;
@@ -259,14 +292,13 @@ void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vec
     NeighbourScan& scan = out[static_cast<std::size_t>(i)];
     LaneCursor& own_cursor = cursor[1];
     const LaneNearest own =
-        nearest_in_lane(own_cursor.lane, states, i, me.s, C, own_cursor.at_or_after(states, me.s));
+        nearest_in_lane(own_cursor.lane, i, me.s, C, own_cursor.at_or_after(me.s));
     if (own.ahead < L || own.behind < L) scan.own_overlap = true;
     slots.best[slot_index(Neighbour::Front)] = own.ahead;
     slots.who[slot_index(Neighbour::Front)] = own.front;
     for (const int side : {+1, -1}) {
       LaneCursor& c = cursor[static_cast<std::size_t>(side + 1)];
-      const LaneNearest n =
-          nearest_in_lane(c.lane, states, i, me.s, C, c.at_or_after(states, me.s));
+      const LaneNearest n = nearest_in_lane(c.lane, i, me.s, C, c.at_or_after(me.s));
       // Some car of the lane overlaps exactly when the nearest ahead or behind does.
       if (n.ahead < L || n.behind < L) (side > 0 ? scan.left_overlap : scan.right_overlap) = true;
       const Neighbour front = side > 0 ? Neighbour::FrontLeft : Neighbour::FrontRight;
