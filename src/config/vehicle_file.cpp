@@ -62,32 +62,16 @@ void check_values(const Eigen::VectorXd& v, double lo, double hi, const std::str
   }
 }
 
-}  // namespace
-
-std::filesystem::path default_vehicle_path() { return data_dir() / "vehicles/leaf40/vehicle.yaml"; }
-
-VehicleFile load_vehicle_file(const std::filesystem::path& path) {
-  VehicleFile out;
-  out.path = path;
-  const std::string text = read_text_file(path);
-  out.files.push_back({"vehicle", path, text});
-  const YamlReader y = YamlReader::load_text(text, path.string());
-  y.expect_keys({"name", "description", "mass_kg", "road_load", "wheel_radius_m",
-                 "final_drive_ratio", "driveline_efficiency", "motor", "brake", "regen",
-                 "battery"});
-  BevParams& p = out.params;
-  p.name = y.string("name");
-  p.mass_kg = y.positive_number("mass_kg");
-  p.wheel_radius_m = y.positive_number("wheel_radius_m");
-  p.final_drive_ratio = y.positive_number("final_drive_ratio");
-  p.driveline_efficiency = y.number_in_or("driveline_efficiency", 0.01, 1.0, 1.0);
-
+void read_road_load(const YamlReader& y, BevParams& p) {
   const YamlReader road = y.child("road_load");
   road.expect_keys({"a_n", "b_n_per_mps", "c_n_per_mps2"});
   p.road_load_a_n = road.number_in("a_n", 0, 1e6);
   p.road_load_b_n_per_mps = road.number_in("b_n_per_mps", -1e6, 1e6);
   p.road_load_c_n_per_mps2 = road.number_in("c_n_per_mps2", 0, 1e6);
+}
 
+void read_motor(const YamlReader& y, VehicleFile& out) {
+  BevParams& p = out.params;
   const YamlReader motor = y.child("motor");
   motor.expect_keys(
       {"max_torque_map", "efficiency_map", "regen_torque_max_nm", "regen_power_max_w"});
@@ -116,7 +100,10 @@ VehicleFile load_vehicle_file(const std::filesystem::path& path) {
   }
   p.regen_torque_max_nm = motor.positive_number("regen_torque_max_nm");
   p.regen_power_max_w = motor.positive_number("regen_power_max_w");
+}
 
+void read_brake_and_regen(const YamlReader& y, VehicleFile& out) {
+  BevParams& p = out.params;
   const YamlReader brake = y.child("brake");
   brake.expect_keys({"max_wheel_torque_nm"});
   p.brake_torque_max_nm = brake.positive_number("max_wheel_torque_nm");
@@ -136,30 +123,36 @@ VehicleFile load_vehicle_file(const std::filesystem::path& path) {
         "a value above soc_derate_start_pct (" + number_text(p.regen_soc_derate_start_pct) + ")",
         number_text(p.regen_soc_derate_end_pct));
   }
+}
 
-  const YamlReader batt = y.child("battery");
+// The battery section; returns its reader, which names the keys of the feasibility check.
+YamlReader read_battery(const YamlReader& y, VehicleFile& out) {
+  BevParams& p = out.params;
+  YamlReader batt = y.child("battery");
   batt.expect_keys({"cells_series", "cells_parallel", "cell_capacity_ah", "cell_ocv_map",
                     "cell_resistance_ohm"});
   p.cells_series = static_cast<int>(batt.whole_number_in("cells_series", 1, kMaxCount));
   p.cells_parallel = static_cast<int>(batt.whole_number_in("cells_parallel", 1, kMaxCount));
   p.cell_capacity_ah = batt.positive_number("cell_capacity_ah");
   p.cell_resistance_ohm = batt.number_in("cell_resistance_ohm", 0, 10);
-  {
-    const CsvTable csv = read_map(batt, "cell_ocv_map", out);
-    Table1D raw = table1d_from_csv(csv, "soc", "ocv_v");
-    // A fraction, not percent (docs/vehicle-file.md): a map in percent would run with every
-    // SOC below its second point and no diagnostic (issue 19 F).
-    check_values(raw.x(), 0, 1, "soc", csv);
-    check_values(raw.y(), 1e-3, 100, "ocv_v", csv);
-    // The datasheet curve dips slightly above 90 % SOC; the model wants a monotone curve
-    // (spec section 8), so take the running maximum.
-    Eigen::VectorXd ocv = raw.y();
-    out.ocv_points_made_monotone = make_non_decreasing(ocv);
-    p.cell_ocv_v = Table1D(raw.x(), ocv, raw.name());
-  }
-  // A pack that cannot deliver the motor's peak power leaves eq 1.13 without a solution: the run
-  // stopped mid-episode with "negative discriminant" and no file named (issue 33 L). The pack's
-  // most power, (Ns V_oc)^2 / (4 Ns/Np R), at its lowest OCV, must cover it before any work.
+  const CsvTable csv = read_map(batt, "cell_ocv_map", out);
+  Table1D raw = table1d_from_csv(csv, "soc", "ocv_v");
+  // A fraction, not percent (docs/vehicle-file.md): a map in percent would run with every
+  // SOC below its second point and no diagnostic (issue 19 F).
+  check_values(raw.x(), 0, 1, "soc", csv);
+  check_values(raw.y(), 1e-3, 100, "ocv_v", csv);
+  // The datasheet curve dips slightly above 90 % SOC; the model wants a monotone curve
+  // (spec section 8), so take the running maximum.
+  Eigen::VectorXd ocv = raw.y();
+  out.ocv_points_made_monotone = make_non_decreasing(ocv);
+  p.cell_ocv_v = Table1D(raw.x(), ocv, raw.name());
+  return batt;
+}
+
+// A pack that cannot deliver the motor's peak power leaves eq 1.13 without a solution: the run
+// stopped mid-episode with "negative discriminant" and no file named (issue 33 L). The pack's
+// most power, (Ns V_oc)^2 / (4 Ns/Np R), at its lowest OCV, must cover it before any work.
+void check_pack_feeds_motor(const BevParams& p, const YamlReader& batt) {
   const double v_oc = p.cell_ocv_v.y().minCoeff();
   const double pack_r =
       p.cells_series / static_cast<double>(p.cells_parallel) * p.cell_resistance_ohm;
@@ -177,6 +170,32 @@ VehicleFile load_vehicle_file(const std::filesystem::path& path) {
                   std::to_string(p.cells_parallel) + " and cell_resistance_ohm " +
                   number_text(p.cell_resistance_ohm));
   }
+}
+
+}  // namespace
+
+std::filesystem::path default_vehicle_path() { return data_dir() / "vehicles/leaf40/vehicle.yaml"; }
+
+VehicleFile load_vehicle_file(const std::filesystem::path& path) {
+  VehicleFile out;
+  out.path = path;
+  const std::string text = read_text_file(path);
+  out.files.push_back({"vehicle", path, text});
+  const YamlReader y = YamlReader::load_text(text, path.string());
+  y.expect_keys({"name", "description", "mass_kg", "road_load", "wheel_radius_m",
+                 "final_drive_ratio", "driveline_efficiency", "motor", "brake", "regen",
+                 "battery"});
+  BevParams& p = out.params;
+  p.name = y.string("name");
+  p.mass_kg = y.positive_number("mass_kg");
+  p.wheel_radius_m = y.positive_number("wheel_radius_m");
+  p.final_drive_ratio = y.positive_number("final_drive_ratio");
+  p.driveline_efficiency = y.number_in_or("driveline_efficiency", 0.01, 1.0, 1.0);
+  read_road_load(y, p);
+  read_motor(y, out);
+  read_brake_and_regen(y, out);
+  const YamlReader batt = read_battery(y, out);
+  check_pack_feeds_motor(p, batt);
   return out;
 }
 

@@ -165,6 +165,91 @@ void insertion_sort(std::vector<Entry>& v) {
   }
 }
 
+// Lists the active vehicles in every lane their footprint overlaps, in the last call's order (the
+// entries still valid first, then the new ones), so that the sort has little to do (issue 31).
+// `listed` is scratch: per vehicle, 1 its own lane listed, 2 the other lane. False if some
+// position is off the ring [0, C) (or NaN).
+bool list_entries(const std::vector<VehicleState>& states, const std::vector<char>& active,
+                  double C, std::vector<Entry>& entries, std::vector<unsigned char>& listed) {
+  listed.assign(states.size(), 0);
+  std::size_t kept = 0;
+  for (const Entry& e : entries) {
+    const auto j = static_cast<std::size_t>(e.vehicle);
+    if (j >= states.size() || !active[j]) continue;
+    const VehicleState& v = states[j];
+    const unsigned char bit = e.lane == v.lane                              ? 1
+                              : changing_lane(v) && e.lane == other_lane(v) ? 2
+                                                                            : 0;
+    if (bit == 0 || (listed[j] & bit) != 0) continue;
+    listed[j] |= bit;
+    entries[kept++] = {e.lane, e.vehicle, v.s};
+  }
+  entries.resize(kept);
+  bool on_ring = true;
+  for (std::size_t j = 0; j < states.size(); ++j) {
+    if (!active[j]) continue;
+    const VehicleState& v = states[j];
+    if ((listed[j] & 1) == 0) entries.push_back({v.lane, static_cast<int>(j), v.s});
+    if (changing_lane(v) && (listed[j] & 2) == 0) {
+      entries.push_back({other_lane(v), static_cast<int>(j), v.s});
+    }
+    on_ring = on_ring && v.s >= 0 && v.s < C;  // false for NaN too
+  }
+  return on_ring;
+}
+
+// Each lane's run in the sorted entries; few lanes, so a linear list.
+class LaneRuns {
+ public:
+  void index(const std::vector<Entry>& entries) {
+    runs_.clear();
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      const int lane = entries[k].lane;
+      if (runs_.empty() || runs_.back().lane != lane) runs_.push_back({lane, k, k});
+      runs_.back().end = k + 1;
+    }
+  }
+  std::span<const Entry> lane(const std::vector<Entry>& entries, int lane) const {
+    for (const Run& r : runs_) {
+      if (r.lane == lane) return {entries.data() + r.begin, r.end - r.begin};
+    }
+    return {};
+  }
+
+ private:
+  struct Run {
+    int lane;
+    std::size_t begin, end;
+  };
+  std::vector<Run> runs_;
+};
+
+// Vehicle i's scan from the cursors into its lane and the two beside it (lane - 1, lane, lane + 1).
+void scan_from_cursors(const std::vector<VehicleState>& states, int i, double C, double L,
+                       double horizon_m, std::array<LaneCursor, 3>& cursor, NeighbourScan& scan) {
+  const VehicleState& me = states[static_cast<std::size_t>(i)];
+  Slots slots;
+  LaneCursor& own_cursor = cursor[1];
+  const LaneNearest own =
+      nearest_in_lane(own_cursor.lane, i, me.s, C, own_cursor.at_or_after(me.s));
+  if (own.ahead < L || own.behind < L) scan.own_overlap = true;
+  slots.best[slot_index(Neighbour::Front)] = own.ahead;
+  slots.who[slot_index(Neighbour::Front)] = own.front;
+  for (const int side : {+1, -1}) {
+    LaneCursor& c = cursor[static_cast<std::size_t>(side + 1)];
+    const LaneNearest n = nearest_in_lane(c.lane, i, me.s, C, c.at_or_after(me.s));
+    // Some car of the lane overlaps exactly when the nearest ahead or behind does.
+    if (n.ahead < L || n.behind < L) (side > 0 ? scan.left_overlap : scan.right_overlap) = true;
+    const Neighbour front = side > 0 ? Neighbour::FrontLeft : Neighbour::FrontRight;
+    const Neighbour rear = side > 0 ? Neighbour::RearLeft : Neighbour::RearRight;
+    slots.best[slot_index(front)] = n.ahead;
+    slots.who[slot_index(front)] = n.front;
+    slots.best[slot_index(rear)] = n.behind;
+    slots.who[slot_index(rear)] = n.rear;
+  }
+  fill_scan(slots, states, me, L, horizon_m, scan);
+}
+
 }  // namespace
 
 NeighbourScan scan_neighbours(const std::vector<VehicleState>& states,
@@ -213,36 +298,10 @@ void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vec
                          std::vector<NeighbourScan>& out) {
   const double C = road.circumference_m;
   out.assign(states.size(), NeighbourScan{});
-  // Active vehicles in every lane their footprint overlaps, sorted by lane, then ring position,
-  // then index. Scratch kept between calls, and built in the last call's order, so that the sort
-  // has little to do (issue 31): the entries still valid first, then the new ones.
+  // Scratch of every call, kept between calls: the loop scans every step (issue 31).
   thread_local std::vector<Entry> entries;
-  thread_local std::vector<unsigned char> listed;  // per vehicle: 1 own lane, 2 the other lane
-  listed.assign(states.size(), 0);
-  std::size_t kept = 0;
-  for (const Entry& e : entries) {
-    const auto j = static_cast<std::size_t>(e.vehicle);
-    if (j >= states.size() || !active[j]) continue;
-    const VehicleState& v = states[j];
-    const unsigned char bit = e.lane == v.lane                              ? 1
-                              : changing_lane(v) && e.lane == other_lane(v) ? 2
-                                                                            : 0;
-    if (bit == 0 || (listed[j] & bit) != 0) continue;
-    listed[j] |= bit;
-    entries[kept++] = {e.lane, e.vehicle, v.s};
-  }
-  entries.resize(kept);
-  bool on_ring = true;
-  for (std::size_t j = 0; j < states.size(); ++j) {
-    if (!active[j]) continue;
-    const VehicleState& v = states[j];
-    if ((listed[j] & 1) == 0) entries.push_back({v.lane, static_cast<int>(j), v.s});
-    if (changing_lane(v) && (listed[j] & 2) == 0) {
-      entries.push_back({other_lane(v), static_cast<int>(j), v.s});
-    }
-    on_ring = on_ring && v.s >= 0 && v.s < C;  // false for NaN too
-  }
-  if (!on_ring) {
+  thread_local std::vector<unsigned char> listed;
+  if (!list_entries(states, active, C, entries, listed)) {
     // The cyclic order of nearest_in_lane holds only for positions in [0, C).
     for (const Entry& e : entries) {
       if (e.lane != states[static_cast<std::size_t>(e.vehicle)].lane) continue;
@@ -252,63 +311,24 @@ void scan_all_neighbours(const std::vector<VehicleState>& states, const std::vec
     entries.clear();  // unsorted: the next call starts afresh
     return;
   }
-  const auto& at = [&](int j) -> const VehicleState& {
-    return states[static_cast<std::size_t>(j)];
-  };
   insertion_sort(entries);
-  // Each lane's run in `entries`; few lanes, so a linear list.
-  struct LaneRun {
-    int lane;
-    std::size_t begin, end;
-  };
-  thread_local std::vector<LaneRun> runs;
-  runs.clear();
-  for (std::size_t k = 0; k < entries.size(); ++k) {
-    const int lane = entries[k].lane;
-    if (runs.empty() || runs.back().lane != lane) runs.push_back({lane, k, k});
-    runs.back().end = k + 1;
-  }
-  const auto lane_vehicles = [&](int lane) {
-    for (const LaneRun& r : runs) {
-      if (r.lane == lane) return std::span<const Entry>(entries.data() + r.begin, r.end - r.begin);
-    }
-    return std::span<const Entry>();
-  };
+  thread_local LaneRuns runs;
+  runs.index(entries);
   // Cursors into the scanning vehicle's lane and its two neighbours, renewed with each lane.
   int cursor_lane = 0;
   std::array<LaneCursor, 3> cursor;  // lane - 1, lane, lane + 1
   bool have_cursors = false;
   for (const Entry& e : entries) {
     const int i = e.vehicle;
-    const VehicleState& me = at(i);
+    const VehicleState& me = states[static_cast<std::size_t>(i)];
     if (e.lane != me.lane) continue;  // each vehicle scans once, from its own lane
     if (!have_cursors || cursor_lane != me.lane) {
       for (int d = -1; d <= 1; ++d)
-        cursor[static_cast<std::size_t>(d + 1)] = {lane_vehicles(me.lane + d)};
+        cursor[static_cast<std::size_t>(d + 1)] = {runs.lane(entries, me.lane + d)};
       cursor_lane = me.lane;
       have_cursors = true;
     }
-    Slots slots;
-    NeighbourScan& scan = out[static_cast<std::size_t>(i)];
-    LaneCursor& own_cursor = cursor[1];
-    const LaneNearest own =
-        nearest_in_lane(own_cursor.lane, i, me.s, C, own_cursor.at_or_after(me.s));
-    if (own.ahead < L || own.behind < L) scan.own_overlap = true;
-    slots.best[slot_index(Neighbour::Front)] = own.ahead;
-    slots.who[slot_index(Neighbour::Front)] = own.front;
-    for (const int side : {+1, -1}) {
-      LaneCursor& c = cursor[static_cast<std::size_t>(side + 1)];
-      const LaneNearest n = nearest_in_lane(c.lane, i, me.s, C, c.at_or_after(me.s));
-      // Some car of the lane overlaps exactly when the nearest ahead or behind does.
-      if (n.ahead < L || n.behind < L) (side > 0 ? scan.left_overlap : scan.right_overlap) = true;
-      const Neighbour front = side > 0 ? Neighbour::FrontLeft : Neighbour::FrontRight;
-      const Neighbour rear = side > 0 ? Neighbour::RearLeft : Neighbour::RearRight;
-      slots.best[slot_index(front)] = n.ahead;
-      slots.who[slot_index(front)] = n.front;
-      slots.best[slot_index(rear)] = n.behind;
-      slots.who[slot_index(rear)] = n.rear;
-    }
-    fill_scan(slots, states, me, L, horizon_m, scan);
+    scan_from_cursors(states, i, C, L, horizon_m, cursor, out[static_cast<std::size_t>(i)]);
   }
 }
 

@@ -45,81 +45,92 @@ double FsmController::acc_towards(const NeighbourInfo& n, double v) const {
   return p_.kp * (n.gap_m - p_.t_des * v) + p_.kv * n.rate_mps;
 }
 
+namespace {
+
+// FSM17's transitions at the start of the step, from the conditions p1-p6 of the trace.
+FsmMode next_mode(FsmMode m, const FsmTrace& t) {
+  switch (m) {
+    case FsmMode::A:
+      if (t.p2) return FsmMode::C;
+      if (t.p3l && t.p4l && t.p4c && t.p6l) return FsmMode::L;
+      if (t.p3r && t.p4r && t.p4c && t.p6r) return FsmMode::R;
+      return m;
+    case FsmMode::C:
+      return t.p1 ? FsmMode::A : m;
+    case FsmMode::L:
+      if (t.p5) return FsmMode::A;
+      return !t.p6l ? FsmMode::P : m;
+    case FsmMode::R:
+      if (t.p5) return FsmMode::A;
+      return !t.p6r ? FsmMode::P : m;
+    case FsmMode::P:
+      if (t.p5) return FsmMode::A;  // [chosen]: P is entered mid-change and ends at a lane centre
+      if (t.p6r) return FsmMode::R;
+      if (t.p6l) return FsmMode::L;
+      return m;
+  }
+  return m;
+}
+
+// The lane to head for in mode m (relative: +1 left, -1 right, 0 none or go on).
+int lane_change_of(FsmMode m, const FsmTrace& t, bool changing, int moving) {
+  if (!changing) {
+    if (m == FsmMode::L) return t.p6l ? +1 : 0;
+    if (m == FsmMode::R) return t.p6r ? -1 : 0;
+    return 0;
+  }
+  if (m != FsmMode::P) return 0;
+  // Back to the origin if there is room there, else on (SUMO cannot hold a car on the line).
+  // With changes of at most 2 steps, the next decision is at a lane centre, where P -> A: P's
+  // own exits to R and L mid-change are never taken.
+  const bool origin_room = moving > 0 ? t.p6r : t.p6l;
+  return origin_room ? -moving : 0;
+}
+
+}  // namespace
+
+// The conditions p1-p6 and the accelerations they compare, for a car in `lane` (mid-change when
+// origin >= 0, the lane it came from).
+FsmTrace FsmController::conditions(const NeighbourScan& s, double v, int lane, int lanes,
+                                   int origin) const {
+  const bool changing = origin >= 0;
+  const int moving = changing ? lane - origin : 0;  // +1 towards the left, -1 the right
+  FsmTrace t;
+  const NeighbourInfo& fc = s[Neighbour::Front];
+  t.d_fc_m = gap_of(fc);
+  t.a_acc_mps2 = acc_towards(fc, v);
+  // A lane that does not exist is never the better one [chosen]; FSM17's a_max is for an empty
+  // lane.
+  t.a_l_mps2 = lane < lanes - 1 ? acc_towards(s[Neighbour::FrontLeft], v) : -kInf;
+  t.a_r_mps2 = lane > 0 ? acc_towards(s[Neighbour::FrontRight], v) : -kInf;
+  const double a = t.a_acc_mps2, a_l = t.a_l_mps2, a_r = t.a_r_mps2, d_fc = t.d_fc_m;
+  t.p1 = d_fc < p_.t_cc * v - p_.d_over;
+  t.p2 = d_fc > p_.t_cc * v + p_.d_over;
+  t.p3l = a_l > a + p_.a_over;
+  t.p3r = a_r > a + p_.a_over && a_r > a_l;
+  t.p4l = gap_of(s[Neighbour::FrontLeft]) > p_.t_win * v &&
+          gap_of(s[Neighbour::RearLeft]) > p_.t_win * v;
+  t.p4r = gap_of(s[Neighbour::FrontRight]) > p_.t_win * v &&
+          gap_of(s[Neighbour::RearRight]) > p_.t_win * v;
+  t.p4c = d_fc > p_.t_win * v;
+  t.p5 = !changing;
+  // Mid-change, the target is the own lane and the origin a side lane.
+  t.p6l = moving > 0 ? !s.own_overlap : lane < lanes - 1 && !s.left_overlap;
+  t.p6r = moving < 0 ? !s.own_overlap : lane > 0 && !s.right_overlap;
+  return t;
+}
+
 FsmDecision FsmController::decide(const NeighbourScan& s, double v, int lane, int lanes,
                                   const Kinematics& k, int origin) {
   const bool changing = origin >= 0;
   const int moving = changing ? lane - origin : 0;  // +1 towards the left, -1 the right
-  const NeighbourInfo& fc = s[Neighbour::Front];
-  const double d_fc = gap_of(fc);
-  const double a = acc_towards(fc, v);
-  // A lane that does not exist is never the better one [chosen]; FSM17's a_max is for an empty
-  // lane.
-  const double a_l = lane < lanes - 1 ? acc_towards(s[Neighbour::FrontLeft], v) : -kInf;
-  const double a_r = lane > 0 ? acc_towards(s[Neighbour::FrontRight], v) : -kInf;
-  const bool p1 = d_fc < p_.t_cc * v - p_.d_over;
-  const bool p2 = d_fc > p_.t_cc * v + p_.d_over;
-  const bool p3l = a_l > a + p_.a_over;
-  const bool p3r = a_r > a + p_.a_over && a_r > a_l;
-  const bool p4l = gap_of(s[Neighbour::FrontLeft]) > p_.t_win * v &&
-                   gap_of(s[Neighbour::RearLeft]) > p_.t_win * v;
-  const bool p4r = gap_of(s[Neighbour::FrontRight]) > p_.t_win * v &&
-                   gap_of(s[Neighbour::RearRight]) > p_.t_win * v;
-  const bool p4c = d_fc > p_.t_win * v;
-  const bool p5 = !changing;
-  // Mid-change, the target is the own lane and the origin a side lane.
-  const bool p6l = moving > 0 ? !s.own_overlap : lane < lanes - 1 && !s.left_overlap;
-  const bool p6r = moving < 0 ? !s.own_overlap : lane > 0 && !s.right_overlap;
-
-  const FsmMode before = mode_;
-  switch (mode_) {  // transitions at the start of the step
-    case FsmMode::A:
-      if (p2) {
-        mode_ = FsmMode::C;
-      } else if (p3l && p4l && p4c && p6l) {
-        mode_ = FsmMode::L;
-      } else if (p3r && p4r && p4c && p6r) {
-        mode_ = FsmMode::R;
-      }
-      break;
-    case FsmMode::C:
-      if (p1) mode_ = FsmMode::A;
-      break;
-    case FsmMode::L:
-      if (p5)
-        mode_ = FsmMode::A;
-      else if (!p6l)
-        mode_ = FsmMode::P;
-      break;
-    case FsmMode::R:
-      if (p5)
-        mode_ = FsmMode::A;
-      else if (!p6r)
-        mode_ = FsmMode::P;
-      break;
-    case FsmMode::P:
-      if (p5)
-        mode_ = FsmMode::A;  // [chosen]: P is entered mid-change and ends at a lane centre
-      else if (p6r)
-        mode_ = FsmMode::R;
-      else if (p6l)
-        mode_ = FsmMode::L;
-      break;
-  }
-  double accel = a;
-  int change = 0;
-  if (mode_ == FsmMode::C) accel = p_.kc * (k.speed_max_mps - v);
-  if (!changing) {
-    if (mode_ == FsmMode::L) change = p6l ? +1 : 0;
-    if (mode_ == FsmMode::R) change = p6r ? -1 : 0;
-  } else if (mode_ == FsmMode::P) {
-    // Back to the origin if there is room there, else on (SUMO cannot hold a car on the line).
-    // With changes of at most 2 steps, the next decision is at a lane centre, where P -> A: P's
-    // own exits to R and L mid-change are never taken.
-    const bool origin_room = moving > 0 ? p6r : p6l;
-    change = origin_room ? -moving : 0;
-  }
-  const FsmTrace trace{before, mode_, p1,  p2,   p3l, p3r, p4l, p4c,  p4r,
-                       p5,     p6l,   p6r, d_fc, a,   a_l, a_r, accel};
+  FsmTrace trace = conditions(s, v, lane, lanes, origin);
+  trace.mode_before = mode_;
+  mode_ = next_mode(mode_, trace);
+  trace.mode = mode_;
+  double accel = mode_ == FsmMode::C ? p_.kc * (k.speed_max_mps - v) : trace.a_acc_mps2;
+  trace.a_wanted_mps2 = accel;
+  const int change = lane_change_of(mode_, trace, changing, moving);
   // FSM17's acceleration is applied directly (spec section 4). With the traction limit on the ego
   // (kinematics.powertrain_limit all or ego, the default), ecosim adds no bound of its own: the
   // motor and the brakes bound it (issue 32; the -5 m/s^2 of the action set had cut the ACC's

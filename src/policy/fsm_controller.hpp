@@ -70,6 +70,8 @@ class FsmController {
 
  private:
   double acc_towards(const NeighbourInfo& n, double speed) const;
+  FsmTrace conditions(const NeighbourScan& scan, double speed, int lane, int lanes,
+                      int origin) const;
   FsmParams p_;
   FsmMode mode_ = FsmMode::A;
 };

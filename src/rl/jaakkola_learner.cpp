@@ -108,6 +108,51 @@ void JaakkolaLearner::step_policy(Entry& e) {
   e.greedy = static_cast<std::int8_t>(g);
 }
 
+// One step of the traces and values of an entry with a live trace (1.25)-(1.28): `visited` is
+// chi, whether it is the observation of this step, and a_t the action taken. Returns whether any
+// of its traces is still live: a trace is dropped below the threshold, relative to the visit
+// count (beta is about 1/K right after a visit, so a fixed threshold would drop the trace of every
+// observation visited more than 1/threshold times at once).
+bool JaakkolaLearner::decay_traces(Entry& e, bool visited, std::size_t a_t, double g,
+                                   double delta) const {
+  bool any = false;
+  if (visited) {  // chi = 1
+    const double w = 1.0 / static_cast<double>(e.k);
+    e.beta = (1.0 - w) * g * e.beta + w;     // (1.25)
+    e.v = (1.0 - w) * e.v + e.beta * delta;  // (1.26)
+    e.m = (1.0 - w) * e.m + e.beta;
+  } else {  // chi = 0
+    e.beta *= g;
+    e.v += e.beta * delta;
+    e.m += e.beta;
+  }
+  if (e.beta * static_cast<double>(e.k) < p_.trace_threshold) {
+    e.beta = 0;
+  } else {
+    any = true;
+  }
+  for (std::size_t a = 0; a < static_cast<std::size_t>(kActionCount); ++a) {
+    const bool hit = visited && a == a_t;
+    if (!hit && e.beta_a[a] == 0) continue;
+    if (hit) {
+      const double w = 1.0 / static_cast<double>(e.k_a[a]);
+      e.beta_a[a] = (1.0 - w) * g * e.beta_a[a] + w;      // (1.27)
+      e.q[a] = (1.0 - w) * e.q[a] + e.beta_a[a] * delta;  // (1.28)
+      e.m_a[a] = (1.0 - w) * e.m_a[a] + e.beta_a[a];
+    } else {
+      e.beta_a[a] *= g;
+      e.q[a] += e.beta_a[a] * delta;
+      e.m_a[a] += e.beta_a[a];
+    }
+    if (e.beta_a[a] * static_cast<double>(e.k_a[a]) < p_.trace_threshold) {
+      e.beta_a[a] = 0;
+    } else {
+      any = true;
+    }
+  }
+  return any;
+}
+
 void JaakkolaLearner::update(std::uint32_t o_t, Action action, double reward) {
   ++t_;
   reward_sum_ += reward;
@@ -137,43 +182,7 @@ void JaakkolaLearner::update(std::uint32_t o_t, Action action, double reward) {
     Entry& e = o == o_t ? visited : table_.find(o)->second;
     bring_up_to_date(e, rbar);
     if (p_.policy_step == PolicyStep::All) touched_.push_back(&e);
-    bool any = false;
-    if (o == o_t) {  // chi = 1
-      const double w = 1.0 / static_cast<double>(e.k);
-      e.beta = (1.0 - w) * g * e.beta + w;     // (1.25)
-      e.v = (1.0 - w) * e.v + e.beta * delta;  // (1.26)
-      e.m = (1.0 - w) * e.m + e.beta;
-    } else {  // chi = 0
-      e.beta *= g;
-      e.v += e.beta * delta;
-      e.m += e.beta;
-    }
-    // Relative to the visit count: beta is about 1/K right after a visit, so a fixed threshold
-    // would drop the trace of every observation visited more than 1/threshold times at once.
-    if (e.beta * static_cast<double>(e.k) < p_.trace_threshold) {
-      e.beta = 0;
-    } else {
-      any = true;
-    }
-    for (std::size_t a = 0; a < static_cast<std::size_t>(kActionCount); ++a) {
-      const bool hit = o == o_t && a == a_t;
-      if (!hit && e.beta_a[a] == 0) continue;
-      if (hit) {
-        const double w = 1.0 / static_cast<double>(e.k_a[a]);
-        e.beta_a[a] = (1.0 - w) * g * e.beta_a[a] + w;      // (1.27)
-        e.q[a] = (1.0 - w) * e.q[a] + e.beta_a[a] * delta;  // (1.28)
-        e.m_a[a] = (1.0 - w) * e.m_a[a] + e.beta_a[a];
-      } else {
-        e.beta_a[a] *= g;
-        e.q[a] += e.beta_a[a] * delta;
-        e.m_a[a] += e.beta_a[a];
-      }
-      if (e.beta_a[a] * static_cast<double>(e.k_a[a]) < p_.trace_threshold) {
-        e.beta_a[a] = 0;
-      } else {
-        any = true;
-      }
-    }
+    const bool any = decay_traces(e, o == o_t, a_t, g, delta);
     if (any) {
       live_[keep++] = o;
     } else {

@@ -90,6 +90,7 @@ class JaakkolaLearner {
  private:
   void bring_up_to_date(Entry& e, double rbar);  // Rbar correction and pending policy steps
   void step_policy(Entry& e);                    // step t_ at an entry touched at t_
+  bool decay_traces(Entry& e, bool visited, std::size_t a_t, double g, double delta) const;
 
   JaakkolaParams p_;
   std::unordered_map<std::uint32_t, Entry> table_;
