@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "results/cell_metric_table.hpp"
+
 namespace ecosim {
 namespace {
 
@@ -67,16 +69,16 @@ std::int64_t campaign_episodes_stored(SqliteDb& db, std::int64_t campaign_id) {
 }
 
 std::vector<CellMetrics> read_cell_metrics(SqliteDb& db, std::int64_t campaign_id) {
-  SqliteStatement q(
-      db,
-      "SELECT policy, environment, cars, episodes_planned, episodes, ego_collisions, "
-      "ego_collisions_filtered, collision_rate_pct, collision_rate_lo_pct, collision_rate_hi_pct, "
-      "collision_rate_filtered_pct, collision_rate_filtered_lo_pct, "
-      "collision_rate_filtered_hi_pct, lane_changes, lane_changes_half, mpge, mpge_half, "
-      "mpge_clean, mpge_clean_half, mean_speed_mps, mean_speed_half, "
-      "coalesce(limit_cut_steps, 0), coalesce(cars_limit_cut_steps, 0), "
-      "coalesce(balance_violations, 0) FROM cell_metrics "
-      "WHERE campaign_id = ?1 ORDER BY position");
+  std::vector<MetricColumn> read;
+  std::string sql = "SELECT policy, environment, cars";
+  for (const CellMetric& m : cell_metric_table()) {
+    for (MetricColumn& c : metric_columns(m)) {
+      if (c.count == nullptr && c.real == nullptr) continue;
+      sql += ", " + c.name;
+      read.push_back(std::move(c));
+    }
+  }
+  SqliteStatement q(db, sql + " FROM cell_metrics WHERE campaign_id = ?1 ORDER BY position");
   q.bind(1, campaign_id);
   std::vector<CellMetrics> out;
   while (q.step()) {
@@ -84,28 +86,11 @@ std::vector<CellMetrics> read_cell_metrics(SqliteDb& db, std::int64_t campaign_i
     m.policy = q.column_text(0);
     m.environment = q.column_text(1);
     m.cars = static_cast<int>(q.column_int(2));
-    m.episodes_planned = q.column_int(3);
-    m.episodes = q.column_int(4);
-    m.ego_collisions = q.column_int(5);
-    m.ego_collisions_filtered = q.column_int(6);
-    double* d[] = {&m.collision_rate_pct,
-                   &m.collision_rate_lo_pct,
-                   &m.collision_rate_hi_pct,
-                   &m.collision_rate_filtered_pct,
-                   &m.collision_rate_filtered_lo_pct,
-                   &m.collision_rate_filtered_hi_pct,
-                   &m.lane_changes,
-                   &m.lane_changes_half,
-                   &m.mpge,
-                   &m.mpge_half,
-                   &m.mpge_clean,
-                   &m.mpge_clean_half,
-                   &m.mean_speed_mps,
-                   &m.mean_speed_half};
-    for (int i = 0; i < 14; ++i) *d[i] = column_or_nan(q, 7 + i);
-    m.limit_cut_steps = q.column_int(21);
-    m.cars_limit_cut_steps = q.column_int(22);
-    m.balance_violations = q.column_int(23);
+    for (std::size_t i = 0; i < read.size(); ++i) {
+      const int col = static_cast<int>(i) + 3;
+      if (read[i].count != nullptr) m.*read[i].count = q.column_int(col);  // NULL: 0
+      if (read[i].real != nullptr) m.*read[i].real = column_or_nan(q, col);
+    }
     out.push_back(m);
   }
   return out;

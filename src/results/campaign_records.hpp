@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "results/cell_metrics.hpp"
 #include "results/sqlite_db.hpp"
 
 namespace ecosim {
@@ -29,24 +30,8 @@ void set_campaign_finished(SqliteDb& db, std::int64_t campaign_id,
 // each once also where two cells are one run.
 std::int64_t campaign_episodes_stored(SqliteDb& db, std::int64_t campaign_id);
 
-// One row of cell_metrics: rates in %, the halves of 95 % intervals (NaN when undefined).
-struct CellMetrics {
-  std::string policy, environment;
-  int cars = 0;
-  std::int64_t episodes_planned = 0, episodes = 0, ego_collisions = 0, ego_collisions_filtered = 0;
-  double collision_rate_pct = 0, collision_rate_lo_pct = 0, collision_rate_hi_pct = 0;
-  double collision_rate_filtered_pct = 0, collision_rate_filtered_lo_pct = 0,
-         collision_rate_filtered_hi_pct = 0;
-  double lane_changes = 0, lane_changes_half = 0;
-  double mpge = 0, mpge_half = 0;              // over episodes with an MPGe
-  double mpge_clean = 0, mpge_clean_half = 0;  // over those without an ego collision
-  double mean_speed_mps = 0, mean_speed_half = 0;
-  // Issue 30: steps whose command the traction limit cut (the ego's, the cars'), and vehicle-steps
-  // that broke the energy balance (the ego's and the counted cars'); 0 for episodes stored before.
-  std::int64_t limit_cut_steps = 0, cars_limit_cut_steps = 0, balance_violations = 0;
-};
-
-// The cells with at least one stored episode, in campaign order.
+// The cells with at least one stored episode, in campaign order: every column the metric table
+// reads into a field (cell_metric_table.hpp).
 std::vector<CellMetrics> read_cell_metrics(SqliteDb& db, std::int64_t campaign_id);
 
 }  // namespace ecosim

@@ -1,8 +1,11 @@
 #include "results/results_schema.hpp"
 
+#include <algorithm>
+#include <iterator>
 #include <map>
 #include <set>
 
+#include "results/results_views.hpp"
 #include "util/errors.hpp"
 
 namespace ecosim {
@@ -170,9 +173,9 @@ ALTER TABLE collisions ADD COLUMN problem_scenario TEXT;
 )sql";
 
 // Version 4: evaluation campaigns (`ecosim eval`). A campaign's cells are runs (kind 'eval');
-// campaign_cells says which (policy, environment, n_c) each run is; the views over them (kViews)
-// compute the metrics from the stored episodes, so that they are always up to date, also for a
-// campaign that is still running.
+// campaign_cells says which (policy, environment, n_c) each run is; the views over them
+// (results_views.cpp) compute the metrics from the stored episodes, so that they are always up to
+// date, also for a campaign that is still running.
 constexpr const char* kSchemaV4 = R"sql(
 CREATE TABLE campaigns (
   campaign_id  INTEGER PRIMARY KEY,
@@ -198,7 +201,7 @@ CREATE TABLE campaign_cells (
 )sql";
 
 // Version 5 (issue 18): episodes.kinetic_energy_change_j, 1/2 M (v_end^2 - v_start^2) of the ego
-// (NULL in rows written before), for the energy columns of cell_metrics (kViews).
+// (NULL in rows written before), for the energy columns of cell_metrics (results_views.cpp).
 constexpr const char* kSchemaV5 = R"sql(
 ALTER TABLE episodes ADD COLUMN kinetic_energy_change_j REAL;
 )sql";
@@ -305,138 +308,10 @@ CREATE TABLE fsm_steps (
 );
 )sql";
 
-// The views over the campaigns, made anew after every upgrade (they hold no data, so the current
-// definition replaces whatever an older version made): per cell, the paper's four metrics with
-// their 95 % intervals (Wilson for the collision rates, normal for the means), and (version 5,
-// issue 18) energy beside the mean of per-episode MPGe: the cell's total distance over total energy
-// (mpge_total), the episodes whose MPGe is undefined (net regeneration: E_batt <= 0), and the total
-// distance over the total energy corrected for the change of kinetic energy,
-// E_batt - (KE_end - KE_start) (mpge_ke_corrected; NULL while an episode of the cell has no
-// kinetic energy change). gamma = 33.705 kWh/gal * 3.6e6 J/kWh / 1609.344 m/mi, written out as in
-// util/mpge.hpp (spec section 5). docs/evaluation.md defines them. Needs SQLite's math functions
-// (sqrt), which Debian's libsqlite3 has.
-constexpr const char* kViews = R"sql(
-DROP VIEW IF EXISTS cell_metrics;
-DROP VIEW IF EXISTS cell_sums;
-DROP VIEW IF EXISTS cell_episodes;
-CREATE VIEW cell_episodes AS
-SELECT c.campaign_id, c.position, c.policy, c.environment, c.cars, c.episodes AS planned,
-       e.episode, e.collision_step IS NOT NULL AS hit,
-       (e.collision_step IS NOT NULL AND NOT EXISTS (
-          SELECT 1 FROM collisions k
-          WHERE k.run_id = e.run_id AND k.episode = e.episode AND k.vehicle_a = 0
-            AND k.problem_scenario IN ('outer_lanes_into_middle', 'overtake_cut'))) AS hit_filtered,
-       e.ego_lane_changes AS lane_changes, e.mpge, e.mean_speed_mps AS speed,
-       e.distance_m AS distance, e.energy_j AS energy,
-       e.energy_j - e.kinetic_energy_change_j AS energy_ke, e.ego_addon_aborts AS aborts,
-       e.limit_cut_steps AS cut_steps, e.cars_limit_cut_steps AS cars_cut_steps,
-       e.balance_violations + coalesce(e.cars_balance_violations, 0) AS violations
-FROM campaign_cells c JOIN episodes e ON e.run_id = c.run_id AND e.episode < c.episodes;
-CREATE VIEW cell_sums AS
-SELECT c.campaign_id, c.position, c.policy, c.environment, c.cars, c.episodes AS planned,
-       count(x.episode) AS n, coalesce(sum(x.hit), 0) AS k, coalesce(sum(x.hit_filtered), 0) AS kf,
-       avg(x.lane_changes) AS lc, avg(x.lane_changes * x.lane_changes) AS lc2,
-       count(x.mpge) AS nm, avg(x.mpge) AS m, avg(x.mpge * x.mpge) AS m2,
-       count(CASE WHEN NOT x.hit THEN x.mpge END) AS nmc,
-       avg(CASE WHEN NOT x.hit THEN x.mpge END) AS mc,
-       avg(CASE WHEN NOT x.hit THEN x.mpge * x.mpge END) AS mc2,
-       avg(x.speed) AS v, avg(x.speed * x.speed) AS v2,
-       sum(x.distance) AS dist, sum(x.energy) AS energy, sum(x.energy_ke) AS energy_ke,
-       count(x.energy_ke) AS n_ke, sum(x.aborts) AS aborts,
-       sum(x.cut_steps) AS cut_steps, sum(x.cars_cut_steps) AS cars_cut_steps,
-       sum(x.violations) AS violations
-FROM campaign_cells c LEFT JOIN cell_episodes x
-  ON x.campaign_id = c.campaign_id AND x.policy = c.policy AND x.environment = c.environment
- AND x.cars = c.cars
-GROUP BY c.campaign_id, c.policy, c.environment, c.cars;
-CREATE VIEW cell_metrics AS
-WITH z AS (SELECT 1.959963984540054 AS z)
-SELECT campaign_id, position, policy, environment, cars, planned AS episodes_planned,
-       n AS episodes, k AS ego_collisions, kf AS ego_collisions_filtered,
-       100.0 * k / n AS collision_rate_pct,
-       CASE WHEN k = 0 THEN 0.0 ELSE 100.0 * ((1.0 * k / n + z * z / (2 * n)) - z * sqrt((1.0 * k / n) * (1 - 1.0 * k / n) / n
-                + z * z / (4.0 * n * n))) / (1 + z * z / n) END AS collision_rate_lo_pct,
-       CASE WHEN k = n THEN 100.0 ELSE 100.0 * ((1.0 * k / n + z * z / (2 * n)) + z * sqrt((1.0 * k / n) * (1 - 1.0 * k / n) / n
-                + z * z / (4.0 * n * n))) / (1 + z * z / n) END AS collision_rate_hi_pct,
-       100.0 * kf / n AS collision_rate_filtered_pct,
-       CASE WHEN kf = 0 THEN 0.0 ELSE 100.0 * ((1.0 * kf / n + z * z / (2 * n)) - z * sqrt((1.0 * kf / n) * (1 - 1.0 * kf / n) / n
-                + z * z / (4.0 * n * n))) / (1 + z * z / n) END AS collision_rate_filtered_lo_pct,
-       CASE WHEN kf = n THEN 100.0 ELSE 100.0 * ((1.0 * kf / n + z * z / (2 * n)) + z * sqrt((1.0 * kf / n) * (1 - 1.0 * kf / n) / n
-                + z * z / (4.0 * n * n))) / (1 + z * z / n) END AS collision_rate_filtered_hi_pct,
-       lc AS lane_changes,
-       z * sqrt(max(lc2 - lc * lc, 0) / (n - 1)) AS lane_changes_half,
-       nm AS mpge_episodes, m AS mpge,
-       z * sqrt(max(m2 - m * m, 0) / (nm - 1)) AS mpge_half,
-       nmc AS mpge_clean_episodes, mc AS mpge_clean,
-       z * sqrt(max(mc2 - mc * mc, 0) / (nmc - 1)) AS mpge_clean_half,
-       v AS mean_speed_mps,
-       z * sqrt(max(v2 - v * v, 0) / (n - 1)) AS mean_speed_half,
-       n - nm AS mpge_undefined_episodes,
-       CASE WHEN energy > 0 THEN (33.705 * 3.6e6 / 1609.344) * dist / energy END AS mpge_total,
-       CASE WHEN n_ke = n AND energy_ke > 0 THEN (33.705 * 3.6e6 / 1609.344) * dist / energy_ke END AS mpge_ke_corrected,
-       aborts AS addon_aborts,
-       cut_steps AS limit_cut_steps, cars_cut_steps AS cars_limit_cut_steps,
-       violations AS balance_violations
-FROM cell_sums, z WHERE n > 0;
-)sql";
-
-// The views over the runs (issue 21), made anew like kViews: per run with stored episodes, the
-// average reward per step of its ego, sum(R) / sum(T) over the episodes (the objective of
-// Algorithm 1 measured on a frozen policy; tools/policy-reward.sh), with the delta-method 95 %
-// half-width of that ratio estimator over episodes, var = sum((R_i - r T_i)^2) / (n - 1) /
-// (n mean(T)^2) (NULL for a single episode), and the ego collisions with their Wilson 95 % interval
-// (as cell_metrics gives a cell's), the mean lane changes and speed per episode. A view of its own,
-// so the text of the campaign views stored in existing databases is not touched; no schema version:
-// a database without it has incomplete views and gets them on its next write.
-constexpr const char* kRunViews = R"sql(
-DROP VIEW IF EXISTS run_rewards;
-CREATE VIEW run_rewards AS
-WITH z AS (SELECT 1.959963984540054 AS z),
-r AS (SELECT run_id, min(policy) AS policy, count(*) AS n, sum(steps) AS t,
-             sum(reward_r) AS total, sum(collision_step IS NOT NULL) AS k,
-             avg(ego_lane_changes) AS lc, avg(mean_speed_mps) AS v
-      FROM episodes GROUP BY run_id)
-SELECT r.run_id, r.policy, r.n AS episodes, r.t AS steps, r.total AS reward_total,
-       r.total / r.t AS reward_per_step,
-       CASE WHEN r.n > 1 AND r.t > 0 THEN 1.959963984540054 * sqrt(
-         sum((e.reward_r - r.total / r.t * e.steps) * (e.reward_r - r.total / r.t * e.steps))
-         / (r.n - 1) / (1.0 * r.t * r.t / r.n)) END AS reward_per_step_half,
-       r.k AS ego_collisions, 100.0 * r.k / r.n AS collision_rate_pct,
-       CASE WHEN r.k = 0 THEN 0.0 ELSE 100.0 * ((1.0 * r.k / r.n + z * z / (2 * r.n)) - z * sqrt(
-         (1.0 * r.k / r.n) * (1 - 1.0 * r.k / r.n) / r.n + z * z / (4.0 * r.n * r.n)))
-         / (1 + z * z / r.n) END AS collision_rate_lo_pct,
-       CASE WHEN r.k = r.n THEN 100.0 ELSE 100.0 * ((1.0 * r.k / r.n + z * z / (2 * r.n)) + z * sqrt(
-         (1.0 * r.k / r.n) * (1 - 1.0 * r.k / r.n) / r.n + z * z / (4.0 * r.n * r.n)))
-         / (1 + z * z / r.n) END AS collision_rate_hi_pct,
-       r.lc AS lane_changes, r.v AS mean_speed_mps
-FROM r JOIN episodes e ON e.run_id = r.run_id, z
-GROUP BY r.run_id;
-)sql";
-
-// The fleet's energy per campaign cell and group (version 7, issue 23): the episodes with fleet
-// rows, their total distance and energy, the MPGe of the totals and its delta-method 95 %
-// half-width over episodes, z gamma sqrt(sum((d_i - r e_i)^2) / (n - 1) / n) / mean(e), r the
-// ratio of the totals (as run_rewards' reward per step).
-constexpr const char* kFleetViews = R"sql(
-DROP VIEW IF EXISTS cell_fleet;
-CREATE VIEW cell_fleet AS
-WITH z AS (SELECT 1.959963984540054 AS z, 33.705 * 3.6e6 / 1609.344 AS g),
-f AS (SELECT c.campaign_id, c.position, c.policy, c.environment, c.cars, f.fleet,
-             f.distance_m AS d, f.energy_j AS e
-      FROM campaign_cells c JOIN fleet_energy f ON f.run_id = c.run_id AND f.episode < c.episodes),
-s AS (SELECT campaign_id, min(position) AS position, policy, environment, cars, fleet,
-             count(*) AS n, sum(d) AS dist, sum(e) AS energy
-      FROM f GROUP BY campaign_id, policy, environment, cars, fleet)
-SELECT s.campaign_id, s.position, s.policy, s.environment, s.cars, s.fleet, s.n AS episodes,
-       s.dist AS distance_m, s.energy AS energy_j,
-       CASE WHEN s.energy > 0 THEN z.g * s.dist / s.energy END AS mpge,
-       CASE WHEN s.energy > 0 AND s.n > 1 THEN z.z * z.g * sqrt(
-         sum((f.d - s.dist / s.energy * f.e) * (f.d - s.dist / s.energy * f.e)) / (s.n - 1) / s.n)
-         / (s.energy / s.n) END AS mpge_half
-FROM s JOIN f ON f.campaign_id = s.campaign_id AND f.policy = s.policy
-             AND f.environment = s.environment AND f.cars = s.cars AND f.fleet = s.fleet, z
-GROUP BY s.campaign_id, s.policy, s.environment, s.cars, s.fleet;
-)sql";
+// The script that takes a database of version v to version v + 1 is kMigrations[v].
+constexpr const char* kMigrations[] = {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4, kSchemaV5,
+                                       kSchemaV6, kSchemaV7, kSchemaV8, kSchemaV9, kSchemaV10};
+static_assert(std::size(kMigrations) == kResultsSchemaVersion, "one script per version");
 
 int user_version(SqliteDb& db) {
   SqliteStatement s(db, "PRAGMA user_version");
@@ -458,10 +333,7 @@ Columns table_columns(SqliteDb& db) {
 const Columns& expected_columns() {
   static const Columns c = [] {
     SqliteDb m = SqliteDb::open_memory("expected-results-schema");
-    for (const char* script : {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4, kSchemaV5, kSchemaV6,
-                               kSchemaV7, kSchemaV8, kSchemaV9, kSchemaV10}) {
-      m.exec(script);
-    }
+    for (const char* script : kMigrations) m.exec(script);
     return table_columns(m);
   }();
   return c;
@@ -485,11 +357,24 @@ void check_columns(SqliteDb& db) {
   }
 }
 
-bool views_complete(SqliteDb& db) {
-  SqliteStatement q(db,
-                    "SELECT count(*) FROM sqlite_master WHERE type = 'view' AND name IN "
-                    "('cell_episodes', 'cell_sums', 'cell_metrics', 'run_rewards', 'cell_fleet')");
-  return q.step() && q.column_int(0) == 5;
+// Every view as this ecosim defines it. The views hold no data, so a database whose views are
+// missing, or were made by another version of ecosim, gets them made anew; a view (or a column of
+// one) is not a schema version.
+bool views_current(SqliteDb& db) {
+  std::map<std::string, std::string> have;
+  SqliteStatement q(db, "SELECT name, sql FROM sqlite_master WHERE type = 'view'");
+  while (q.step()) have[q.column_text(0)] = q.column_text(1);
+  for (const ResultsView& v : results_views()) {
+    const auto h = have.find(v.name);
+    if (h == have.end() || h->second != v.sql) return false;
+  }
+  return true;
+}
+
+void make_views(SqliteDb& db) {
+  const std::vector<ResultsView>& views = results_views();
+  for (auto v = views.rbegin(); v != views.rend(); ++v) db.exec("DROP VIEW IF EXISTS " + v->name);
+  for (const ResultsView& v : views) db.exec(v.sql);
 }
 
 }  // namespace
@@ -502,24 +387,10 @@ void ensure_results_schema(SqliteDb& db) {
                 " is newer than this ecosim understands (" + std::to_string(kResultsSchemaVersion) +
                 "); use a newer ecosim");
   }
-  if (v < 1) db.exec(kSchemaV1);
-  if (v < 2) db.exec(kSchemaV2);
-  if (v < 3) db.exec(kSchemaV3);
-  if (v < 4) db.exec(kSchemaV4);
-  if (v < 5) db.exec(kSchemaV5);
-  if (v < 6) db.exec(kSchemaV6);
-  if (v < 7) db.exec(kSchemaV7);
-  if (v < 8) db.exec(kSchemaV8);
-  if (v < 9) db.exec(kSchemaV9);
-  if (v < 10) db.exec(kSchemaV10);
+  for (int from = std::max(v, 0); from < kResultsSchemaVersion; ++from) db.exec(kMigrations[from]);
   // A new database has just been made by the scripts; one that existed may have been altered.
   if (v > 0) check_columns(db);
-  // The views hold no data: made anew after an upgrade, or when one was dropped.
-  if (v < kResultsSchemaVersion || !views_complete(db)) {
-    db.exec(kViews);
-    db.exec(kRunViews);
-    db.exec(kFleetViews);
-  }
+  if (!views_current(db)) make_views(db);
   db.exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
   tx.commit();
 }
