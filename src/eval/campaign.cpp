@@ -5,22 +5,6 @@
 
 namespace ecosim {
 
-const char* check_metric_name(CheckMetric m) {
-  switch (m) {
-    case CheckMetric::CollisionRate:
-      return "collision_rate";
-    case CheckMetric::CollisionRateFiltered:
-      return "collision_rate_filtered";
-    case CheckMetric::LaneChanges:
-      return "lane_changes";
-    case CheckMetric::Mpge:
-      return "mpge";
-    case CheckMetric::MeanSpeed:
-      return "mean_speed";
-  }
-  return "?";
-}
-
 Campaign load_campaign(const std::filesystem::path& path) {
   const YamlReader root = YamlReader::load_file(path);
   Campaign c;

@@ -26,8 +26,6 @@ struct CampaignEnvironment {
   std::array<std::string, 3> policies{};  // the level policies
 };
 
-// Which metric a check bounds.
-enum class CheckMetric { CollisionRate, CollisionRateFiltered, LaneChanges, Mpge, MeanSpeed };
 // Which number of the metric is compared: its estimate or an end of its 95 % interval.
 enum class CheckStatistic { Estimate, Lower, Upper };
 
@@ -35,7 +33,7 @@ struct CampaignCheck {
   std::string name;
   std::string policy, environment;
   int cars = 0;
-  CheckMetric metric = CheckMetric::CollisionRate;
+  std::string metric = "collision_rate";  // a checkable metric of results/cell_metric_table.hpp
   CheckStatistic statistic = CheckStatistic::Upper;
   std::optional<double> max, min;  // at least one
   int line = 0;                    // in the campaign file, for messages
@@ -76,7 +74,5 @@ std::uint64_t cell_seed(std::uint64_t campaign_seed, int cars);
 // The campaign's identity: its resolved YAML (campaign_keys.hpp) without name, episodes_per_cell,
 // checks and out (a rerun with more episodes continues it).
 std::string campaign_key(const Campaign& c);
-
-const char* check_metric_name(CheckMetric m);
 
 }  // namespace ecosim

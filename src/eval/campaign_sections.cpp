@@ -8,6 +8,7 @@
 #include "driving/observation.hpp"
 #include "experiment/experiment_config_keys.hpp"
 #include "experiment/policy_factory.hpp"
+#include "results/cell_metric_table.hpp"
 #include "util/number_text.hpp"
 
 namespace ecosim {
@@ -129,10 +130,9 @@ std::vector<CampaignCell> read_cells(const YamlReader& root, std::string_view ke
   return out;
 }
 
-CheckMetric read_metric(const YamlReader& y) {
-  const std::vector<std::string> names = {"collision_rate", "collision_rate_filtered",
-                                          "lane_changes", "mpge", "mean_speed"};
-  return static_cast<CheckMetric>(read_choice(y, "metric", names));
+std::string read_metric(const YamlReader& y) {
+  const std::vector<std::string> names = checkable_metric_names();
+  return names[read_choice(y, "metric", names)];
 }
 
 std::vector<CampaignCheck> read_checks(const YamlReader& root, std::string_view key,
@@ -166,8 +166,8 @@ std::vector<CampaignCheck> read_checks(const YamlReader& root, std::string_view 
     if (y.has("statistic")) {
       k.statistic = static_cast<CheckStatistic>(read_choice(y, "statistic", kStatistics));
     }
-    k.name = y.string_or("name", k.policy + " vs " + k.environment + " at n_c = " +
-                                     std::to_string(k.cars) + ": " + check_metric_name(k.metric));
+    k.name = y.string_or("name", k.policy + " vs " + k.environment +
+                                     " at n_c = " + std::to_string(k.cars) + ": " + k.metric);
     out.push_back(k);
   }
   return out;
@@ -241,7 +241,7 @@ void write_campaign_checks(YAML::Emitter& e, const Campaign& c) {
     e << YAML::Key << "policy" << YAML::Value << k.policy;
     e << YAML::Key << "environment" << YAML::Value << k.environment;
     e << YAML::Key << "cars" << YAML::Value << k.cars;
-    e << YAML::Key << "metric" << YAML::Value << check_metric_name(k.metric);
+    e << YAML::Key << "metric" << YAML::Value << k.metric;
     e << YAML::Key << "statistic" << YAML::Value
       << kStatistics[static_cast<std::size_t>(k.statistic)];
     if (k.max) e << YAML::Key << "max" << YAML::Value << *k.max;

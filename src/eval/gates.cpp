@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "results/cell_metric_table.hpp"
+#include "util/errors.hpp"
+
 namespace ecosim {
 namespace {
 
@@ -11,22 +14,13 @@ struct Interval {
   double estimate, lo, hi;
 };
 
-Interval interval_of(const CellMetrics& m, CheckMetric metric) {
-  const auto sym = [](double x, double h) { return Interval{x, x - h, x + h}; };
-  switch (metric) {
-    case CheckMetric::CollisionRate:
-      return {m.collision_rate_pct, m.collision_rate_lo_pct, m.collision_rate_hi_pct};
-    case CheckMetric::CollisionRateFiltered:
-      return {m.collision_rate_filtered_pct, m.collision_rate_filtered_lo_pct,
-              m.collision_rate_filtered_hi_pct};
-    case CheckMetric::LaneChanges:
-      return sym(m.lane_changes, m.lane_changes_half);
-    case CheckMetric::Mpge:
-      return sym(m.mpge, m.mpge_half);
-    case CheckMetric::MeanSpeed:
-      return sym(m.mean_speed_mps, m.mean_speed_half);
-  }
-  return {NAN, NAN, NAN};
+// A check's metric is a Rate or a Mean of the metric table (campaign files are checked when read).
+Interval interval_of(const CellMetrics& m, const std::string& metric) {
+  const CellMetric* d = checkable_metric(metric);
+  if (d == nullptr) throw Error("no checkable cell metric '" + metric + "'");
+  const double x = m.*d->value;
+  if (d->form == MetricForm::Rate) return {x, m.*d->lo, m.*d->hi};
+  return {x, x - m.*d->half, x + m.*d->half};
 }
 
 const char* statistic_name(CheckStatistic s) {
@@ -85,8 +79,8 @@ std::vector<CheckResult> evaluate_checks(const std::vector<CampaignCheck>& check
     std::string bound;
     if (k.max) bound += "<= " + fmt(*k.max);
     if (k.min) bound += (bound.empty() ? ">= " : " and >= ") + fmt(*k.min);
-    const std::string what = k.name + " (" + check_metric_name(k.metric) + ", " +
-                             statistic_name(k.statistic) + " " + bound + ")";
+    const std::string what =
+        k.name + " (" + k.metric + ", " + statistic_name(k.statistic) + " " + bound + ")";
     if (cell == nullptr || cell->episodes == 0) {
       r.message = what + ": FAIL, the cell has no stored episodes";
       out.push_back(r);

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "eval/campaign_keys.hpp"
+#include "results/cell_metric_table.hpp"
 #include "support/error_matchers.hpp"
 #include "support/scenario_builder.hpp"
 #include "support/temp_dir.hpp"
@@ -168,18 +169,18 @@ TEST(Campaign, ChecksAndTheirDefaultStatistic) {
   EXPECT_EQ(k0.policy, "a");
   EXPECT_EQ(k0.environment, "mixed");
   EXPECT_EQ(k0.cars, 8);
-  EXPECT_EQ(k0.metric, CheckMetric::CollisionRate);
+  EXPECT_EQ(k0.metric, "collision_rate");
   EXPECT_EQ(k0.statistic, CheckStatistic::Upper);  // a maximum: the interval's upper end
   EXPECT_EQ(k0.max, 40.0);
   EXPECT_FALSE(k0.min.has_value());
   const CampaignCheck& k1 = c.checks[1];
   EXPECT_EQ(k1.name, "fast");
-  EXPECT_EQ(k1.metric, CheckMetric::MeanSpeed);
+  EXPECT_EQ(k1.metric, "mean_speed");
   EXPECT_EQ(k1.statistic, CheckStatistic::Lower);  // a minimum: the lower end
   EXPECT_EQ(k1.min, 20.0);
   EXPECT_FALSE(k1.max.has_value());
   const CampaignCheck& k2 = c.checks[2];
-  EXPECT_EQ(k2.metric, CheckMetric::Mpge);
+  EXPECT_EQ(k2.metric, "mpge");
   EXPECT_EQ(k2.statistic, CheckStatistic::Estimate);
   EXPECT_EQ(k2.min, 1.0);
   EXPECT_EQ(k2.max, 500.0);
@@ -349,7 +350,7 @@ TEST(Campaign, ItsResolvedYamlReadsBackAsTheSameCampaign) {
   EXPECT_EQ(campaign_keys().yaml(again), resolved);
   EXPECT_EQ(again.episodes_per_cell, 5);
   ASSERT_EQ(again.checks.size(), 1u);
-  EXPECT_EQ(again.checks[0].metric, CheckMetric::MeanSpeed);
+  EXPECT_EQ(again.checks[0].metric, "mean_speed");
   EXPECT_EQ(again.checks[0].statistic, CheckStatistic::Lower);
   EXPECT_EQ(again.environments[1].policies[1], "random");
 }
@@ -386,12 +387,10 @@ TEST(Campaign, KeyLeavesOutEpisodesPerCellAndChecksButNotTheSeed) {
   EXPECT_NE(fewer, base);
 }
 
-TEST(Campaign, CheckMetricNames) {
-  EXPECT_STREQ(check_metric_name(CheckMetric::CollisionRate), "collision_rate");
-  EXPECT_STREQ(check_metric_name(CheckMetric::CollisionRateFiltered), "collision_rate_filtered");
-  EXPECT_STREQ(check_metric_name(CheckMetric::LaneChanges), "lane_changes");
-  EXPECT_STREQ(check_metric_name(CheckMetric::Mpge), "mpge");
-  EXPECT_STREQ(check_metric_name(CheckMetric::MeanSpeed), "mean_speed");
+TEST(Campaign, CheckMetricNamesAreTheCheckableMetricsOfTheTable) {
+  EXPECT_EQ(checkable_metric_names(),
+            (std::vector<std::string>{"collision_rate", "collision_rate_filtered", "lane_changes",
+                                      "mpge", "mean_speed"}));
 }
 
 // Issue 20: a policy under test with the safety add-on is a series of its own, named in cells and

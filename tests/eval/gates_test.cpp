@@ -40,7 +40,7 @@ CellMetrics cell(const std::string& policy, const std::string& env, int cars) {
   return m;
 }
 
-CampaignCheck check(const std::string& name, CheckMetric metric, std::optional<double> max,
+CampaignCheck check(const std::string& name, const std::string& metric, std::optional<double> max,
                     std::optional<double> min) {
   CampaignCheck k;
   k.name = name;
@@ -59,9 +59,8 @@ const std::vector<CellMetrics> kCells = {cell("av", "mix", 0), cell("av", "mix",
 
 TEST(Gates, AMaximumIsComparedWithTheUpperBoundByDefault) {
   // Upper end 31: a maximum of 30 fails although the estimate 12.5 is below it.
-  auto r = evaluate_checks({check("tight", CheckMetric::CollisionRate, 30, {}),
-                            check("loose", CheckMetric::CollisionRate, 31, {})},
-                           kCells);
+  auto r = evaluate_checks(
+      {check("tight", "collision_rate", 30, {}), check("loose", "collision_rate", 31, {})}, kCells);
   ASSERT_EQ(r.size(), 2u);
   EXPECT_FALSE(r[0].passed);
   ASSERT_TRUE(r[0].value.has_value());
@@ -80,10 +79,9 @@ TEST(Gates, AMaximumIsComparedWithTheUpperBoundByDefault) {
 
 TEST(Gates, AMinimumIsComparedWithTheLowerBound) {
   // MPGe 120 +- 10: lower end 110.
-  auto r = evaluate_checks(
-      {check("a", CheckMetric::Mpge, {}, 110), check("b", CheckMetric::Mpge, {}, 110.5),
-       check("c", CheckMetric::MeanSpeed, {}, 19), check("d", CheckMetric::MeanSpeed, {}, 19.01)},
-      kCells);
+  auto r = evaluate_checks({check("a", "mpge", {}, 110), check("b", "mpge", {}, 110.5),
+                            check("c", "mean_speed", {}, 19), check("d", "mean_speed", {}, 19.01)},
+                           kCells);
   ASSERT_EQ(r.size(), 4u);
   EXPECT_TRUE(r[0].passed);
   EXPECT_EQ(*r[0].value, 110.0);
@@ -96,17 +94,17 @@ TEST(Gates, AMinimumIsComparedWithTheLowerBound) {
 }
 
 TEST(Gates, TheStatisticCanBeTheEstimateOrEitherEnd) {
-  auto est = check("est", CheckMetric::LaneChanges, 1.5, {});
+  auto est = check("est", "lane_changes", 1.5, {});
   est.statistic = CheckStatistic::Estimate;
-  auto est_low = check("est low", CheckMetric::LaneChanges, 1.49, {});
+  auto est_low = check("est low", "lane_changes", 1.49, {});
   est_low.statistic = CheckStatistic::Estimate;
-  auto lower_max = check("lower max", CheckMetric::CollisionRateFiltered, 2.0, {});
+  auto lower_max = check("lower max", "collision_rate_filtered", 2.0, {});
   lower_max.statistic = CheckStatistic::Lower;
-  auto upper_min = check("upper min", CheckMetric::CollisionRateFiltered, {}, 26.0);
+  auto upper_min = check("upper min", "collision_rate_filtered", {}, 26.0);
   upper_min.statistic = CheckStatistic::Upper;
-  auto both = check("both", CheckMetric::MeanSpeed, 20.5, 19.5);
+  auto both = check("both", "mean_speed", 20.5, 19.5);
   both.statistic = CheckStatistic::Estimate;
-  auto both_out = check("both out", CheckMetric::MeanSpeed, 20.5, 19.5);  // upper end 21
+  auto both_out = check("both out", "mean_speed", 20.5, 19.5);  // upper end 21
   const auto r = evaluate_checks({est, est_low, lower_max, upper_min, both, both_out}, kCells);
   ASSERT_EQ(r.size(), 6u);
   EXPECT_TRUE(r[0].passed);
@@ -130,7 +128,7 @@ TEST(Gates, TheCheckFindsItsOwnCell) {
   std::vector<CellMetrics> cells = kCells;
   cells[2].collision_rate_hi_pct = 90;  // fsm at 10
   cells[0].collision_rate_hi_pct = 80;  // av at 0
-  auto k = check("av", CheckMetric::CollisionRate, 50, {});
+  auto k = check("av", "collision_rate", 50, {});
   auto f = k;
   f.policy = "fsm";
   auto z = k;
@@ -145,7 +143,7 @@ TEST(Gates, TheCheckFindsItsOwnCell) {
 }
 
 TEST(Gates, AMissingCellFailsWithAMessage) {
-  auto k = check("gone", CheckMetric::CollisionRate, 50, {});
+  auto k = check("gone", "collision_rate", 50, {});
   k.environment = "level0";
   auto r = evaluate_checks({k}, kCells);
   ASSERT_EQ(r.size(), 1u);
@@ -161,7 +159,7 @@ TEST(Gates, AMissingCellFailsWithAMessage) {
   // A cell without episodes fails the same way.
   auto empty = cell("av", "mix", 10);
   empty.episodes = 0;
-  r = evaluate_checks({check("zero", CheckMetric::CollisionRate, 50, {})}, {empty});
+  r = evaluate_checks({check("zero", "collision_rate", 50, {})}, {empty});
   EXPECT_FALSE(r[0].passed);
   EXPECT_FALSE(r[0].value.has_value());
   EXPECT_THAT(r[0].message, HasSubstr("the cell has no stored episodes"));
@@ -174,12 +172,12 @@ TEST(Gates, NaNFails) {
   cells[1].lane_changes_half = nan;
   cells[1].mpge = nan;
   cells[1].mpge_half = nan;
-  auto lc_est = check("lc est", CheckMetric::LaneChanges, 5, {});
+  auto lc_est = check("lc est", "lane_changes", 5, {});
   lc_est.statistic = CheckStatistic::Estimate;
-  const auto r = evaluate_checks({check("lc", CheckMetric::LaneChanges, 5, {}), lc_est,
-                                  check("mpge max", CheckMetric::Mpge, 1e9, {}),
-                                  check("mpge min", CheckMetric::Mpge, {}, -1e9)},
-                                 cells);
+  const auto r =
+      evaluate_checks({check("lc", "lane_changes", 5, {}), lc_est,
+                       check("mpge max", "mpge", 1e9, {}), check("mpge min", "mpge", {}, -1e9)},
+                      cells);
   ASSERT_EQ(r.size(), 4u);
   EXPECT_FALSE(r[0].passed);
   ASSERT_TRUE(r[0].value.has_value());
@@ -191,10 +189,10 @@ TEST(Gates, NaNFails) {
 }
 
 TEST(Gates, JunitCountsTestsAndFailures) {
-  const auto r = evaluate_checks({check("one", CheckMetric::CollisionRate, 50, {}),
-                                  check("two", CheckMetric::CollisionRate, 10, {}),
-                                  check("three", CheckMetric::MeanSpeed, {}, 5)},
-                                 kCells);
+  const auto r =
+      evaluate_checks({check("one", "collision_rate", 50, {}),
+                       check("two", "collision_rate", 10, {}), check("three", "mean_speed", {}, 5)},
+                      kCells);
   const std::string x = junit_xml("ecosim eval quick", r);
   EXPECT_EQ(x,
             "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -213,9 +211,8 @@ TEST(Gates, JunitCountsTestsAndFailures) {
 TEST(Gates, JunitOfNoChecksAndOfAllFailing) {
   EXPECT_THAT(junit_xml("s", {}), HasSubstr("tests=\"0\" failures=\"0\""));
   EXPECT_THAT(junit_xml("s", {}), Not(HasSubstr("<testcase")));
-  const auto r = evaluate_checks({check("a", CheckMetric::CollisionRate, 1, {}),
-                                  check("b", CheckMetric::CollisionRate, 2, {})},
-                                 kCells);
+  const auto r = evaluate_checks(
+      {check("a", "collision_rate", 1, {}), check("b", "collision_rate", 2, {})}, kCells);
   const std::string x = junit_xml("s", r);
   EXPECT_THAT(x, HasSubstr("tests=\"2\" failures=\"2\""));
   std::size_t failures = 0;
@@ -227,8 +224,7 @@ TEST(Gates, JunitOfNoChecksAndOfAllFailing) {
 }
 
 TEST(Gates, JunitEscapesXml) {
-  const auto r =
-      evaluate_checks({check("a & b < \"c\" > d", CheckMetric::CollisionRate, 1, {})}, kCells);
+  const auto r = evaluate_checks({check("a & b < \"c\" > d", "collision_rate", 1, {})}, kCells);
   const std::string x = junit_xml("suite <&>\"", r);
   EXPECT_THAT(x, HasSubstr("<testsuite name=\"suite &lt;&amp;&gt;&quot;\" tests=\"1\""));
   EXPECT_THAT(x, HasSubstr("classname=\"suite &lt;&amp;&gt;&quot;\" "
