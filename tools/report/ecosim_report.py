@@ -29,7 +29,7 @@ from report_document import Document  # noqa: E402
 
 
 def cell_text(m, metric):
-    est, iv, _ = figs.METRICS[metric]
+    est, iv = figs.METRICS[metric]
     if m is None or m[est] is None:
         return "-"
     if isinstance(iv, tuple):
@@ -127,6 +127,7 @@ def main(argv):
     try:
         con = data.connect(a.db)
         camp = data.campaign(con, a.db, a.campaign)
+        figs.use_labels(con)
     except data.ReportError as e:
         print(f"ecosim report: error: {e}", file=sys.stderr)
         return 2
@@ -259,7 +260,7 @@ def main(argv):
         pols = sorted({p for (p, e, _) in metrics if e == env})
         doc.h(2, f"Other environment: {env}")
         for metric in ["collision", "lane_changes", "mpge", "speed"]:
-            doc.h(3, f"{figs.METRICS[metric][2]}, vs {env}")
+            doc.h(3, f"{figs.metric_label(metric)}, vs {env}")
             figure_table(doc, metrics, [(p, env, None, "") for p in pols], metric)
 
     doc.h(2, "Points drawn per figure")

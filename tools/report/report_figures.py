@@ -1,4 +1,6 @@
 """The paper's figures 1.3-1.6 as PNG, every point with its 95 % interval."""
+import sqlite3
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -8,17 +10,32 @@ LABEL = {"av_with_e": "AV w/ e", "av_without_e": "AV w/o e", "fsm": "FSM", "leve
          "level1": "level-1", "level2": "level-2"}
 ENV_LABEL = {"mix": "vs Mix", "level0": "vs Level-0", "level1": "vs Level-1"}
 
-# metric key -> (estimate column, interval columns or half width column, axis label)
+# metric key -> (estimate column, interval columns or half width column)
 METRICS = {
-    "collision": ("collision_rate_pct", ("collision_rate_lo_pct", "collision_rate_hi_pct"),
-                  "collision rate (%)"),
+    "collision": ("collision_rate_pct", ("collision_rate_lo_pct", "collision_rate_hi_pct")),
     "filtered": ("collision_rate_filtered_pct",
-                 ("collision_rate_filtered_lo_pct", "collision_rate_filtered_hi_pct"),
-                 "collision rate w/ filter (%)"),
-    "lane_changes": ("lane_changes", "lane_changes_half", "lane changes per episode"),
-    "mpge": ("mpge", "mpge_half", "MPGe"),
-    "speed": ("mean_speed_mps", "mean_speed_half", "mean speed (m/s)"),
+                 ("collision_rate_filtered_lo_pct", "collision_rate_filtered_hi_pct")),
+    "lane_changes": ("lane_changes", "lane_changes_half"),
+    "mpge": ("mpge", "mpge_half"),
+    "speed": ("mean_speed_mps", "mean_speed_half"),
 }
+# estimate column -> label: the metric table's (src/results/cell_metric_table.cpp), which every
+# database ecosim writes holds in the view cell_metric_labels.
+LABELS = {}
+
+
+def use_labels(con):
+    """Reads the metric labels of the database; one last written before the view (issue 34) has
+    none until ecosim writes to it again, and its axes name the columns."""
+    try:
+        LABELS.update(con.execute("SELECT estimate_column, label FROM cell_metric_labels"))
+    except sqlite3.OperationalError:
+        pass
+
+
+def metric_label(metric):
+    est = METRICS[metric][0]
+    return LABELS.get(est, est)
 
 
 def label(policy, env=None, filtered=False):
@@ -34,7 +51,7 @@ def label(policy, env=None, filtered=False):
 
 def series(metrics, policy, env, metric):
     """(xs, ys, lower errors, upper errors) over the densities present, in n_c order."""
-    est, iv, _ = METRICS[metric]
+    est, iv = METRICS[metric]
     rows = sorted((m for (p, e, _), m in metrics.items() if p == policy and e == env),
                   key=lambda m: m["cars"])
     xs, ys, lo, hi = [], [], [], []
@@ -66,7 +83,7 @@ def draw(ax, metrics, lines, metric, title):
                     label=label(policy, env, key == "filtered"))
         n += len(xs)
     ax.set_xlabel("surrounding cars $n_c$")
-    ax.set_ylabel(METRICS[metric][2])
+    ax.set_ylabel(metric_label(metric))
     ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3)
     if n:
