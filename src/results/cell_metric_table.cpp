@@ -157,6 +157,22 @@ std::vector<CellMetric> make_table() {
        .label = "energy balance violations",
        .meaning = "the cell's violating vehicle-steps, the ego's and the cars', summed; `ecosim "
                   "eval --check` fails on any (the gate `energy_balance`)"},
+      {.name = "merge_share",
+       .form = Rate,
+       .episode_sql = "e.collision_kind = 'merge' AS hit_merge",
+       .sums_sql = "coalesce(sum(x.hit_merge), 0) AS km",
+       .sql = "km",
+       .of = "k",
+       .count_column = "ego_merge_collisions",
+       .count = &C::ego_merge_collisions,
+       .value = &C::merge_share_pct,
+       .lo = &C::merge_share_lo_pct,
+       .hi = &C::merge_share_hi_pct,
+       .checkable = true,
+       .label = "merges (% of ego collisions)",
+       .meaning = "the episodes whose ego collision is a merge (`episodes.collision_kind`), and "
+                  "their % of the ego collisions with its Wilson interval (NULL without ego "
+                  "collisions)"},
   };
 }
 

@@ -21,6 +21,10 @@ struct CellMetrics {
   // Issue 30: steps whose command the traction limit cut (the ego's, the cars'), and vehicle-steps
   // that broke the energy balance (the ego's and the counted cars'); 0 for episodes stored before.
   std::int64_t limit_cut_steps = 0, cars_limit_cut_steps = 0, balance_violations = 0;
+  // The share of the ego collisions that are merges (issue 34's example of a new metric); NaN
+  // for a cell without ego collisions.
+  std::int64_t ego_merge_collisions = 0;
+  double merge_share_pct = 0, merge_share_lo_pct = 0, merge_share_hi_pct = 0;
 };
 
 }  // namespace ecosim

@@ -390,7 +390,7 @@ TEST(Campaign, KeyLeavesOutEpisodesPerCellAndChecksButNotTheSeed) {
 TEST(Campaign, CheckMetricNamesAreTheCheckableMetricsOfTheTable) {
   EXPECT_EQ(checkable_metric_names(),
             (std::vector<std::string>{"collision_rate", "collision_rate_filtered", "lane_changes",
-                                      "mpge", "mean_speed"}));
+                                      "mpge", "mean_speed", "merge_share"}));
 }
 
 // Issue 20: a policy under test with the safety add-on is a series of its own, named in cells and

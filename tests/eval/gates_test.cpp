@@ -124,6 +124,24 @@ TEST(Gates, TheStatisticCanBeTheEstimateOrEitherEnd) {
   EXPECT_EQ(*r[5].value, 21.0);
 }
 
+// Issue 34: a metric added to the metric table is a check with no change to the gates.
+TEST(Gates, TheMergeShareIsACheckLikeTheRates) {
+  std::vector<CellMetrics> cells = kCells;
+  for (CellMetrics& m : cells) {
+    m.ego_merge_collisions = 2;
+    m.merge_share_pct = 200.0 / 3;
+    m.merge_share_lo_pct = 20.8;
+    m.merge_share_hi_pct = 93.9;
+  }
+  const auto r = evaluate_checks(
+      {check("merges", "merge_share", 95, {}), check("few merges", "merge_share", 90, {})}, cells);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_TRUE(r[0].passed);
+  EXPECT_EQ(*r[0].value, 93.9);
+  EXPECT_THAT(r[0].message, HasSubstr("merges (merge_share, upper 95 % bound <= 95): pass"));
+  EXPECT_FALSE(r[1].passed);
+}
+
 TEST(Gates, TheCheckFindsItsOwnCell) {
   std::vector<CellMetrics> cells = kCells;
   cells[2].collision_rate_hi_pct = 90;  // fsm at 10

@@ -259,6 +259,35 @@ TEST(CellMetrics, OneEpisodeAllCollidedHasNoHalfWidthsAndAnUpperBoundOf100) {
   EXPECT_TRUE(std::isnan(m.mean_speed_half));
 }
 
+// Issue 34's example of a metric added through the metric table: the share of the ego collisions
+// that are merges, with Wilson's interval over the ego collisions.
+TEST(CellMetrics, MergeShareIsTheMergesAmongTheEgoCollisions) {
+  Fixture f;
+  // Of A's three ego collisions (1, 4, 7) two are merges; 10 is a merge beyond the plan.
+  f.db.exec("UPDATE episodes SET collision_kind = 'merge' WHERE run_id = " +
+            std::to_string(f.run_a) + " AND episode IN (4, 7, 10)");
+  const auto cells = read_cell_metrics(f.db, f.campaign);
+  ASSERT_EQ(cells.size(), 3u);
+  const CellMetrics& a = cells[0];
+  EXPECT_EQ(a.ego_merge_collisions, 2);
+  EXPECT_DOUBLE_EQ(a.merge_share_pct, 200.0 / 3);
+  const auto [lo, hi] = wilson_pct(2, 3);
+  EXPECT_NEAR(a.merge_share_lo_pct, lo, 1e-9);
+  EXPECT_NEAR(a.merge_share_hi_pct, hi, 1e-9);
+  // No ego collision: no share.
+  const CellMetrics& b = cells[1];
+  EXPECT_EQ(b.ego_merge_collisions, 0);
+  EXPECT_TRUE(std::isnan(b.merge_share_pct));
+  EXPECT_TRUE(std::isnan(b.merge_share_lo_pct));
+  EXPECT_TRUE(std::isnan(b.merge_share_hi_pct));
+  // One rear-end collision: 0 % with a lower end of exactly 0.
+  const CellMetrics& c = cells[2];
+  EXPECT_EQ(c.ego_merge_collisions, 0);
+  EXPECT_EQ(c.merge_share_pct, 0.0);
+  EXPECT_EQ(c.merge_share_lo_pct, 0.0);
+  EXPECT_NEAR(c.merge_share_hi_pct, wilson_pct(0, 1).second, 1e-9);
+}
+
 TEST(CellMetrics, RowsComeInCampaignOrderAndOnlyCellsWithEpisodes) {
   Fixture f;
   const auto cells = read_cell_metrics(f.db, f.campaign);
