@@ -1,4 +1,4 @@
-// The C++ core of the Python package `ecosim` (python/ecosim/__init__.py wraps it): the ego's
+// The C++ core of the Python package `ecosim` (python/ecosim/ wraps it): the ego's
 // environment on SUMO (EgoEnv over the one episode loop) and policies by name or file. The
 // configuration is read as `ecosim run` reads it: the experiment file beside the scenario (or
 // `config`), with "dotted.key=value" settings as `--set` gives them, so errors are the command
@@ -17,9 +17,11 @@
 
 #include "episode/ego_env.hpp"
 #include "eval/campaign.hpp"
+#include "eval/eval_job.hpp"
 #include "experiment/episode_setup.hpp"
 #include "experiment/policy_factory.hpp"
 #include "plan/command_inputs.hpp"
+#include "plan/input_cache.hpp"
 #include "plan/plan.hpp"
 #include "powertrain/bev_powertrain.hpp"
 #include "results/episode_results.hpp"
@@ -27,6 +29,7 @@
 #include "results/sqlite_db.hpp"
 #include "sumo/sumo_traffic.hpp"
 #include "training/training_config.hpp"
+#include "util/data_dir.hpp"
 #include "util/errors.hpp"
 #include "util/utc_time.hpp"
 
@@ -292,6 +295,42 @@ class PyPolicy {
   std::unique_ptr<Driver> driver_;
 };
 
+// A campaign file's cells as `ecosim eval` plans them (make_cell_plan), for ecosim.Campaign: what
+// an Env needs to play a cell's episodes from Python. `out` replaces the campaign's record.out.
+py::dict campaign_cells(const std::string& path, const std::string& out) {
+  const Campaign c = load_campaign(path);
+  EvalOptions options;
+  if (!out.empty()) options.out = out;
+  const EvalSettings s = eval_settings(c, options);
+  InputCache inputs;  // each policy file read once for all cells
+  py::list cells;
+  for (const CampaignCell& cell : c.cells) {
+    const ExperimentConfig config = make_cell_plan(c, cell, s, &inputs).config;
+    py::dict d;
+    d["policy"] = cell.policy;
+    d["environment"] = cell.environment;
+    d["cars"] = cell.cars;
+    d["ego_policy"] = config.ego_policy;
+    d["seed"] = config.seed;
+    d["episodes"] = config.episodes;
+    d["episode_steps"] = config.episode_steps;
+    d["soc_start_pct"] = py::make_tuple(config.soc_start_min_pct, config.soc_start_max_pct);
+    d["mix"] = config.mix;
+    d["level_policies"] = config.level_policy;
+    d["scenario"] = config.sumocfg.string();
+    d["experiment"] = config.file.string();
+    cells.append(d);
+  }
+  py::dict d;
+  d["name"] = c.name;
+  d["file"] = c.file.string();
+  d["seed"] = c.seed;
+  d["episodes_per_cell"] = s.episodes;
+  d["out"] = s.out.string();
+  d["cells"] = cells;
+  return d;
+}
+
 }  // namespace
 }  // namespace ecosim
 
@@ -314,6 +353,11 @@ PYBIND11_MODULE(_ecosim, m) {
   m.def(
       "cell_seed", &cell_seed, py::arg("campaign_seed"), py::arg("cars"),
       "The seed of a campaign's cells at density n_c (common random numbers, docs/evaluation.md)");
+  m.def("campaign_cells", &campaign_cells, py::arg("path"), py::arg("out") = "",
+        "A campaign file's cells as `ecosim eval` plans them (see ecosim.Campaign)");
+  m.def(
+      "set_data_dir", [](const std::string& dir) { set_data_dir(dir); }, py::arg("dir"),
+      "The directory of the shipped vehicles and drive cycles ($ECOSIM_DATA_DIR comes first)");
   py::class_<PyEnv>(m, "_Env")
       .def(py::init<const std::string&, const std::string&, const std::vector<std::string>&, int,
                     const std::string&, const std::string&, bool>())
