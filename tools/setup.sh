@@ -28,12 +28,14 @@ packages=(
   openmpi-bin libopenmpi-dev                   # mpirun -np N ecosim eval|run
   xvfb xauth libpng-dev                        # sumo-gui replay test under a virtual display
   pybind11-dev python3-dev python3-numpy       # the Python module `ecosim` (src/python)
+  python3-pip python3-setuptools python3-wheel # its wheel, built and installed without an index
+  python3-venv                                 # the virtual environment it is installed in
   python3-pytest                               # its tests (tests/python)
 )
 if ((with_torch)); then
   # PyTorch for examples/dqn, with OpenBLAS: Debian's torch uses the libblas.so.3 alternative,
   # which without it is the reference BLAS (a DQN update 2-3 times slower, docs/performance.md).
-  packages+=(python3-torch python3-yaml libopenblas0-pthread)
+  packages+=(python3-torch libopenblas0-pthread)
 fi
 
 missing=()
