@@ -160,11 +160,13 @@ set_tests_properties(tools_against_the_binary PROPERTIES ENVIRONMENT "${ecosim_t
                      TIMEOUT 120)
 
 # The Python API against the binary (issue 22): the shipped AV w/ e policy driving ecosim.Env gives
-# `ecosim run`'s rows bit for bit; resets, errors, one Env per process. Where the module is built.
+# `ecosim run`'s rows bit for bit; resets, errors, one Env per process. Where the module is built,
+# against the package as pip installs it: the build's wheel in a virtual environment
+# (tests/python/run_installed.sh); without ECOSIM_DATA_DIR, so the package finds its own data.
 if(TARGET ecosim_python)
   add_test(NAME python_api
-           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_installed.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(python_api PROPERTIES
-    ENVIRONMENT "${ecosim_test_env};ECOSIM=$<TARGET_FILE:ecosim>;PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+    ENVIRONMENT "SUMO_HOME=/usr/share/sumo;ECOSIM=$<TARGET_FILE:ecosim>"
     TIMEOUT 300)
 endif()

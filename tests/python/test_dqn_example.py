@@ -4,11 +4,11 @@ smoke campaign with the binary, evaluates the model into its database (with the 
 prints the table and measures the training objective (reward.py)."""
 import os
 import subprocess
+import sys
 
 import pytest
 
 torch = pytest.importorskip("torch")
-pytest.importorskip("yaml")
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DQN = os.path.join(ROOT, "examples", "dqn")
@@ -17,7 +17,7 @@ ECOSIM = os.environ.get("ECOSIM", os.path.join(ROOT, "build", "release", "ecosim
 
 
 def run(*args):
-    r = subprocess.run(["/usr/bin/python3", *args], capture_output=True, text=True)
+    r = subprocess.run([sys.executable, *args], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     return r.stdout
 
@@ -50,7 +50,7 @@ def test_the_dqn_example_trains_evaluates_and_tabulates(tmp_path):
 def test_a_truncated_model_file_is_refused_with_its_name(tmp_path):
     bad = tmp_path / "bad.pt"
     bad.write_bytes(b"PK\x03\x04 not a model")
-    r = subprocess.run(["/usr/bin/python3", os.path.join(DQN, "evaluate.py"), str(bad), "--campaign",
+    r = subprocess.run([sys.executable, os.path.join(DQN, "evaluate.py"), str(bad), "--campaign",
                         CAMPAIGN, "--out", str(tmp_path / "x.db")], capture_output=True, text=True)
     assert r.returncode == 2
     assert f"{bad}: not a DQN model of examples/dqn" in r.stderr

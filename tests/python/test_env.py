@@ -1,6 +1,7 @@
 """The Python API (issue 22) against the binary: the same episodes as `ecosim run`, repeatable
 resets, the command line's error messages, one Env per process. Run by CTest (python_api) with
-ECOSIM set to the binary and PYTHONPATH to the build's python/ folder."""
+ECOSIM set to the binary, against the package installed from the build's wheel into a virtual
+environment (tests/python/run_installed.sh)."""
 import importlib.util
 import os
 import math
@@ -226,7 +227,7 @@ def test_with_gymnasium_importable_env_is_a_gymnasium_env_registered_under_its_i
     gymnasium.Env, takes gymnasium's spaces and is made by gymnasium.make(ecosim.GYM_ID)."""
     stand_in = os.path.join(os.path.dirname(os.path.abspath(__file__)), "stand_in")
     env = dict(os.environ, PYTHONPATH=stand_in + os.pathsep + os.environ.get("PYTHONPATH", ""))
-    r = subprocess.run(["/usr/bin/python3", "-c", GYM_CHECK], env=env, capture_output=True, text=True)
+    r = subprocess.run([sys.executable, "-c", GYM_CHECK], env=env, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "ok"
     # Without it (as on Debian 12), the package's own base and spaces.
@@ -279,6 +280,71 @@ def test_with_vehicle_streams_and_the_cell_seed_env_gives_the_campaigns_episodes
                 seen.append(play(env, k)[0])
         differs += seen[0] != seen[1]
     assert differs > 0
+
+
+def test_the_package_ships_the_ring_and_the_files_its_experiment_names():
+    """ecosim.SCENARIO, POLICIES and DATA_DIR are the package's own copies (no path of the source
+    tree it was built from), the same bytes as the source's, and give the same episodes."""
+    package = os.path.dirname(os.path.abspath(ecosim.__file__))
+    for path in (ecosim.SCENARIO, ecosim.POLICIES, ecosim.DATA_DIR):
+        assert os.path.commonpath([package, path]) == package, path
+    shipped = ["sumo_scenarios/highway3/" + f for f in
+               ("scenario.sumocfg", "ring.net.xml", "vehicles.rou.xml", "experiment.yaml")]
+    shipped += ["policies/" + f for f in ("av_with_e.policy", "av_without_e.policy",
+                                          "level1.policy", "level2.policy")]
+    shipped += ["data/vehicles/leaf40/vehicle.yaml", "data/cycles/udds.csv"]
+    for name in shipped:
+        with open(os.path.join(package, "share", name), "rb") as a, open(os.path.join(ROOT, name), "rb") as b:
+            assert a.read() == b.read(), name
+    episodes = []
+    for scenario, av in ((SCENARIO, AV), (ecosim.SCENARIO, os.path.join(ecosim.POLICIES, "av_with_e.policy"))):
+        with ecosim.Env(scenario, episode_steps=10) as env:
+            episodes.append(drive(env, ecosim.Policy(av), 1, seed=3)[0][0])
+    assert episodes[0] == episodes[1]
+
+
+def test_a_campaigns_cells_are_those_ecosim_eval_plans(tmp_path):
+    """ecosim.Campaign reads the campaign file as `ecosim eval` does (make_cell_plan), and
+    Campaign.env(n_c) plays the episodes its cells at n_c stored."""
+    db = str(tmp_path / "campaign.db")
+    c = ecosim.Campaign(SMALL_CAMPAIGN, out=db)
+    assert (c.name, c.seed, c.episodes_per_cell, c.out) == ("python-small", 7000, 2, db)
+    assert [(x.policy, x.environment, x.cars) for x in c.cells] == [
+        ("av_with_e", "mix", 0), ("av_with_e", "mix", 20),
+        ("av_without_e", "mix", 0), ("av_without_e", "mix", 20)]
+    assert c.densities == [0, 20]
+    cell = c.cell(20, policy="av_without_e")
+    assert cell.seed == ecosim.cell_seed(7000, 20) and cell.episodes == 2
+    assert (cell.episode_steps, cell.soc_start_pct, cell.mix) == (40, (15, 90), (0.15, 0.55, 0.30))
+    assert os.path.samefile(cell.scenario, SCENARIO)
+    assert os.path.samefile(cell.ego_policy, os.path.join(ROOT, "policies", "av_without_e.policy"))
+    assert os.path.samefile(cell.level_policies[1], os.path.join(ROOT, "policies", "level1.policy"))
+    assert ecosim.Campaign(SMALL_CAMPAIGN).out == os.path.join(os.path.dirname(SMALL_CAMPAIGN),
+                                                               "python-small.db")
+    with pytest.raises(ValueError, match="no cell at n_c = 5"):
+        c.env(5)
+
+    subprocess.run([ECOSIM, "eval", SMALL_CAMPAIGN, "--out", db, "--quiet"], check=True)
+    stored = sqlite3.connect(db).execute(
+        "SELECT e.episode, e.steps, e.reward_r, e.energy_j FROM campaign_cells c JOIN episodes e "
+        "ON e.run_id = c.run_id WHERE c.policy = 'av_with_e' AND c.cars = 20 ORDER BY e.episode").fetchall()
+    policy = ecosim.Policy(AV)
+    with c.env(20) as env:
+        for k, steps, reward, energy in stored:
+            env.reset(options={"episode": k})
+            done = False
+            while not done:
+                _, _, terminated, truncated, info = env.step(*policy.choose(env))
+                done = terminated or truncated
+            assert (info["step"], info["reward_sum"]["r"], info["energy_j"]) == (steps, reward, energy)
+
+
+def test_a_bad_campaign_file_is_refused_with_the_message_of_ecosim_eval(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    text = open(SMALL_CAMPAIGN).read().replace("../../", ROOT + "/")
+    bad.write_text(text.replace("seed: 7000", "seed: -1"))
+    with pytest.raises(ValueError, match="seed"):
+        ecosim.Campaign(bad, out=str(tmp_path / "x.db"))
 
 
 # Issue 33 F-K: Python arguments are checked at the boundary with ecosim's messages.
