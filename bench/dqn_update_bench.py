@@ -9,6 +9,7 @@ arms alternate, each in a process of its own, --rounds times; medians and their 
     /usr/bin/python3 bench/dqn_update_bench.py [--updates 1000] [--rounds 3]
 """
 import argparse
+import importlib.util
 import json
 import os
 import statistics
@@ -20,11 +21,19 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REFERENCE = "/usr/lib/x86_64-linux-gnu/blas"
 
 
+def load_example_dqn():
+    """examples/dqn/dqn.py, a script's module rather than the package's, loaded from its file."""
+    path = os.path.join(os.path.dirname(HERE), "examples", "dqn", "dqn.py")
+    spec = importlib.util.spec_from_file_location("dqn", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
 def measure(updates):
     """One round in this process: (forward us, update us)."""
     import torch
-    sys.path.insert(0, os.path.join(os.path.dirname(HERE), "examples", "dqn"))
-    import dqn
+    dqn = load_example_dqn()
     torch.set_num_threads(1)
     torch.manual_seed(0)
     net = dqn.q_network(dqn.HYPERPARAMETERS["hidden"])

@@ -1,10 +1,12 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Steps per second of a Python loop over ecosim.Env against the C++ loop of `ecosim run`, on the
 same episodes (issue 22: at least 0.85 of it). Both drive the ego with a constant action, so both
 loops run the same traffic draws. The two are timed alternately, ROUNDS times each, and the
 ratio of the medians is printed.
 
-  PYTHONPATH=build/release/python bench/python_step_bench.py [--episodes 20] [--rounds 3]
+  python bench/python_step_bench.py [--episodes 20] [--rounds 3]
+
+with the python of the virtual environment the package is installed in (docs/python.md).
 """
 import argparse
 import os

@@ -1,10 +1,10 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """The training objective of a DQN model (train.py), measured as tools/policy-reward.sh measures
 the shipped policies: the average reward per step over episodes 0..N-1 of `ecosim run --config
 TRAINING_FILE --seed 7`, sum(R) / sum(T) with the delta-method 95 % interval of the run_rewards
 view, computed on this run's episodes (a rerun continues the run).
 
-    /usr/bin/python3 examples/dqn/reward.py examples/dqn/dqn.pt --episodes 100 --out results/dqn-reward.db
+    python examples/dqn/reward.py examples/dqn/dqn.pt --episodes 100 --out results/dqn-reward.db
     tools/policy-reward.sh policies/av_with_e.train.yaml 100 policies/av_with_e.policy   # the same for AV w/ e
 """
 import argparse
@@ -20,8 +20,7 @@ import torch  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, HERE)
-import dqn  # noqa: E402
+import dqn  # noqa: E402  (beside this script)
 import ecosim  # noqa: E402
 
 

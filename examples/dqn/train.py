@@ -1,7 +1,7 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Trains the DQN of dqn.py on ecosim.Env in AV w/ e's training world (README.md here).
 
-    /usr/bin/python3 examples/dqn/train.py --steps 4000000 --seed 1 --out examples/dqn/dqn.pt
+    python examples/dqn/train.py --steps 4000000 --seed 1 --out examples/dqn/dqn.pt
 
 The world is the training file's (default policies/av_with_e.train.yaml: the 15/55/30 mix,
 n_c uniform in 21..30, reward R1 + R2 with w5 = 5, SOC at the start uniform in [15, 90] %);
@@ -26,8 +26,7 @@ import torch  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, HERE)
-import dqn  # noqa: E402
+import dqn  # noqa: E402  (beside this script)
 import ecosim  # noqa: E402
 
 
