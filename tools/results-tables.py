@@ -13,12 +13,10 @@
    in MPGe per density is in the report's add-on table).
 """
 import argparse
-import os
 import sqlite3
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "report"))
-import results_views  # noqa: E402
+from report import results_views  # tools/report, beside this script
 
 LABEL = {"av_with_e": "AV w/ e", "av_without_e": "AV w/o e", "fsm": "FSM", "level0": "level-0",
          "level1": "level-1", "level2": "level-2", "av_with_e+addon": "AV w/ e + add-on",

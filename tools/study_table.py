@@ -15,8 +15,7 @@ import re
 import statistics
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "report"))
-import results_views  # noqa: E402
+from report import results_views  # tools/report, beside this script
 
 SETTINGS = {
     "S0": "off / visited / tried (shipped)",

@@ -6,12 +6,10 @@ policy entropy, and the kept states. The table of docs/world.md, part 4.
 
     tools/training-table.py CURVES.db...
 """
-import os
 import re
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "report"))
-import results_views  # noqa: E402
+from report import results_views  # tools/report, beside this script
 
 
 def row(db):

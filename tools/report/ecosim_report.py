@@ -12,9 +12,8 @@ import os
 import sys
 import zlib
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-try:
-    import report_figures as figs  # noqa: E402  (matplotlib)
+try:  # the report's modules are beside this script, on the path as its folder
+    import report_figures as figs  # (matplotlib)
 except ImportError as e:
     print(f"ecosim report: error: {e}; the report needs Python 3 with matplotlib "
           "(Debian: apt install python3-matplotlib; tools/setup.sh installs it)", file=sys.stderr)

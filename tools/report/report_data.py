@@ -3,28 +3,12 @@ cell_metrics view), the missing cells, paired per-episode data for the findings,
 import os
 import re
 import sqlite3
-import urllib.parse
+
+from results_views import open_read_only
 
 
 class ReportError(Exception):
     """Bad input: the report exits 2 with this message."""
-
-
-def open_read_only(db):
-    """The database opened read-only, as ecosim's reading commands open it (SqliteDb::
-    open_read_only): a finished WAL database in a directory it may not write (SQLite cannot make
-    the -shm file there) is opened as immutable, which is exact once no write-ahead log is left."""
-    uri = "file:" + urllib.parse.quote(os.path.abspath(db))
-    con = sqlite3.connect(uri + "?mode=ro", uri=True)
-    try:
-        con.execute("SELECT count(*) FROM sqlite_master").fetchone()
-        return con
-    except sqlite3.OperationalError:
-        wal = db + "-wal"
-        if os.path.exists(wal) and os.path.getsize(wal) > 0:
-            raise
-        con.close()
-        return sqlite3.connect(uri + "?mode=ro&immutable=1", uri=True)
 
 
 def connect(db):

@@ -3,12 +3,30 @@ docs/results-schema.md (cell_metrics of a campaign, run_rewards of a run, the le
 training run) and the runs that read a given input file (run_files). The scripts format; they do
 not name tables or recompute what a view gives.
 
-    import sys; sys.path.insert(0, "tools/report"); import results_views
+    from report import results_views   # a script in tools/ (tools/report is a package)
+    import results_views               # a script in tools/report
+It imports nothing of its own folder, so that both work.
 """
 import os
 import sqlite3
+import urllib.parse
 
-from report_data import open_read_only
+
+def open_read_only(db):
+    """The database opened read-only, as ecosim's reading commands open it (SqliteDb::
+    open_read_only): a finished WAL database in a directory it may not write (SQLite cannot make
+    the -shm file there) is opened as immutable, which is exact once no write-ahead log is left."""
+    uri = "file:" + urllib.parse.quote(os.path.abspath(db))
+    con = sqlite3.connect(uri + "?mode=ro", uri=True)
+    try:
+        con.execute("SELECT count(*) FROM sqlite_master").fetchone()
+        return con
+    except sqlite3.OperationalError:
+        wal = db + "-wal"
+        if os.path.exists(wal) and os.path.getsize(wal) > 0:
+            raise
+        con.close()
+        return sqlite3.connect(uri + "?mode=ro&immutable=1", uri=True)
 
 
 class ViewsError(Exception):
