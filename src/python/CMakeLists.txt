@@ -21,6 +21,16 @@ ecosim_warnings(ecosim_python)
 # The wheel: the package staged beside the core (stage_package.cmake), then built by pip with
 # Debian's setuptools and wheel (python3-pip, python3-setuptools, python3-wheel): no index, no
 # build isolation, no download. dist/ holds this build's wheel only.
+execute_process(COMMAND /usr/bin/python3 -m pip --version
+                RESULT_VARIABLE ecosim_has_pip ERROR_QUIET OUTPUT_QUIET)
+execute_process(COMMAND /usr/bin/python3 -c "import setuptools, wheel"
+                RESULT_VARIABLE ecosim_has_setuptools ERROR_QUIET OUTPUT_QUIET)
+if(NOT ecosim_has_pip EQUAL 0 OR NOT ecosim_has_setuptools EQUAL 0)
+  message(WARNING "ecosim: no Python wheel (and so no python_api test that passes): /usr/bin/python3 "
+                  "lacks pip, setuptools or wheel (apt install python3-pip python3-setuptools "
+                  "python3-wheel; tools/setup.sh installs them)")
+  return()
+endif()
 set(ecosim_wheel_dir ${CMAKE_BINARY_DIR}/dist)
 set(ecosim_wheel_stamp ${ecosim_wheel_dir}/.built)
 file(GLOB ecosim_python_modules CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/ecosim/*.py)

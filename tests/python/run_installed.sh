@@ -20,7 +20,8 @@ shopt -s nullglob
 wheels=("$build"/dist/ecosim-*.whl)
 if [ ${#wheels[@]} -ne 1 ]; then
   echo "run_installed.sh: expected one wheel in $build/dist, found ${#wheels[@]}:" \
-       "build the target ecosim_wheel (cmake --build $build)" >&2
+       "build the target ecosim_wheel (cmake --build $build; it needs Debian's python3-pip," \
+       "python3-setuptools and python3-wheel, which tools/setup.sh installs)" >&2
   exit 1
 fi
 
