@@ -30,8 +30,7 @@ done
 # Every run in the database, as before (a rerun of a policy continues its run).
 /usr/bin/python3 - "$db" <<'PY'
 import os, sys
-sys.path.insert(0, "tools/report")
-import results_views
+from tools.report import results_views  # run from the repository top (cd above)
 con = results_views.connect(sys.argv[1])
 print("| ego policy | episodes | mean R per step | 95 % interval | ego collision rate |")
 print("|---|---|---|---|---|")

@@ -28,8 +28,7 @@ last=$("$ecosim" eval "$campaign" --workers 2 "$@" | tail -n 1)
   { echo "sanity-eval: ecosim eval: expected 'results: DB (campaign N; ...)', found '$last'" >&2; exit 1; }
 /usr/bin/python3 - "${BASH_REMATCH[1]}" "${BASH_REMATCH[2]}" <<'PY'
 import sys
-sys.path.insert(0, "tools/report")
-import results_views
+from tools.report import results_views  # run from the repository top (cd above)
 rows = results_views.cell_metrics(results_views.connect(sys.argv[1]), int(sys.argv[2]))
 envs = list(dict.fromkeys(r["environment"] for r in rows))  # in the campaign's order
 print("| traffic | ego | n_c | episodes | collision rate | Wilson 95 % | lane changes / episode | "
