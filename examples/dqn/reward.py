@@ -24,14 +24,6 @@ import dqn  # noqa: E402  (beside this script)
 import ecosim  # noqa: E402
 
 
-def wilson(k, n, z=1.959963984540054):
-    """Wilson's 95 % interval of k in n, in %, as the run_rewards view gives it."""
-    p = k / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * (p * (1 - p) / n + z * z / (4 * n * n)) ** 0.5 / (1 + z * z / n)
-    return 100 * max(0.0, centre - half), 100 * min(1.0, centre + half)
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("model")
@@ -73,7 +65,7 @@ def main(argv=None):
         "r.total / r.t * e.steps) * (e.reward_r - r.total / r.t * e.steps)) / (r.n - 1) / (1.0 * r.t * r.t / r.n)) END, "
         "100.0 * r.k / r.n, r.k, r.lc, r.v FROM r, e", (run_id, a.episodes)).fetchone()
     n, r, h, c, k, lc, v = row
-    lo, hi = wilson(k, n)
+    _, lo, hi = ecosim.stats.wilson(k, n)  # the views' interval
     interval = "" if h is None else f" [{r - h:.2f}, {r + h:.2f}]"  # none for one episode
     print(f"{driver}: {n} episodes, reward per step {r:.2f}{interval}, "
           f"collisions {c:.1f} % [{lo:.1f}, {hi:.1f}], {lc:.2f} lane changes, {v:.2f} m/s")

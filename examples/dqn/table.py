@@ -22,6 +22,8 @@ import sqlite3
 import sys
 from collections import defaultdict
 
+import ecosim
+
 Z = 1.959963984540054
 BANDS = [("0-10", 0, 10), ("11-20", 11, 20), ("21-30", 21, 30), ("0-30", 0, 30)]
 
@@ -29,15 +31,6 @@ BANDS = [("0-10", 0, 10), ("11-20", 11, 20), ("21-30", 21, 30), ("0-30", 0, 30)]
 def fail(msg):
     print(f"table.py: {msg}", file=sys.stderr)
     sys.exit(2)
-
-
-def wilson(k, n):
-    if n == 0:
-        return (math.nan, math.nan, math.nan)
-    p = k / n
-    centre = (p + Z * Z / (2 * n)) / (1 + Z * Z / n)
-    half = Z * math.sqrt(p * (1 - p) / n + Z * Z / (4 * n * n)) / (1 + Z * Z / n)
-    return 100 * p, 100 * max(0.0, centre - half), 100 * min(1.0, centre + half)
 
 
 def mean_half(xs):
@@ -164,7 +157,7 @@ def main(argv=None):
     for band, lo, hi in BANDS:
         for p in order:
             rows = [series[p][k] for k in keys if lo <= k[0] <= hi]
-            r, rlo, rhi = wilson(sum(x["hit"] for x in rows), len(rows))
+            r, rlo, rhi = ecosim.stats.wilson(sum(x["hit"] for x in rows), len(rows))
             mpge = mean_half([x["mpge"] for x in rows])
             speed = mean_half([x["speed"] for x in rows])
             lc = mean_half([x["lane_changes"] for x in rows])
@@ -199,7 +192,8 @@ def main(argv=None):
             cells = []
             for p in order:
                 rows = [series[p][k] for k in keys if k[0] == n]
-                cells.append(f"{wilson(sum(x['hit'] for x in rows), len(rows))[0]:.1f}")
+                rate = ecosim.stats.wilson(sum(x["hit"] for x in rows), len(rows))[0]
+                cells.append(f"{rate:.1f}")
             print(f"| {n} | " + " | ".join(cells) + " |")
 
 

@@ -21,7 +21,7 @@ spaces, registered as "ecosim/Highway3-v0" (the shipped scenario and its experim
 libsumo holds one simulation per process: one Env at a time.
 
 The modules: env (Env), vector_env (VecEnv), policy (Policy), spaces (Discrete, Box), campaign
-(Campaign, cell_seed) and shipped (the files the package ships: SCENARIO, POLICIES, DATA_DIR).
+(Campaign, cell_seed), stats (the views' intervals) and shipped (the files the package ships: SCENARIO, POLICIES, DATA_DIR).
 """
 from ._ecosim import ACTIONS, InputError
 from ._version import __version__
@@ -30,10 +30,11 @@ from .env import Env
 from .policy import Policy
 from .shipped import DATA_DIR, POLICIES, SCENARIO
 from .spaces import Box, Discrete, gym
+from . import stats
 from .vector_env import VecEnv
 
 __all__ = ["ACTIONS", "Env", "VecEnv", "Policy", "InputError", "Discrete", "Box", "cell_seed",
-           "Campaign", "Cell", "SCENARIO", "POLICIES", "DATA_DIR", "GYM_ID"]
+           "Campaign", "Cell", "SCENARIO", "POLICIES", "DATA_DIR", "GYM_ID", "stats"]
 
 GYM_ID = "ecosim/Highway3-v0"
 

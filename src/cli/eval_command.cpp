@@ -189,7 +189,8 @@ int execute(const EvalCliOptions& o, const std::string& command_line) {
                  job.cells(), job.episodes_per_cell(), job.todo(),
                  static_cast<unsigned long long>(campaign.seed), where);
   }
-  const JobEnd end = run_job(job, static_cast<int>(job.todo()), !o.quiet, o.workers, ranks);
+  const JobEnd end =
+      run_with_progress(job, static_cast<int>(job.todo()), !o.quiet, o.workers, ranks);
   const std::int64_t have = job.finish();
   const std::vector<CellMetrics> cells = job.metrics();
   if (!o.quiet) {

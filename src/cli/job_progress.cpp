@@ -36,7 +36,8 @@ int job_exit_code(const JobEnd& end, const char* command, long long stored, long
   return 130;
 }
 
-JobEnd run_job(EpisodeJob& job, int total, bool show, int workers, DistributedRanks* ranks) {
+JobEnd run_with_progress(EpisodeJob& job, int total, bool show, int workers,
+                         DistributedRanks* ranks) {
   return run_with_progress(
       total, show, [&](const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
         if (ranks != nullptr) {

@@ -29,6 +29,7 @@ int job_exit_code(const JobEnd& end, const char* command, long long stored, long
 
 // Runs a job (`run`'s or `eval`'s) on SUMO with a progress line and Ctrl-C: over the ranks of an
 // MPI job if `ranks` is given (this is rank 0), else on `workers` processes of this machine.
-JobEnd run_job(EpisodeJob& job, int total, bool show, int workers, DistributedRanks* ranks);
+JobEnd run_with_progress(EpisodeJob& job, int total, bool show, int workers,
+                         DistributedRanks* ranks);
 
 }  // namespace ecosim

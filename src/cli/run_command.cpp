@@ -96,7 +96,8 @@ int execute(const RunOptions& o, const std::string& command_line) {
                  static_cast<unsigned long long>(c.seed), ranks ? ranks->size() : o.workers,
                  ranks ? "MPI ranks" : (o.workers == 1 ? "worker" : "workers"));
   }
-  const JobEnd end = run_job(job, static_cast<int>(job.todo().size()), !o.quiet, o.workers, ranks);
+  const JobEnd end =
+      run_with_progress(job, static_cast<int>(job.todo().size()), !o.quiet, o.workers, ranks);
   const std::int64_t have = job.finish();
   if (!o.quiet) print_summary(read_run_summary(job.db(), run_id), c.out, run_id);
   return job_exit_code(end, "run", have, c.episodes);

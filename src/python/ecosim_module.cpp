@@ -26,6 +26,7 @@
 #include "powertrain/bev_powertrain.hpp"
 #include "results/episode_results.hpp"
 #include "results/run_claim.hpp"
+#include "results/sql_intervals.hpp"
 #include "results/sqlite_db.hpp"
 #include "sumo/sumo_traffic.hpp"
 #include "training/training_config.hpp"
@@ -355,6 +356,14 @@ PYBIND11_MODULE(_ecosim, m) {
       "The seed of a campaign's cells at density n_c (common random numbers, docs/evaluation.md)");
   m.def("campaign_cells", &campaign_cells, py::arg("path"), py::arg("out") = "",
         "A campaign file's cells as `ecosim eval` plans them (see ecosim.Campaign)");
+  m.def(
+      "_rate_sql",
+      [](const std::string& k, const std::string& n) {
+        const RateSql r = wilson_sql(k, n);
+        return py::make_tuple(z_table_sql(), r.estimate, r.lo, r.hi);
+      },
+      py::arg("k"), py::arg("n"),
+      "The views' SQL of a rate and its Wilson interval (ecosim.stats.wilson evaluates it)");
   m.def(
       "set_data_dir", [](const std::string& dir) { set_data_dir(dir); }, py::arg("dir"),
       "The directory of the shipped vehicles and drive cycles ($ECOSIM_DATA_DIR comes first)");

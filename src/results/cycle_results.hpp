@@ -2,7 +2,7 @@
 #include <cstdint>
 
 #include "powertrain/cycle_simulation.hpp"
-#include "results/run_record.hpp"
+#include "results/run_rows.hpp"
 
 namespace ecosim {
 

@@ -5,7 +5,7 @@
 #include "results/fleet_results.hpp"
 #include "results/insert_statement.hpp"
 #include "results/results_schema.hpp"
-#include "results/run_record.hpp"
+#include "results/run_rows.hpp"
 #include "util/number_text.hpp"
 
 namespace ecosim {

@@ -1,4 +1,4 @@
-#include "results/run_record.hpp"
+#include "results/run_rows.hpp"
 
 #include "results/insert_statement.hpp"
 #include "util/version.hpp"

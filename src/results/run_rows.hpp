@@ -1,6 +1,6 @@
 #pragma once
-// The run row every ecosim command that writes results starts with (plan/run_record.hpp holds
-// what it records).
+// The run row (and its input files) every ecosim command that writes results starts with
+// (plan/run_record.hpp holds what it records).
 #include <cstdint>
 
 #include "plan/run_record.hpp"
