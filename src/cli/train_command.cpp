@@ -3,11 +3,14 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "cli/command_options.hpp"
 #include "cli/job_progress.hpp"
+#include "jobs/distributed.hpp"
 #include "sumo/sumo_traffic.hpp"
 #include "training/trainer.hpp"
+#include "util/errors.hpp"
 
 namespace ecosim {
 namespace {
@@ -21,6 +24,14 @@ struct TrainCliOptions {
 };
 
 int execute(const TrainCliOptions& o, const std::string& command_line) {
+  // Refused before any input is read: every rank would train the same policy into the same files.
+  if (distributed_ranks() != nullptr) {
+    throw InputError(
+        "ecosim train: expected one process, found an MPI job of " +
+        std::to_string(distributed_ranks()->size()) +
+        " ranks: a training cannot be split over ranks (each episode's update feeds the next "
+        "episode's policy). Run it without mpirun; `run` and `eval` use MPI ranks");
+  }
   const TrainingConfig c = load_training_config(o.config, o.sets);
   ConfigOverrides overrides;
   overrides.episodes = o.episodes;

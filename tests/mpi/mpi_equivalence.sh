@@ -13,6 +13,17 @@ trap 'rm -rf "$tmp"' EXIT
 mpirun=(mpirun --oversubscribe)
 [ "$(id -u)" = 0 ] && mpirun+=(--allow-run-as-root)
 scenario=$src/sumo_scenarios/highway3/scenario.sumocfg
+
+# `train` over MPI ranks is refused before it reads or writes anything (issue 34).
+sed "s#\.\./#$src/#g" "$src/policies/level1.train.yaml" > "$tmp/t.train.yaml"
+set +e
+"${mpirun[@]}" -np 2 "$ecosim" train "$tmp/t.train.yaml" --episodes 2 > "$tmp/train.log" 2>&1
+rc=$?
+set -e
+[ "$rc" -ne 0 ] && grep -q "ecosim train: expected one process, found an MPI job of 2 ranks" "$tmp/train.log" ||
+  { cat "$tmp/train.log"; echo "mpi_equivalence: FAIL: train over MPI was not refused (rc $rc)"; exit 1; }
+[ ! -e "$tmp/level1.train.db" ] && [ ! -e "$tmp/level1.policy" ] ||
+  { echo "mpi_equivalence: FAIL: a refused train wrote files"; exit 1; }
 cat > "$tmp/c.yaml" << EOF2
 scenario: $scenario
 seed: 11
