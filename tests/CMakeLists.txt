@@ -67,6 +67,7 @@ ecosim_warnings(ecosim_test_db)
 ecosim_layer_tests(results LINKS ecosim_results ecosim_test_db SQLite::SQLite3 SOURCES
   results/cycle_results_test.cpp results/sqlite_db_test.cpp results/campaign_records_test.cpp
   results/fleet_results_test.cpp results/run_claim_test.cpp results/cell_metric_table_test.cpp)
+ecosim_layer_tests(jobs LINKS ecosim_jobs ecosim_traffic SOURCES jobs/job_test.cpp)
 ecosim_layer_tests(training LINKS ecosim_training ecosim_test_db SOURCES
   support/level1_training.cpp
   training/training_config_test.cpp training/trainer_test.cpp training/learning_ego_test.cpp
