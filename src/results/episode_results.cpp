@@ -48,8 +48,8 @@ std::vector<std::string> diagnostic_columns() {
   return out;
 }
 
-void insert_summary(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c,
-                    const EpisodeResult& e, bool steps_recorded) {
+// The columns of an episodes row, in insertion order.
+std::vector<std::string> episode_columns() {
   std::vector<std::string> cols = {"run_id",
                                    "episode",
                                    "run_seed",
@@ -85,8 +85,12 @@ void insert_summary(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c
   for (auto& d : diagnostic_columns()) cols.push_back(d);
   cols = with_rewards(cols);
   cols.insert(cols.end(), kFsmColumns.begin(), kFsmColumns.end());
-  InsertStatement ep(db, "episodes", cols);
+  return cols;
+}
 
+// Which episode, of what run, in which traffic.
+void set_episode_identity(InsertStatement& ep, std::int64_t run_id, const ExperimentConfig& c,
+                          const EpisodeResult& e) {
   std::array<int, 3> per_level{};
   for (int level : e.spec.levels) {
     if (level >= 0) ++per_level[static_cast<std::size_t>(level)];
@@ -98,6 +102,10 @@ void insert_summary(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c
                         "/" + c.level_policy[2]);
   ep.set("cars", e.spec.cars).set("cars_level0", per_level[0]);
   ep.set("cars_level1", per_level[1]).set("cars_level2", per_level[2]);
+}
+
+// What the ego did: its energy, speed, lane changes and collisions.
+void set_episode_outcome(InsertStatement& ep, const ExperimentConfig& c, const EpisodeResult& e) {
   ep.set("steps", e.steps).set("soc_start_pct", e.spec.soc_start_pct);
   ep.set("soc_end_pct", e.soc_end_pct).set("distance_m", e.distance_m);
   ep.set("energy_j", e.energy_j).set("mpge", mpge(e.distance_m, e.energy_j));
@@ -112,11 +120,12 @@ void insert_summary(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c
     ep.set_null("collision_step").set_null("collision_time_s").set_null("collision_kind");
   }
   ep.set("collisions", e.collisions).set("sumo_only_collisions", e.sumo_only_collisions);
+}
+
+// The checks of the powertrain: its diagnostics, the traction limit's cuts and the energy balance.
+void set_episode_checks(InsertStatement& ep, const EpisodeResult& e) {
   for (const auto& [name, value] : e.diagnostics.items())
     ep.set("diag_" + std::string(name), value);
-  const auto reward = e.reward_sum.values();
-  for (std::size_t i = 0; i < reward.size(); ++i) ep.set(kRewardColumns[i], reward[i]);
-  ep.set("steps_recorded", steps_recorded ? 1 : 0);
   ep.set("limit_cut_steps", e.ego_limit.steps).set("limit_cut_mps", e.ego_limit.cut_mps);
   ep.set("cars_limit_cut_steps", e.cars_limit.steps);
   ep.set("cars_limit_cut_mps", e.cars_limit.cut_mps);
@@ -126,6 +135,17 @@ void insert_summary(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c
   } else {
     ep.set_null("cars_balance_violations");
   }
+}
+
+void insert_summary(SqliteDb& db, std::int64_t run_id, const ExperimentConfig& c,
+                    const EpisodeResult& e, bool steps_recorded) {
+  InsertStatement ep(db, "episodes", episode_columns());
+  set_episode_identity(ep, run_id, c, e);
+  set_episode_outcome(ep, c, e);
+  set_episode_checks(ep, e);
+  const auto reward = e.reward_sum.values();
+  for (std::size_t i = 0; i < reward.size(); ++i) ep.set(kRewardColumns[i], reward[i]);
+  ep.set("steps_recorded", steps_recorded ? 1 : 0);
   for (std::size_t m = 0; m < kFsmColumns.size(); ++m) {
     if (e.fsm) {
       ep.set(kFsmColumns[m], e.fsm_mode_steps[m]);
