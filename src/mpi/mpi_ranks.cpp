@@ -37,6 +37,133 @@ std::vector<int> flatten(const EpisodeItems& items) {
   return v;
 }
 
+// Rank 0's side of an MPI job: hands out batches of the items on request, stores the batches
+// that come back, and (in a small job) runs episodes itself between messages.
+class BatchServer {
+ public:
+  BatchServer(int size, const EpisodeItems& items, const EpisodeWork& work, SqliteDb& out,
+              const std::vector<std::int64_t>& run_of_group,
+              const std::function<void(int)>& progress, const std::atomic<bool>* stop)
+      : size_(size),
+        items_(items),
+        work_(work),
+        out_(out),
+        run_of_group_(run_of_group),
+        progress_(progress),
+        stop_(stop),
+        end_(items.size()),
+        pending_(static_cast<std::size_t>(size), kOutstanding),
+        workers_left_(size - 1) {
+    pending_[0] = 0;
+  }
+
+  void serve() {
+    // In a small job rank 0 runs episodes too between messages; in a large one it only serves,
+    // so that no rank waits for it.
+    const bool simulate = size_ <= kMaxSimulatingJob;
+    while (workers_left_ > 0 || (next_ < end_ && !stopped())) {
+      int flag = 0;
+      MPI_Status st;
+      check(MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
+      if (flag) {
+        answer(st);
+        continue;
+      }
+      if (simulate && next_ < end_ && !stopped()) {
+        run_own_episode();
+        continue;
+      }
+      check(MPI_Probe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &st), "MPI_Probe");
+      answer(st);
+    }
+    for (Send& b : sends_) check(MPI_Wait(&b.request, MPI_STATUS_IGNORE), "MPI_Wait");
+  }
+
+ private:
+  struct Send {
+    std::vector<int> items;  // alive until the send completes
+    MPI_Request request;
+  };
+
+  bool stopped() const { return stop_ != nullptr && stop_->load(); }
+
+  // Guided batches: a quarter of the remaining episodes' share per rank, at most 512. Early
+  // batches are big, so rank 0's cost per batch (a transaction, which dominates below a few
+  // hundred episodes: bench/ingest_bench, docs/performance.md) is paid rarely; late ones shrink
+  // to single episodes, so that no rank sits idle at the end while another still holds a big
+  // batch (a dense cell costs many times an empty one).
+  std::size_t batch_size() const {
+    return std::clamp<std::size_t>((end_ - next_) / (4 * static_cast<std::size_t>(size_)), 1,
+                                   kMaxBatch);
+  }
+
+  // Batches are handed out from the front of the list, rank 0's own episodes taken from the
+  // back: each side then runs long stretches of one cell (one plan) in a row.
+  EpisodeItems take(std::size_t n) {
+    EpisodeItems b;
+    while (!stopped() && next_ < end_ && b.size() < n) b.push_back(items_[next_++]);
+    return b;
+  }
+
+  void answer(const MPI_Status& st) {
+    int bytes = 0;
+    MPI_Get_count(&st, MPI_BYTE, &bytes);
+    std::string buf(static_cast<std::size_t>(bytes), '\0');
+    check(MPI_Recv(buf.data(), bytes, MPI_BYTE, st.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD,
+                   MPI_STATUS_IGNORE),
+          "MPI_Recv");
+    // Sent without waiting: a blocking send can wait until the rank, busy with its other batch,
+    // next enters MPI, and rank 0 would sit idle all that time.
+    sends_.push_back({flatten(take(batch_size())), MPI_REQUEST_NULL});
+    Send& b = sends_.back();
+    check(MPI_Isend(b.items.data(), static_cast<int>(b.items.size()), MPI_INT, st.MPI_SOURCE,
+                    kTagBatch, MPI_COMM_WORLD, &b.request),
+          "MPI_Isend");
+    if (b.items.empty() && --pending_[static_cast<std::size_t>(st.MPI_SOURCE)] == 0) {
+      --workers_left_;
+    }
+    forget_completed_sends();
+    if (bytes > 0) {
+      done_ += static_cast<int>(ingest_batch(out_, buf, run_of_group_));
+      if (progress_) progress_(done_);
+    }
+  }
+
+  // Forgets the sends that have completed, oldest first.
+  void forget_completed_sends() {
+    while (!sends_.empty()) {
+      int finished = 0;
+      check(MPI_Test(&sends_.front().request, &finished, MPI_STATUS_IGNORE), "MPI_Test");
+      if (!finished) break;
+      sends_.pop_front();
+    }
+  }
+
+  // Rank 0 runs one episode itself, then looks at its messages again.
+  void run_own_episode() {
+    if (!traffic_) traffic_ = work_.make_traffic();
+    const EpisodeItems one{items_[--end_]};
+    DatabaseSinks sinks(out_, &run_of_group_, nullptr);
+    run_episode_items(work_, *traffic_, one, sinks, nullptr);
+    done_ += 1;
+    if (progress_) progress_(done_);
+  }
+
+  int size_;
+  const EpisodeItems& items_;
+  const EpisodeWork& work_;
+  SqliteDb& out_;
+  const std::vector<std::int64_t>& run_of_group_;
+  const std::function<void(int)>& progress_;
+  const std::atomic<bool>* stop_;
+  std::size_t next_ = 0, end_;
+  int done_ = 0;
+  std::vector<int> pending_;
+  int workers_left_;
+  std::unique_ptr<Traffic> traffic_;
+  std::deque<Send> sends_;  // deque: adding does not move the buffers of earlier sends
+};
+
 }  // namespace
 
 MpiSession::MpiSession(int& argc, char**& argv) {
@@ -62,87 +189,7 @@ void MpiSession::abort(int code) {
 void MpiSession::serve(const EpisodeItems& items, const EpisodeWork& work, SqliteDb& out,
                        const std::vector<std::int64_t>& run_of_group,
                        const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
-  // Guided batches: a quarter of the remaining episodes' share per rank, at most 512. Early
-  // batches are big, so rank 0's cost per batch (a transaction, which dominates below a few
-  // hundred episodes: bench/ingest_bench, docs/performance.md) is paid rarely; late ones shrink
-  // to single episodes, so that no rank sits idle at the end while another still holds a big
-  // batch (a dense cell costs many times an empty one).
-  const auto batch_size = [&](std::size_t remaining) {
-    return std::clamp<std::size_t>(remaining / (4 * static_cast<std::size_t>(size_)), 1, kMaxBatch);
-  };
-  // In a small job rank 0 runs episodes too between messages; in a large one it only serves, so
-  // that no rank waits for it.
-  const bool simulate = size_ <= kMaxSimulatingJob;
-  // Batches are handed out from the front of the list, rank 0's own episodes taken from the back:
-  // each side then runs long stretches of one cell (one plan) in a row.
-  std::size_t next = 0, end = items.size();
-  int done = 0;
-  std::vector<int> pending(static_cast<std::size_t>(size_), kOutstanding);
-  pending[0] = 0;
-  int workers_left = size_ - 1;
-  std::unique_ptr<Traffic> traffic;
-  struct Send {
-    std::vector<int> items;  // alive until the send completes
-    MPI_Request request;
-  };
-  std::deque<Send> sends;  // deque: adding does not move the buffers of earlier sends
-  const auto stopped = [&] { return stop != nullptr && stop->load(); };
-  const auto take = [&](std::size_t n) {
-    EpisodeItems b;
-    while (!stopped() && next < end && b.size() < n) b.push_back(items[next++]);
-    return b;
-  };
-  const auto answer = [&](const MPI_Status& st) {
-    int bytes = 0;
-    MPI_Get_count(&st, MPI_BYTE, &bytes);
-    std::string buf(static_cast<std::size_t>(bytes), '\0');
-    check(MPI_Recv(buf.data(), bytes, MPI_BYTE, st.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD,
-                   MPI_STATUS_IGNORE),
-          "MPI_Recv");
-    // Sent without waiting: a blocking send can wait until the rank, busy with its other batch,
-    // next enters MPI, and rank 0 would sit idle all that time.
-    sends.push_back({flatten(take(batch_size(end - next))), MPI_REQUEST_NULL});
-    Send& b = sends.back();
-    check(MPI_Isend(b.items.data(), static_cast<int>(b.items.size()), MPI_INT, st.MPI_SOURCE,
-                    kTagBatch, MPI_COMM_WORLD, &b.request),
-          "MPI_Isend");
-    if (b.items.empty() && --pending[static_cast<std::size_t>(st.MPI_SOURCE)] == 0) {
-      --workers_left;
-    }
-    // Forget the sends that have completed, oldest first.
-    while (!sends.empty()) {
-      int finished = 0;
-      check(MPI_Test(&sends.front().request, &finished, MPI_STATUS_IGNORE), "MPI_Test");
-      if (!finished) break;
-      sends.pop_front();
-    }
-    if (bytes > 0) {
-      done += static_cast<int>(ingest_batch(out, buf, run_of_group));
-      if (progress) progress(done);
-    }
-  };
-  while (workers_left > 0 || (next < end && !stopped())) {
-    int flag = 0;
-    MPI_Status st;
-    check(MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
-    if (flag) {
-      answer(st);
-      continue;
-    }
-    if (simulate && next < end && !stopped()) {
-      // Rank 0 runs one episode itself, then looks at its messages again.
-      if (!traffic) traffic = work.make_traffic();
-      const EpisodeItems one{items[--end]};
-      DatabaseSinks sinks(out, &run_of_group, nullptr);
-      run_episode_items(work, *traffic, one, sinks, nullptr);
-      done += 1;
-      if (progress) progress(done);
-      continue;
-    }
-    check(MPI_Probe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &st), "MPI_Probe");
-    answer(st);
-  }
-  for (Send& b : sends) check(MPI_Wait(&b.request, MPI_STATUS_IGNORE), "MPI_Wait");
+  BatchServer(size_, items, work, out, run_of_group, progress, stop).serve();
 }
 
 void MpiSession::work(const EpisodeWork& work) {
