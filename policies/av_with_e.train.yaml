@@ -2,10 +2,11 @@
 # observations (the 11 plus speed and SOC), reward R1 + R2, in the 15/55/30 mix of level-0, level-1
 # and level-2 cars, SOC at the start uniform in [15, 90] %. Made with:
 #   build/release/ecosim train policies/av_with_e.train.yaml
-# Issue 18, part 4: setting E0 (eps = 0.2), seed 103, chosen by the frozen-policy reward among
-# two settings x two seeds (docs/world.md, "Chosen"; the runs in policies/world18/).
+# Setting S0, seed 204, chosen by the frozen-policy reward among two settings x two
+# seeds (docs/world.md). The run itself is policies/ring2100/av_with_e-S0-seed204.train.yaml: the same
+# configuration, on byte-identical inputs.
 scenario: ../sumo_scenarios/highway3/scenario.sumocfg
-seed: 103
+seed: 204
 episodes: 50000              # [paper]
 episode_steps: 200           # [paper]
 traffic:
@@ -27,4 +28,4 @@ training:
   block_episodes: 500
   checkpoint_episodes: 1000
   policy: av_with_e.policy
-  learner: {rbar_correction: off, policy_step: visited, greedy_set: tried, epsilon: 0.2}
+  learner: {rbar_correction: off, policy_step: visited, greedy_set: tried, epsilon: 0.01}

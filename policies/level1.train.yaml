@@ -1,8 +1,9 @@
 # Training configuration of the level-1 policy (spec section 4, paper Table 1.2): 11 observations,
 # reward R1 (w5 = 0), against traffic of all level-0 cars. Made with:
 #   build/release/ecosim train policies/level1.train.yaml
-# Issue 18, part 4: setting E0 (eps = 0.2), seed 101, chosen by the frozen-policy reward among
-# two settings x two seeds (docs/world.md, "Chosen"; the runs in policies/world18/).
+# Setting E0, seed 101, chosen by the frozen-policy reward among two settings x two
+# seeds (docs/world.md). The run itself is policies/ring2100/level1-E0-seed101.train.yaml: the same
+# configuration, on byte-identical inputs.
 # Every key: docs/training.md and docs/experiment-config.md.
 scenario: ../sumo_scenarios/highway3/scenario.sumocfg
 seed: 101

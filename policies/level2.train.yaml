@@ -1,8 +1,9 @@
 # Training configuration of the level-2 policy (spec section 4, paper Table 1.2): 11 observations,
 # reward R1 (w5 = 0), against traffic of all level-1 cars. Made with:
 #   build/release/ecosim train policies/level2.train.yaml
-# Issue 18, part 4: setting E0 (eps = 0.2), seed 203, chosen by the frozen-policy reward among
-# two settings x two seeds (docs/world.md, "Chosen"; the runs in policies/world18/).
+# Setting S0, seed 203, chosen by the frozen-policy reward among two settings x two
+# seeds (docs/world.md). The run itself is policies/ring2100/level2-S0-seed203.train.yaml: the same
+# configuration, on byte-identical inputs.
 # Every key: docs/training.md and docs/experiment-config.md.
 scenario: ../sumo_scenarios/highway3/scenario.sumocfg
 seed: 203
@@ -27,4 +28,4 @@ training:
   block_episodes: 500
   checkpoint_episodes: 1000
   policy: level2.policy
-  learner: {rbar_correction: off, policy_step: visited, greedy_set: tried, epsilon: 0.2}
+  learner: {rbar_correction: off, policy_step: visited, greedy_set: tried, epsilon: 0.01}
