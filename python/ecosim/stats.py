@@ -3,6 +3,7 @@
 The formulas live once, in the SQL of ecosim's views (src/results/sql_intervals.cpp); these
 functions evaluate that same SQL, so a table made in Python gives the views' numbers.
 """
+import contextlib
 import functools
 import sqlite3
 
@@ -21,5 +22,5 @@ def wilson(k, n):
     views' collision_rate_pct, _lo_pct and _hi_pct (NaN for n = 0)."""
     if n == 0:
         return (float("nan"),) * 3
-    with sqlite3.connect(":memory:") as con:
+    with contextlib.closing(sqlite3.connect(":memory:")) as con:
         return tuple(float(v) for v in con.execute(_rate_query(), (int(k), int(n))).fetchone())
